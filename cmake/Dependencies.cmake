@@ -1,0 +1,65 @@
+# Every third-party library gestalt uses, found once, here. A missing one stops configure
+# with a message that names the Debian package (.ci/debian-packages.txt lists them all).
+# Order matters: CGAL prepends its own Find modules to CMAKE_MODULE_PATH, which shadow other
+# packages' config files, so everything after it is found in CONFIG mode.
+
+macro(gestalt_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "gestalt needs ${what}: install the Debian package '${package}' "
+                        "(scripts/setup.sh installs everything in .ci/debian-packages.txt)")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.3 CONFIG QUIET)
+gestalt_require(Eigen3_FOUND "Eigen 3" libeigen3-dev)
+
+find_package(TBB CONFIG QUIET)
+gestalt_require(TBB_FOUND "oneTBB" libtbb-dev)
+
+find_package(CGAL 5.5 QUIET)
+gestalt_require(CGAL_FOUND "CGAL 5.5" libcgal-dev)
+
+find_package(OpenMesh CONFIG QUIET)
+gestalt_require(OpenMesh_FOUND "OpenMesh" libopenmesh-dev)
+
+find_package(draco CONFIG QUIET)
+gestalt_require(draco_FOUND "Draco" libdraco-dev)
+
+# OpenVDB ships only a find module, and that module sets BUILD_SHARED_LIBS ON in our scope.
+list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
+find_package(OpenVDB QUIET)
+gestalt_require(OpenVDB_FOUND "OpenVDB" "libopenvdb-dev libboost-iostreams-dev")
+set(BUILD_SHARED_LIBS OFF)
+
+# Debian's OpenSubdiv config points at static libraries that are not shipped and fails
+# configure without a way to catch it: make the imported target by hand.
+find_path(OSD_INCLUDE_DIR opensubdiv/version.h)
+find_library(OSD_CPU_LIBRARY osdCPU)
+gestalt_require(OSD_INCLUDE_DIR "OpenSubdiv headers" libosd-dev)
+gestalt_require(OSD_CPU_LIBRARY "OpenSubdiv (libosdCPU)" libosd-dev)
+if(NOT TARGET OpenSubdiv::osdCPU)
+  add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
+  set_target_properties(OpenSubdiv::osdCPU PROPERTIES
+    IMPORTED_LOCATION "${OSD_CPU_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${OSD_INCLUDE_DIR}")
+endif()
+
+if(GESTALT_BUILD_PYTHON)
+  # pybind11's own lookup trips on the pyenv shim; FindPython with an explicit version works.
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.11 COMPONENTS Interpreter Development.Module QUIET)
+  gestalt_require(Python_FOUND "Python 3.11 headers" python3-dev)
+  find_package(pybind11 CONFIG QUIET)
+  gestalt_require(pybind11_FOUND "pybind11" pybind11-dev)
+endif()
+
+if(GESTALT_BUILD_TESTS)
+  find_package(GTest CONFIG QUIET)
+  gestalt_require(GTest_FOUND "GoogleTest" "libgtest-dev libgmock-dev")
+  include(GoogleTest)
+endif()
+
+if(GESTALT_BUILD_BENCH)
+  find_package(benchmark CONFIG QUIET)
+  gestalt_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
+endif()

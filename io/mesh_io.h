@@ -1,0 +1,36 @@
+// Mesh files: STL (binary and ASCII), OBJ, PLY (binary and ASCII), OFF.
+//
+// The format follows from the file's extension (case-insensitive). Readers never trust a
+// count in a header: a file that claims more elements than its size can hold, a truncated
+// file, NaN or Inf, an index out of range or garbage bytes give a ParseError naming the file
+// and the line (text) or byte offset (binary). Binary round trips are exact; text formats
+// write the shortest decimal that reads back to the same double, so they are exact too.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "kernel/mesh/mesh.h"
+
+namespace gestalt {
+
+enum class MeshFormat { kStl, kObj, kPly, kOff };
+
+struct MeshWriteOptions {
+  bool binary = true;  // STL and PLY: binary (default) or ASCII; OBJ and OFF are always text
+};
+
+// The format for a path's extension; throws InvalidInput for an unknown extension.
+MeshFormat MeshFormatFromPath(const std::string& path);
+
+// Reads a mesh. STL has no shared vertices: exactly equal positions are welded on read, so
+// a closed STL reads as a closed mesh. `name` is used in error messages.
+Mesh ReadMesh(const std::string& path);
+Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name);
+
+// Writes a mesh; throws InvalidInput for a mesh with bad indices, Error when the file
+// cannot be written.
+void WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options = {});
+std::string WriteMeshToMemory(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options = {});
+
+}  // namespace gestalt

@@ -1,0 +1,22 @@
+# gestalt_kernel: the modelling kernel. Third-party libraries are PRIVATE; only Eigen is
+# PUBLIC, because Vec3 and friends are Eigen types. Sources are listed explicitly.
+add_library(gestalt_kernel STATIC
+  core/error.cpp
+  core/tolerance.cpp
+  core/transform.cpp
+  core/transform_stack.cpp
+  mesh/mesh.cpp
+  mesh/weld.cpp
+)
+target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gestalt_kernel
+  PUBLIC Eigen3::Eigen
+  PRIVATE TBB::tbb)
+
+# The translation units that include CGAL (50-80 s each to compile here) form their own
+# library, so nothing else pays for CGAL's headers. Linked PRIVATE into the kernel.
+# add_library(gestalt_kernel_cgal STATIC
+#   mesh/internal/self_intersections.cpp
+# )
+# target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
+# target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)

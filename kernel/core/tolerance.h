@@ -1,0 +1,40 @@
+// Tolerances: the one place where every tolerance and epsilon of gestalt is named.
+//
+// A Tolerance is what a caller asks of a tessellation: the largest distance between the exact
+// surface and its triangles (chordal), and the largest angle between the normals of
+// neighbouring facets (angle, radians). Every tessellating call takes one and reports the bound
+// it achieved. The constants below are the only fixed epsilons in the code base; each says
+// what it is relative to.
+#pragma once
+
+#include <numbers>
+
+namespace gestalt {
+
+struct Tolerance {
+  double chordal = 1e-3;                  // absolute length, in model units
+  double angle = std::numbers::pi / 6.0;  // radians; 0 or negative means "no angle limit"
+
+  // A tolerance that asks only for a chordal bound.
+  static Tolerance Chordal(double chordal) { return {chordal, 0.0}; }
+};
+
+// Validates a tolerance; throws InvalidInput naming the bad field.
+void CheckTolerance(const Tolerance& tol, const char* where);
+
+namespace eps {
+
+// Chordal tolerances below this fraction of a shape's size are refused: they would ask for
+// more triangles than double precision can place distinctly (segment counts beyond ~1e7).
+inline constexpr double kMinRelativeChordal = 1e-12;
+
+// Largest segment count a primitive may use around a circle; a tolerance asking for more is
+// refused rather than allocating without bound.
+inline constexpr int kMaxSegments = 1 << 20;
+
+// Relative tolerance (to the bbox diagonal) used when asserting floating-point geometry in tests
+// and in validations that compare constructed coordinates.
+inline constexpr double kRelative = 1e-12;
+
+}  // namespace eps
+}  // namespace gestalt

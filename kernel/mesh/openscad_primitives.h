@@ -1,0 +1,34 @@
+// OpenSCAD-compatible tessellation: the same parameters give, vertex for vertex, the mesh
+// OpenSCAD 2021.01 makes (its `get_fragments_from_r` rule and vertex placement, including its
+// exact sin/cos at multiples of 30 and 90 degrees). The CSG issue compares against OpenSCAD
+// with these.
+#pragma once
+
+#include <vector>
+
+#include "kernel/mesh/mesh.h"
+
+namespace gestalt {
+
+// OpenSCAD's special variables. fn > 0 fixes the count (at least 3); otherwise the count is
+// ceil(max(min(360 / fa, 2 pi r / fs), 5)); r below 2^-20 gives 3.
+struct OpenScadFragments {
+  double fn = 0.0;
+  double fa = 12.0;
+  double fs = 2.0;
+};
+
+// The number of segments OpenSCAD uses for a circle of radius r. Throws InvalidInput for
+// non-finite values, fa or fs <= 0 when fn is 0, or a count above eps::kMaxSegments.
+int OpenScadFragmentCount(double r, const OpenScadFragments& f);
+
+// circle(r): the polygon's vertices, counter-clockwise from (r, 0).
+std::vector<Vec2> OpenScadCircle(double r, const OpenScadFragments& f);
+
+// sphere(r): rings at polar angles 180 (i + 0.5) / rings, no vertex at the poles.
+Mesh OpenScadSphere(double r, const OpenScadFragments& f);
+
+// cylinder(h, r1, r2, center): r1 at the bottom, r2 at the top (either may be 0).
+Mesh OpenScadCylinder(double h, double r1, double r2, bool center, const OpenScadFragments& f);
+
+}  // namespace gestalt
