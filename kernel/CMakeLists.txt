@@ -7,6 +7,10 @@ add_library(gestalt_kernel STATIC
   core/transform_stack.cpp
   mesh/mesh.cpp
   mesh/weld.cpp
+  mesh/measures.cpp
+  mesh/validate.cpp
+  mesh/info.cpp
+  mesh/internal/topology.cpp
 )
 target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gestalt_kernel
@@ -15,8 +19,8 @@ target_link_libraries(gestalt_kernel
 
 # The translation units that include CGAL (50-80 s each to compile here) form their own
 # library, so nothing else pays for CGAL's headers. Linked PRIVATE into the kernel.
-# add_library(gestalt_kernel_cgal STATIC
-#   mesh/internal/self_intersections.cpp
-# )
-# target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
-# target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)
+add_library(gestalt_kernel_cgal STATIC
+  mesh/internal/self_intersections.cpp
+)
+target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
+target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)

@@ -2,6 +2,7 @@
 function(gestalt_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE gestalt_kernel gestalt_render gestalt_io GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GESTALT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
     GESTALT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -10,4 +11,9 @@ endfunction()
 
 gestalt_gtest(test_core
   core/transform_test.cpp
+)
+gestalt_gtest(test_mesh
+  mesh/measures_test.cpp
+  mesh/validate_test.cpp
+  mesh/weld_test.cpp
 )

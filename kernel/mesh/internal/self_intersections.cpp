@@ -1,0 +1,98 @@
+// Exact self-intersection test for an indexed triangle mesh (CGAL Epick predicates).
+//
+// Candidate pairs come from CGAL's box_self_intersection_d on the triangles' bounding boxes.
+// A pair counts as intersecting when the triangles meet anywhere other than in what their
+// indices say they share:
+//   - no shared vertex: any contact (CGAL::do_intersect of the two triangles);
+//   - one shared vertex v: the edge opposite v in either triangle touches the other triangle
+//     (two triangles that meet only in v cannot reach each other's opposite edge, and any
+//     other contact reaches one of them);
+//   - a shared edge: only a coplanar fold, with both opposite vertices on the same side;
+//   - three shared vertices: a duplicate, reported as such by validation, not here.
+// Triangles with collinear corners are skipped (validation reports them as degenerate): the
+// predicates above assume proper triangles. Numbers are exact: Epick's filtered predicates
+// fall back to exact arithmetic when the double filter cannot decide.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+
+#include "kernel/mesh/validate.h"
+
+namespace gestalt::internal {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using T3 = K::Triangle_3;
+using S3 = K::Segment_3;
+using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
+
+P3 ToCgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+bool Intersect(const Mesh& mesh, std::uint32_t fa, std::uint32_t fb) {
+  const Triangle& a = mesh.triangles[fa];
+  const Triangle& b = mesh.triangles[fb];
+  int sharedA[3], sharedB[3], shared = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j]) {
+        sharedA[shared] = i;
+        sharedB[shared] = j;
+        ++shared;
+      }
+  const P3 pa[3] = {ToCgal(mesh.positions[a[0]]), ToCgal(mesh.positions[a[1]]), ToCgal(mesh.positions[a[2]])};
+  const P3 pb[3] = {ToCgal(mesh.positions[b[0]]), ToCgal(mesh.positions[b[1]]), ToCgal(mesh.positions[b[2]])};
+  const T3 ta(pa[0], pa[1], pa[2]), tb(pb[0], pb[1], pb[2]);
+  switch (shared) {
+    case 0:
+      return CGAL::do_intersect(ta, tb);
+    case 1: {
+      const int i = sharedA[0], j = sharedB[0];
+      const S3 oppositeA(pa[(i + 1) % 3], pa[(i + 2) % 3]);
+      const S3 oppositeB(pb[(j + 1) % 3], pb[(j + 2) % 3]);
+      return CGAL::do_intersect(oppositeA, tb) || CGAL::do_intersect(oppositeB, ta);
+    }
+    case 2: {
+      const int apexA = 3 - sharedA[0] - sharedA[1], apexB = 3 - sharedB[0] - sharedB[1];
+      const P3& e0 = pa[sharedA[0]];
+      const P3& e1 = pa[sharedA[1]];
+      if (!CGAL::coplanar(e0, e1, pa[apexA], pb[apexB])) return false;
+      return CGAL::coplanar_orientation(e0, e1, pa[apexA], pb[apexB]) == CGAL::POSITIVE;
+    }
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c) { return CGAL::collinear(ToCgal(a), ToCgal(b), ToCgal(c)); }
+
+SelfIntersections FindSelfIntersections(const Mesh& mesh, std::size_t maxPairs) {
+  std::vector<Box> boxes;
+  boxes.reserve(mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    const Vec3 &p = mesh.positions[t[0]], &q = mesh.positions[t[1]], &r = mesh.positions[t[2]];
+    if (Collinear(p, q, r)) continue;
+    const Vec3 lo = p.cwiseMin(q).cwiseMin(r), hi = p.cwiseMax(q).cwiseMax(r);
+    double blo[3] = {lo.x(), lo.y(), lo.z()}, bhi[3] = {hi.x(), hi.y(), hi.z()};
+    boxes.emplace_back(blo, bhi, f);
+  }
+  SelfIntersections result;
+  auto callback = [&](const Box& x, const Box& y) {
+    auto fa = static_cast<std::uint32_t>(x.handle()), fb = static_cast<std::uint32_t>(y.handle());
+    if (fa > fb) std::swap(fa, fb);
+    if (!Intersect(mesh, fa, fb)) return;
+    ++result.count;
+    if (result.pairs.size() < maxPairs) result.pairs.emplace_back(fa, fb);
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), callback);
+  std::sort(result.pairs.begin(), result.pairs.end());
+  return result;
+}
+
+}  // namespace gestalt::internal
