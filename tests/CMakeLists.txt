@@ -17,3 +17,9 @@ gestalt_gtest(test_mesh
   mesh/validate_test.cpp
   mesh/weld_test.cpp
 )
+
+# The command and the main job, end to end (Debian's python3 runs pytest).
+add_test(NAME cli_tests COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE:gestalt>")
+add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
+set_tests_properties(example_wheel PROPERTIES PASS_REGULAR_EXPRESSION "closed      yes")

@@ -1,0 +1,79 @@
+// The main job: the lecture's wheel (section 4.3, zeichneRad / zeichneSpeicheReifen), built
+// from a hub and unit cubes placed with a TransformStack, exported as STL, OBJ and PLY.
+//
+//   example_wheel [--spokes N] [--out DIR]
+//
+// Each spoke/tyre unit is a unit cube [-0.5, 0.5]^3 scaled and then moved (the transforms are
+// given in reverse order of their effect, as with OpenGL's matrix stack); the wheel turns the
+// unit by 360/N degrees before each one. Until CSG lands the wheel is a set of closed shells
+// that overlap (spokes pierce hub and tyre), so it is closed but not a single solid.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include "io/mesh_io.h"
+#include "kernel/core/error.h"
+#include "kernel/core/transform_stack.h"
+#include "kernel/mesh/info.h"
+#include "kernel/mesh/primitives.h"
+
+namespace {
+
+using namespace gestalt;
+
+Mesh BuildWheel(int spokes) {
+  const Mesh unitCube = Box({1, 1, 1}, /*center=*/true);
+  Mesh wheel = Cylinder(0.15, 0.3, Tolerance::Chordal(1e-3), /*center=*/true).mesh;  // the hub
+  const double tyreLength = 2 * 1.075 * std::tan(std::numbers::pi / spokes);   // pieces meet outside
+  TransformStack stack;
+  for (int k = 0; k < spokes; ++k) {
+    stack.RotateDegrees(360.0 / spokes, {0, 0, 1});
+    stack.Push();  // the spoke: 0.02 thick, from the axis to radius 1
+    stack.Translate({0, 0.5, 0});
+    stack.Scale({0.02, 1.0, 0.02});
+    wheel.Append(unitCube.Transformed(stack.Top()));
+    stack.Pop();
+    stack.Push();  // the piece of tyre at radius 1
+    stack.Translate({0, 1.0, 0});
+    stack.Scale({tyreLength, 0.15, 0.1});
+    wheel.Append(unitCube.Transformed(stack.Top()));
+    stack.Pop();
+  }
+  return wheel;
+}
+
+int Run(int argc, char** argv) {
+  int spokes = 16;
+  std::string out = "out";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--spokes" && i + 1 < argc) {
+      spokes = std::atoi(argv[++i]);
+    } else if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: example_wheel [--spokes N] [--out DIR]\n");
+      return 2;
+    }
+  }
+  if (spokes < 3 || spokes > 10000) throw InvalidInput("--spokes must be between 3 and 10000");
+  const Mesh wheel = BuildWheel(spokes);
+  std::filesystem::create_directories(out);
+  for (const char* ext : {"stl", "obj", "ply"}) WriteMesh(wheel, out + "/wheel." + ext);
+  std::printf("wheel with %d spokes -> %s/wheel.{stl,obj,ply}\n%s", spokes, out.c_str(), ToText(ComputeInfo(wheel)).c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const gestalt::Error& e) {
+    std::fprintf(stderr, "example_wheel: %s\n", e.what());
+    return 2;
+  }
+}

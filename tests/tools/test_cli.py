@@ -1,0 +1,124 @@
+"""End-to-end tests of the `gestalt` command (path in GESTALT_EXE, set by ctest)."""
+import json
+import os
+import subprocess
+
+import pytest
+
+EXE = os.environ.get("GESTALT_EXE", "build/tools/gestalt")
+
+CUBE_OFF = """OFF
+8 12 0
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+3 0 2 1
+3 0 3 2
+3 4 5 6
+3 4 6 7
+3 0 1 5
+3 0 5 4
+3 2 3 7
+3 2 7 6
+3 1 2 6
+3 1 6 5
+3 3 0 4
+3 3 4 7
+"""
+
+
+def run(*args):
+    return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=120)
+
+
+@pytest.fixture
+def cube(tmp_path):
+    path = tmp_path / "cube.off"
+    path.write_text(CUBE_OFF)
+    return path
+
+
+def test_info_json_has_the_documented_keys_and_exact_values(cube):
+    r = run("info", str(cube), "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    for key in ("vertices", "triangles", "bbox", "area", "volume", "closed", "manifold", "genus"):
+        assert key in info
+    assert info["vertices"] == 8 and info["triangles"] == 12
+    assert info["area"] == 6.0 and info["volume"] == 1.0
+    assert info["closed"] is True and info["manifold"] is True and info["genus"] == 0
+    assert info["bbox"] == {"min": [0, 0, 0], "max": [1, 1, 1]}
+
+
+def test_info_text(cube):
+    r = run("info", str(cube))
+    assert r.returncode == 0
+    assert "genus       0" in r.stdout and "closed      yes" in r.stdout
+
+
+@pytest.mark.parametrize("ext,ascii", [("stl", False), ("stl", True), ("ply", False), ("ply", True), ("obj", False), ("off", False)])
+def test_convert_round_trips_through_every_format(cube, tmp_path, ext, ascii):
+    out = tmp_path / f"cube_out.{ext}"
+    args = ["convert", str(cube), str(out)] + (["--ascii"] if ascii else [])
+    r = run(*args)
+    assert r.returncode == 0, r.stderr
+    info = json.loads(run("info", str(out), "--json").stdout)
+    assert info["vertices"] == 8 and info["triangles"] == 12 and info["volume"] == 1.0 and info["genus"] == 0
+
+
+def test_check_accepts_a_valid_solid_and_lists_problems_otherwise(cube, tmp_path):
+    assert run("check", str(cube)).returncode == 0
+    open_cube = tmp_path / "open.off"
+    lines = CUBE_OFF.splitlines()
+    lines[1] = "8 11 0"
+    open_cube.write_text("\n".join(lines[:-1]) + "\n")
+    r = run("check", str(open_cube))
+    assert r.returncode == 1
+    assert "3 x open edge" in r.stdout
+    assert r.stdout.count("  open edge") == 3
+
+
+def test_compare_reports_the_hausdorff_distance_of_a_shifted_cube(cube, tmp_path):
+    shifted = tmp_path / "shifted.off"
+    lines = CUBE_OFF.splitlines()
+    for i in range(2, 10):
+        x, y, z = (float(v) for v in lines[i].split())
+        lines[i] = f"{x + 0.25} {y} {z}"
+    shifted.write_text("\n".join(lines) + "\n")
+    r = run("compare", str(cube), str(shifted), "--json")
+    assert r.returncode == 0, r.stderr
+    c = json.loads(r.stdout)
+    for key in ("volume_a", "volume_b", "rel_volume_diff", "area_a", "area_b", "hausdorff", "hausdorff_rel"):
+        assert key in c
+    assert c["rel_volume_diff"] == 0.0
+    assert abs(c["hausdorff"] - 0.25) <= c["hausdorff_bound"] + 1e-12
+    assert c["hausdorff_bound"] <= 1e-4 * c["diagonal"]
+
+
+@pytest.mark.parametrize("command", ["info", "convert", "check", "compare"])
+def test_help_everywhere(command):
+    r = run(command, "--help")
+    assert r.returncode == 0 and r.stdout.startswith("usage: gestalt " + command)
+
+
+def one_line_error(r):
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1, r.stderr
+    return r.stderr
+
+
+def test_errors_are_one_line_with_exit_code_2(tmp_path, cube):
+    assert "no-such-file.stl" in one_line_error(run("info", str(tmp_path / "no-such-file.stl")))
+    assert "unknown command" in one_line_error(run("frobnicate"))
+    assert "unknown option" in one_line_error(run("info", str(cube), "--frob"))
+    assert ".xyz" in one_line_error(run("convert", str(cube), str(tmp_path / "x.xyz")))
+    bad = tmp_path / "bad.off"
+    bad.write_text("OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n")
+    err = one_line_error(run("info", str(bad)))
+    assert "bad.off:4" in err, err
+    assert run().returncode == 2

@@ -1,0 +1,162 @@
+#include "tools/commands.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "io/mesh_io.h"
+#include "kernel/core/error.h"
+#include "kernel/mesh/info.h"
+#include "kernel/mesh/validate.h"
+
+namespace gestalt::tools {
+namespace {
+
+// Splits arguments into positional ones and flags; refuses flags not in `known`.
+struct Parsed {
+  std::vector<std::string> positional;
+  std::vector<std::pair<std::string, std::string>> flags;  // name, value ("" for a switch)
+  bool Has(const std::string& name) const {
+    for (const auto& f : flags)
+      if (f.first == name) return true;
+    return false;
+  }
+  std::string Value(const std::string& name) const {
+    for (const auto& f : flags)
+      if (f.first == name) return f.second;
+    return {};
+  }
+};
+
+Parsed Parse(const Args& args, const std::vector<std::string>& switches, const std::vector<std::string>& valued) {
+  Parsed p;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.size() > 1 && a[0] == '-' && a != "-") {
+      bool found = false;
+      for (const auto& s : switches) found |= a == s;
+      if (found) {
+        p.flags.emplace_back(a, "");
+        continue;
+      }
+      for (const auto& v : valued) found |= a == v;
+      if (!found) throw UsageError("unknown option '" + a + "'");
+      if (i + 1 >= args.size()) throw UsageError("option '" + a + "' needs a value");
+      p.flags.emplace_back(a, args[++i]);
+    } else {
+      p.positional.push_back(a);
+    }
+  }
+  return p;
+}
+
+bool WantsHelp(const Args& args, const char* text) {
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::fputs(text, stdout);
+      return true;
+    }
+  }
+  return false;
+}
+
+void ExpectPositional(const Parsed& p, std::size_t n, const char* what) {
+  if (p.positional.size() != n) throw UsageError(std::string("expected ") + what);
+}
+
+double ParsePositive(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(v > 0.0)) {
+    throw UsageError(flag + " needs a positive number, got '" + text + "'");
+  }
+  return v;
+}
+
+}  // namespace
+
+int Info(const Args& args) {
+  if (WantsHelp(args, "usage: gestalt info FILE [--json]\n"
+                      "Prints vertex and triangle counts, bounding box, area, volume, whether the mesh is closed\n"
+                      "and 2-manifold, and its genus. --json prints one JSON object with the keys vertices,\n"
+                      "triangles, bbox, area, volume, closed, manifold, genus (null unless a closed 2-manifold).\n"))
+    return 0;
+  const Parsed p = Parse(args, {"--json"}, {});
+  ExpectPositional(p, 1, "one mesh file");
+  const MeshInfo info = ComputeInfo(ReadMesh(p.positional[0]));
+  if (p.Has("--json")) {
+    std::printf("%s\n", ToJson(info).c_str());
+  } else {
+    std::printf("%s", ToText(info).c_str());
+  }
+  return 0;
+}
+
+int Convert(const Args& args) {
+  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii]\n"
+                      "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off).\n"
+                      "STL and PLY are written binary unless --ascii is given.\n"))
+    return 0;
+  const Parsed p = Parse(args, {"--ascii"}, {});
+  ExpectPositional(p, 2, "an input and an output file");
+  MeshFormatFromPath(p.positional[1]);  // refuse an unknown output format before reading
+  const Mesh mesh = ReadMesh(p.positional[0]);
+  WriteMesh(mesh, p.positional[1], {.binary = !p.Has("--ascii")});
+  return 0;
+}
+
+int Check(const Args& args) {
+  if (WantsHelp(args, "usage: gestalt check FILE\n"
+                      "Exits 0 only when FILE is a valid closed, outward-oriented 2-manifold without degenerate,\n"
+                      "duplicate or self-intersecting triangles. Otherwise lists each problem (with indices and\n"
+                      "coordinates) and exits 1.\n"))
+    return 0;
+  const Parsed p = Parse(args, {}, {});
+  ExpectPositional(p, 1, "one mesh file");
+  const Mesh mesh = ReadMesh(p.positional[0]);
+  const ValidationReport r = Validate(mesh);
+  if (r.ValidSolid()) {
+    std::printf("%s: valid closed 2-manifold (%zu vertices, %zu triangles)\n", p.positional[0].c_str(),
+                mesh.VertexCount(), mesh.TriangleCount());
+    return 0;
+  }
+  if (mesh.Empty()) std::printf("%s: the mesh has no triangles\n", p.positional[0].c_str());
+  for (std::size_t k = 0; k < r.counts.size(); ++k) {
+    const auto kind = static_cast<DefectKind>(k);
+    if (r.counts[k] == 0 || kind == DefectKind::kUnusedVertex) continue;
+    std::printf("%s: %zu x %s\n", p.positional[0].c_str(), r.counts[k], ToString(kind));
+    std::size_t listed = 0;
+    for (const Defect& d : r.defects) {
+      if (d.kind != kind) continue;
+      std::printf("  %s\n", d.Describe(mesh).c_str());
+      ++listed;
+    }
+    if (listed < r.counts[k]) std::printf("  ... and %zu more\n", r.counts[k] - listed);
+  }
+  return 1;
+}
+
+int Compare(const Args& args) {
+  if (WantsHelp(args, "usage: gestalt compare A B [--json] [--rel-error E]\n"
+                      "Volumes and areas of A and B with their relative differences, and the symmetric Hausdorff\n"
+                      "distance, absolute and relative to the bbox diagonal of both, with its proven error bound\n"
+                      "(requested: E times the diagonal, default 1e-4). --json keys: volume_a, volume_b,\n"
+                      "rel_volume_diff, area_a, area_b, rel_area_diff, hausdorff, hausdorff_bound, hausdorff_rel,\n"
+                      "diagonal.\n"))
+    return 0;
+  const Parsed p = Parse(args, {"--json"}, {"--rel-error"});
+  ExpectPositional(p, 2, "two mesh files");
+  HausdorffOptions options;
+  if (p.Has("--rel-error")) options.relativeError = ParsePositive("--rel-error", p.Value("--rel-error"));
+  const Mesh a = ReadMesh(p.positional[0]);
+  const Mesh b = ReadMesh(p.positional[1]);
+  if (a.Empty() || b.Empty()) throw InvalidInput("compare: " + p.positional[a.Empty() ? 0 : 1] + " has no triangles");
+  const MeshComparison c = Compare(a, b, options);
+  if (p.Has("--json")) {
+    std::printf("%s\n", ToJson(c).c_str());
+  } else {
+    std::printf("%s", ToText(c).c_str());
+  }
+  return 0;
+}
+
+}  // namespace gestalt::tools

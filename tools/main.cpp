@@ -1,0 +1,50 @@
+// gestalt: the command-line face of the kernel.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "kernel/core/error.h"
+#include "tools/commands.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: gestalt <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  info FILE [--json]          counts, bbox, area, volume, closed, manifold, genus\n"
+    "  convert IN OUT [--ascii]    convert between STL, OBJ, PLY, OFF (format from extension)\n"
+    "  check FILE                  exit 0 only for a valid closed 2-manifold; else list problems, exit 1\n"
+    "  compare A B [--json]        volumes, areas, symmetric Hausdorff distance\n"
+    "\n"
+    "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gestalt::tools;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  const Args args(argv + 2, argv + argc);
+  try {
+    if (command == "info") return Info(args);
+    if (command == "convert") return Convert(args);
+    if (command == "check") return Check(args);
+    if (command == "compare") return Compare(args);
+    throw UsageError("unknown command '" + command + "'");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "gestalt %s: %s (see gestalt %s --help)\n", command.c_str(), e.what(),
+                 command == "info" || command == "convert" || command == "check" || command == "compare" ? command.c_str() : "");
+  } catch (const gestalt::Error& e) {
+    std::fprintf(stderr, "gestalt %s: %s\n", command.c_str(), e.what());
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "gestalt %s: out of memory\n", command.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gestalt %s: internal error: %s\n", command.c_str(), e.what());
+  }
+  return 2;
+}
