@@ -10,6 +10,8 @@ ROOT=$PWD
 BUILD_DIR=${BUILD_DIR:-$ROOT/build}
 JOBS=${JOBS:-2}
 PYTHON=/usr/bin/python3   # Debian's Python: it has numpy and pytest from apt
+# ccache keys on paths relative to the checkout, so clones in other folders (CI) hit the cache.
+export CCACHE_BASEDIR=$ROOT
 
 install_packages() {
   local wanted missing=()
