@@ -1,1 +1,2 @@
-
+add_executable(bench_sphere sphere_bench.cpp)
+target_link_libraries(bench_sphere PRIVATE gestalt_kernel)

@@ -7,6 +7,11 @@ add_library(gestalt_kernel STATIC
   core/transform_stack.cpp
   mesh/mesh.cpp
   mesh/weld.cpp
+  mesh/primitives.cpp
+  mesh/primitives_sphere.cpp
+  mesh/openscad_primitives.cpp
+  mesh/deviation.cpp
+  mesh/internal/primitive_util.cpp
   mesh/measures.cpp
   mesh/validate.cpp
   mesh/info.cpp

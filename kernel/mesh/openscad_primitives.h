@@ -10,8 +10,9 @@
 
 namespace gestalt {
 
-// OpenSCAD's special variables. fn > 0 fixes the count (at least 3); otherwise the count is
-// ceil(max(min(360 / fa, 2 pi r / fs), 5)); r below 2^-20 gives 3.
+// OpenSCAD's special variables. fn > 0 fixes the count (max(floor(fn), 3)); otherwise the
+// count is ceil(max(min(360 / fa, 2 pi r / fs), 5)), fa and fs first raised to at least 0.01
+// as OpenSCAD does (with a warning there); r below 2^-20 gives 3.
 struct OpenScadFragments {
   double fn = 0.0;
   double fa = 12.0;
@@ -22,13 +23,16 @@ struct OpenScadFragments {
 // non-finite values, fa or fs <= 0 when fn is 0, or a count above eps::kMaxSegments.
 int OpenScadFragmentCount(double r, const OpenScadFragments& f);
 
-// circle(r): the polygon's vertices, counter-clockwise from (r, 0).
+// circle(r): the polygon's vertices, counter-clockwise from (r, 0). Throws InvalidInput for
+// r <= 0 or not finite (OpenSCAD makes nothing there).
 std::vector<Vec2> OpenScadCircle(double r, const OpenScadFragments& f);
 
-// sphere(r): rings at polar angles 180 (i + 0.5) / rings, no vertex at the poles.
+// sphere(r): (n + 1) / 2 rings of n vertices at polar angles 180 (i + 0.5) / rings, no vertex
+// at the poles; caps are fans. Throws InvalidInput for r <= 0 or not finite.
 Mesh OpenScadSphere(double r, const OpenScadFragments& f);
 
-// cylinder(h, r1, r2, center): r1 at the bottom, r2 at the top (either may be 0).
+// cylinder(h, r1, r2, center): r1 at the bottom, r2 at the top (either may be 0: one apex
+// vertex). Throws InvalidInput for h <= 0, a negative or non-finite radius, or both radii 0.
 Mesh OpenScadCylinder(double h, double r1, double r2, bool center, const OpenScadFragments& f);
 
 }  // namespace gestalt

@@ -3,17 +3,25 @@
 // Each returns a closed, outward-oriented 2-manifold mesh whose vertices lie on the exact
 // surface and whose largest distance from it (both ways: mesh to surface and surface to
 // mesh) is at most tolerance.chordal, with as few triangles as that allows; where
-// tolerance.angle > 0 the normals of neighbouring facets also differ by at most that angle.
+// tolerance.angle > 0 the normals of neighbouring facets of the same faceId also differ by at
+// most that angle (up to the rounding of the computed normals, ~1e-15 relative; edges between
+// different faceIds are the shape's own creases, e.g. a cylinder's rims).
 // `Tessellated` reports the bound actually met (computed from the segment counts, not
 // sampled). Bad parameters (non-positive or non-finite sizes, a tolerance that asks for more
 // than eps::kMaxSegments segments) throw InvalidInput. faceIds mark the kinds of face
 // (see each function), so feature edges survive.
 #pragma once
 
+#include <cstddef>
+
 #include "kernel/core/tolerance.h"
 #include "kernel/mesh/mesh.h"
 
 namespace gestalt {
+
+// Largest triangle count a primitive may produce: a tolerance that asks for more is refused
+// with InvalidInput (it would need gigabytes), as a segment count above eps::kMaxSegments is.
+inline constexpr std::size_t kMaxPrimitiveTriangles = std::size_t{1} << 26;
 
 struct Tessellated {
   Mesh mesh;
