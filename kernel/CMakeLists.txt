@@ -5,6 +5,21 @@ add_library(gestalt_kernel STATIC
   core/tolerance.cpp
   core/transform.cpp
   core/transform_stack.cpp
+  curve/arc_length.cpp
+  curve/basis_matrix.cpp
+  curve/bezier.cpp
+  curve/bspline.cpp
+  curve/closest_point.cpp
+  curve/conic.cpp
+  curve/draw.cpp
+  curve/hermite.cpp
+  curve/internal/gauss_legendre.cpp
+  curve/interpolate.cpp
+  curve/knot_vector.cpp
+  curve/nurbs.cpp
+  curve/piecewise_bezier.cpp
+  curve/power_basis.cpp
+  curve/uniform_bspline.cpp
   mesh/mesh.cpp
   mesh/weld.cpp
   mesh/primitives.cpp

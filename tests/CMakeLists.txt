@@ -17,6 +17,19 @@ gestalt_gtest(test_mesh
   mesh/validate_test.cpp
   mesh/weld_test.cpp
 )
+gestalt_gtest(test_curve
+  curve/bezier_test.cpp
+  curve/bspline_test.cpp
+  curve/nurbs_test.cpp
+  curve/interpolate_test.cpp
+  curve/draw_test.cpp
+  curve/measure_test.cpp
+)
+gestalt_gtest(test_hard_curve
+  hard/curve_power_basis_test.cpp
+  hard/curve_knots_test.cpp
+  hard/curve_nurbs_weights_test.cpp
+)
 
 # The command and the main job, end to end (Debian's python3 runs pytest).
 add_test(NAME cli_tests COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
