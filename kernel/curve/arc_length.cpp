@@ -4,6 +4,7 @@
 
 #include "kernel/core/error.h"
 #include "kernel/curve/internal/gauss_legendre.h"
+#include "kernel/curve/internal/rational_bezier.h"
 
 namespace gestalt {
 namespace {
@@ -67,13 +68,15 @@ template <int D>
 ArcLengthResult ArcLength(const Nurbs<D>& curve, const ArcLengthOptions& options) {
   CheckOptions(options);
   ArcLengthResult r;
-  const double tol = options.relativeTolerance * PolygonLength<D>(curve.ControlPoints());
-  const auto b = curve.Breakpoints();
-  for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-    const double span = (b[i + 1] - b[i]) / (b.back() - b.front());
-    // Inside a span, sample strictly inside so each evaluation stays on this span's polynomial.
-    Add(r, internal::IntegrateAdaptive([&](double u) { return curve.Derivative(u, 1).norm(); }, b[i], b[i + 1],
-                                       tol * span, options.maxDepth));
+  // Piece by piece (the speed is smooth inside a piece), each over its local t in [0, 1]: the
+  // length does not depend on the parametrization.
+  for (const auto& piece : curve.BezierPieces()) {
+    const internal::RationalBezierJet<D> jet(piece.homogeneous);
+    std::vector<Point<D>> projected;
+    for (const auto& h : piece.homogeneous.ControlPoints()) projected.push_back(h.template head<D>() / h[D]);
+    const double tol = options.relativeTolerance * PolygonLength<D>(projected);
+    Add(r, internal::IntegrateAdaptive([&](double t) { return jet.Evaluate(t, 1).norm(); }, 0.0, 1.0, tol,
+                                       options.maxDepth));
   }
   return r;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernel/core/error.h"
+#include "kernel/curve/internal/rational_bezier.h"
 
 namespace gestalt {
 namespace {
@@ -113,8 +114,15 @@ ClosestPointResult<D> ClosestPoint(const BSpline<D>& curve, const Point<D>& q) {
 
 template <int D>
 ClosestPointResult<D> ClosestPoint(const Nurbs<D>& curve, const Point<D>& q) {
-  const Eval<D> c = [&](double u, int k) { return k == 0 ? curve.Evaluate(u) : curve.Derivative(u, k); };
-  return Search<D>(c, curve.Breakpoints(), SamplesFor(curve.Degree()), q);
+  ClosestPointResult<D> best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (const auto& piece : curve.BezierPieces()) {
+    const internal::RationalBezierJet<D> jet(piece.homogeneous);
+    const Eval<D> c = [&](double t, int k) { return jet.Evaluate(t, k); };
+    ClosestPointResult<D> r = Search<D>(c, {0.0, 1.0}, SamplesFor(curve.Degree()), q);
+    if (r.distance < best.distance) best = {piece.u0 + (piece.u1 - piece.u0) * r.parameter, r.point, r.distance};
+  }
+  return best;
 }
 
 #define GESTALT_CURVE_CLOSEST(D)                                                                 \

@@ -41,9 +41,13 @@ class Flattener {
     }
   }
 
+  // Begins a piece: its start point is added unless it is where the previous piece ended (at a
+  // discontinuity, a knot of multiplicity p+1, the polyline bridges the gap with an edge whose
+  // two ends have the same parameter).
   void Start(const Bezier<E>& b, double u0) {
-    if (out_.points.empty()) {
-      out_.points.push_back(Project(b.ControlPoints().front()));
+    const Point<D> p = Project(b.ControlPoints().front());
+    if (out_.points.empty() || out_.points.back() != p) {
+      out_.points.push_back(p);
       out_.parameters.push_back(u0);
     }
   }

@@ -36,6 +36,8 @@ struct CurvePolyline {
   std::vector<Point<D>> points;    // the first is the curve's start, the last its end
   std::vector<double> parameters;  // curve parameter of each point
   double chordalBound = 0.0;       // proven: Hausdorff distance curve <-> polyline <= this
+                                   // (a curve with a jump, a knot of multiplicity p+1, gets
+                                   // a bridging edge there whose ends share one parameter)
   double angleBound = 0.0;         // measured: largest turning angle between consecutive edges
 };
 

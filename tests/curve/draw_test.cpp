@@ -75,6 +75,31 @@ TEST(Tessellate, SplinesAndTheAngleLimit) {
   EXPECT_THROW(Tessellate(b, Tolerance::Chordal(1e-15)), InvalidInput);  // below 1e-12 of the size
 }
 
+TEST(Tessellate, DiscontinuousAndClosedBSplines) {
+  // Given a cubic with a knot of multiplicity p+1 (a jump), then the polyline has a bridging
+  // edge at the jump (both ends at the knot's parameter) and is within its bound elsewhere.
+  const std::vector<Vec2> p = {{0, 0}, {1, 1}, {2, 0}, {3, 1}, {3, 3}, {4, 4}, {5, 3}, {6, 4}};
+  const BSpline<2> jump(3, p, {0, 0, 0, 0, 0.5, 0.5, 0.5, 0.5, 1, 1, 1, 1});
+  const CurvePolyline<2> pl = Tessellate(jump, Tolerance::Chordal(1e-3));
+  int bridges = 0;
+  for (std::size_t i = 0; i + 1 < pl.points.size(); ++i) {
+    if (pl.parameters[i] == pl.parameters[i + 1]) {
+      ++bridges;
+      EXPECT_EQ(pl.points[i], p[3]);
+      EXPECT_EQ(pl.points[i + 1], p[4]);
+    }
+  }
+  EXPECT_EQ(bridges, 1);
+  const BSpline<3> loop = BSpline<3>::Periodic(3, {{0, 0, 0}, {2, 0, 1}, {2, 2, 0}, {0, 2, -1}});
+  const CurvePolyline<3> pc = Tessellate(loop, Tolerance::Chordal(1e-4));
+  EXPECT_LT((pc.points.front() - pc.points.back()).norm(), 1e-14);
+  EXPECT_LE(MeasuredDeviation<3>(pc, [&](double u) { return loop.Evaluate(u); }), pc.chordalBound + 1e-15);
+  const Nurbs<3> e = Ellipse<3>({0, 0, 0}, {2, 0, 1}, {0, 1, 0});
+  const CurvePolyline<3> pe = Tessellate(e, {.chordal = 1e-5, .angle = 0.1});
+  EXPECT_LE(MeasuredDeviation<3>(pe, [&](double u) { return e.Evaluate(u); }), pe.chordalBound + 1e-15);
+  EXPECT_LE(pe.angleBound, 0.1 + 1e-12);
+}
+
 TEST(SampleUniform, HornerAndForwardDifferencesAgreeWithDeCasteljauForACubic) {
   // Given a cubic and 1000 steps, then Horner and third-order forward differences stay within
   // 1e-13 of de Casteljau (measured: the forward differences start from the power basis).

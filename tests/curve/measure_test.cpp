@@ -76,3 +76,40 @@ TEST(ClosestPoint, BSplineSpans) {
 
 }  // namespace
 }  // namespace gestalt
+
+namespace gestalt {
+namespace {
+
+TEST(ArcLength, EllipsePerimeterAgainstThePeriodicTrapezoidRule) {
+  // Given the ellipse with semi-axes 3 and 1, then the arc length equals ∫ √(9 sin² + cos²) dθ
+  // over a period, which the trapezoid rule computes to machine precision (periodic integrand).
+  const Nurbs<2> e = Ellipse<2>({0.5, 0.5}, {3, 0}, {0, 1});
+  double ref = 0.0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2.0 * kPi * i / n;
+    ref += std::sqrt(9.0 * std::sin(t) * std::sin(t) + std::cos(t) * std::cos(t));
+  }
+  ref *= 2.0 * kPi / n;
+  const ArcLengthResult r = ArcLength(e);
+  EXPECT_NEAR(r.length, ref, 1e-12 * ref);
+  EXPECT_LT(r.errorEstimate, 1e-10 * ref);
+}
+
+TEST(ClosestPoint, NurbsAgreesWithBruteForce) {
+  const Nurbs<3> c(3, {{0, 0, 0}, {1, 2, 0}, {2, -1, 1}, {3, 1, 0}, {4, 0, 2}}, {1.0, 4.0, 0.3, 2.0, 1.0},
+                   {0, 0, 0, 0, 0.4, 1, 1, 1, 1});
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> d(-1.0, 4.0);
+  for (int i = 0; i < 20; ++i) {
+    const Vec3 q(d(rng), d(rng) - 1.0, d(rng) - 1.0);
+    const auto r = ClosestPoint(c, q);
+    double brute = 1e300;
+    for (int k = 0; k <= 20000; ++k) brute = std::min(brute, (c.Evaluate(k / 20000.0) - q).norm());
+    EXPECT_LE(r.distance, brute + 1e-12);
+    EXPECT_LT((c.Evaluate(r.parameter) - r.point).norm(), 1e-14);
+  }
+}
+
+}  // namespace
+}  // namespace gestalt
