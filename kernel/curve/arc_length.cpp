@@ -10,8 +10,10 @@ namespace gestalt {
 namespace {
 
 void CheckOptions(const ArcLengthOptions& o) {
-  if (!(o.relativeTolerance > 0.0) || o.maxDepth < 0) {
-    throw InvalidInput("ArcLength: relativeTolerance must be > 0 and maxDepth >= 0");
+  if (!(o.relativeTolerance >= kMinArcLengthRelativeTolerance) || o.maxDepth < 0 || o.maxDepth > 40) {
+    throw InvalidInput("ArcLength: relativeTolerance must be >= " + std::to_string(kMinArcLengthRelativeTolerance) +
+                       " and maxDepth in 0..40, got " + std::to_string(o.relativeTolerance) + " and " +
+                       std::to_string(o.maxDepth));
   }
 }
 

@@ -9,10 +9,16 @@
 
 namespace gestalt {
 
+// The smallest relativeTolerance accepted: below it the two-level error estimate is rounding
+// noise (about 20 ulps of each interval's value) and the halving would never stop.
+// (A candidate for kernel/core/tolerance.h.)
+inline constexpr double kMinArcLengthRelativeTolerance = 1e-14;
+
 struct ArcLengthOptions {
-  // Target error relative to the control polygon's length (an upper bound of a Bézier's length).
+  // Target error relative to the control polygon's length (an upper bound of a Bézier's length);
+  // at least kMinArcLengthRelativeTolerance.
   double relativeTolerance = 1e-12;
-  int maxDepth = 30;  // halvings per span
+  int maxDepth = 20;  // halvings per span, 0..40
 };
 
 struct ArcLengthResult {

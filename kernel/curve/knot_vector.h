@@ -35,7 +35,7 @@ int KnotMultiplicity(const std::vector<double>& knots, double u);
 // Clamped knot vector (end multiplicity p+1, the curve interpolates its end points) on [a, b],
 // interior knots uniform.
 std::vector<double> ClampedKnots(std::size_t numControl, int degree, double a = 0.0, double b = 1.0);
-// Unclamped ("floating") uniform knots 0, 1, 2, …; the domain is [p, n+1]. The uniform cubic
+// Unclamped ("open", "floating") uniform knots 0, 1, 2, …; the domain is [p, n+1]. The uniform cubic
 // B-spline of the lecture is this with p = 3.
 std::vector<double> UniformKnots(std::size_t numControl, int degree);
 

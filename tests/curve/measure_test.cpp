@@ -3,6 +3,7 @@
 #include <numbers>
 #include <random>
 
+#include "kernel/core/error.h"
 #include "kernel/curve/arc_length.h"
 #include "kernel/curve/closest_point.h"
 #include "kernel/curve/conic.h"
@@ -109,6 +110,24 @@ TEST(ClosestPoint, NurbsAgreesWithBruteForce) {
     EXPECT_LE(r.distance, brute + 1e-12);
     EXPECT_LT((c.Evaluate(r.parameter) - r.point).norm(), 1e-14);
   }
+}
+
+}  // namespace
+}  // namespace gestalt
+
+namespace gestalt {
+namespace {
+
+TEST(ArcLength, BadOptionsAreRefused) {
+  const Bezier<2> c({{0, 0}, {1, 1}, {2, 0}});
+  EXPECT_THROW(ArcLength(c, {.relativeTolerance = 1e-16}), InvalidInput);
+  EXPECT_THROW(ArcLength(c, {.relativeTolerance = 1e-8, .maxDepth = -1}), InvalidInput);
+  // Given a cusp (zero speed at t = 1/2), then the adaptive rule still converges.
+  const Bezier<2> cusp({{0, 0}, {2, 2}, {0, 2}, {2, 0}});
+  const ArcLengthResult r = ArcLength(cusp, {.relativeTolerance = 1e-10});
+  double poly = 0.0;
+  for (int i = 0; i < 100000; ++i) poly += (cusp.Evaluate((i + 1.0) / 100000) - cusp.Evaluate(i / 100000.0)).norm();
+  EXPECT_NEAR(r.length, poly, 1e-8);
 }
 
 }  // namespace
