@@ -1,4 +1,11 @@
 add_library(gestalt_io STATIC
   mesh_io.cpp
+  obj.cpp
+  off.cpp
+  ply.cpp
+  ply_header.cpp
+  stl.cpp
+  internal/byte_stream.cpp
+  internal/text_scanner.cpp
 )
 target_link_libraries(gestalt_io PUBLIC gestalt_kernel gestalt_render)

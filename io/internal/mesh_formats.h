@@ -1,0 +1,64 @@
+// The per-format readers and writers behind io/mesh_io.h (namespace gestalt::internal), and
+// the polygon collector the face-based readers share.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "io/internal/byte_stream.h"
+#include "kernel/mesh/mesh.h"
+
+namespace gestalt::internal {
+
+// Readers: each consumes the whole stream or throws ParseError. Text readers read the stream
+// into memory; the binary STL and PLY readers stream it in chunks.
+Mesh ReadStl(ByteStream& in);
+Mesh ReadObj(ByteStream& in);
+Mesh ReadPly(ByteStream& in);
+Mesh ReadOff(ByteStream& in);
+
+// Throws InvalidInput when a mesh that passed CheckIndices cannot be written as STL (more
+// than 2^32-1 triangles; binary: a coordinate beyond float32's range).
+void CheckStlWritable(const Mesh& mesh, bool binary);
+
+// Writers: the mesh has passed CheckIndices (and CheckStlWritable for STL).
+void WriteStl(const Mesh& mesh, bool binary, ByteSink& out);
+void WriteObj(const Mesh& mesh, ByteSink& out);
+void WritePly(const Mesh& mesh, bool binary, ByteSink& out);
+void WriteOff(const Mesh& mesh, ByteSink& out);
+
+// Collects polygons as triangle fans (corner 0 with each following edge). faceIds are filled
+// only once a polygon with more than 3 corners appears: then every triangle gets the index of
+// the polygon it came from (earlier polygons were triangles, so their ids are backfilled).
+class PolygonCollector {
+ public:
+  // Appends to `mesh.triangles` (and `mesh.faceIds`).
+  explicit PolygonCollector(Mesh& mesh) : mesh_(mesh) {}
+  // Adds the polygon with `n` >= 3 corners (valid indices).
+  void Add(const std::uint32_t* corners, std::size_t n) {
+    if (n > 3 && !withIds_) StartIds();
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      mesh_.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+      if (withIds_) mesh_.faceIds.push_back(polygons_);
+    }
+    ++polygons_;
+  }
+  // How many polygons were added.
+  std::uint32_t Polygons() const { return polygons_; }
+
+ private:
+  void StartIds() {
+    withIds_ = true;
+    mesh_.faceIds.reserve(mesh_.triangles.capacity());
+    for (std::uint32_t i = 0; i < mesh_.triangles.size(); ++i) mesh_.faceIds.push_back(i);
+  }
+
+  Mesh& mesh_;
+  std::uint32_t polygons_ = 0;
+  bool withIds_ = false;
+};
+
+// Largest vertex count a Mesh can index (uint32 indices).
+constexpr std::uint64_t kMaxVertices = UINT32_MAX;
+
+}  // namespace gestalt::internal
