@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "kernel/core/error.h"
@@ -52,20 +53,49 @@ class Flattener {
     }
   }
 
-  // Lecture 9.1.5, "Möglichkeit 2": split at the middle (de Casteljau, lecture 9.1.4) until the
-  // piece is flat. ε = max_i dist(P_i, chord) is a bound on the piece's distance from its chord:
+  // Lecture 9.1.5, "Möglichkeit 2": subdivide (de Casteljau, lecture 9.1.4) until the piece is
+  // flat. ε = max_i dist(P_i, chord) is a bound on the piece's distance from its chord:
   // the distance to a segment is a convex function, so its maximum over the convex hull of the
   // control points — which contains the piece — is attained at a control point. Conversely
   // every chord point is within ε of the piece: the piece runs continuously from P_0 to P_n,
   // so its orthogonal projection onto the chord's line covers the chord, and a piece point
   // that projects into the chord is at its distance from the chord, <= ε. Rational pieces are
   // split in homogeneous form (positive weights stay positive) and measured projected.
+  // The exact bound for a (rational) quadratic piece, the conics: with the normalized middle
+  // weight w = w_1 / √(w_0 w_2) (1 for a polynomial), the distance from the chord's line is
+  // λ(t)·d with λ = 2wt(1−t)/W(t) <= w/(1+w) (λ grows with t(1−t), so t = 1/2 is the maximum)
+  // and d the distance of P_1 from that line. When P_1 projects into the chord, every piece
+  // point does too (a convex combination of the three projections), so this bounds the
+  // distance to the chord segment and is attained at t = 1/2: about half the hull bound.
+  // Returns −1 when it does not apply.
+  static double ConicBound(const std::vector<Point<E>>& h, const std::vector<Point<D>>& p) {
+    double w = 1.0;
+    if constexpr (E != D) w = h[1][D] / std::sqrt(h[0][D] * h[2][D]);
+    const Point<D> chord = p[2] - p[0];
+    const double len2 = chord.squaredNorm();
+    if (!(len2 > 0.0) || !std::isfinite(w)) return -1.0;
+    const Point<D> e = p[1] - p[0];
+    const double a = e.dot(chord) / len2;
+    if (!(a >= 0.0 && a <= 1.0)) return -1.0;
+    const double d = (e - a * chord).norm();
+    return w / (1.0 + w) * d;
+  }
+
   void Run(const Bezier<E>& b, double u0, double u1, int depth) {
     const auto& h = b.ControlPoints();
     std::vector<Point<D>> p(h.size());
     for (std::size_t i = 0; i < h.size(); ++i) p[i] = Project(h[i]);
-    double eps = 0.0;
-    for (std::size_t i = 1; i + 1 < p.size(); ++i) eps = std::max(eps, DistanceToSegment<D>(p[i], p.front(), p.back()));
+    double eps = (h.size() == 3) ? ConicBound(h, p) : -1.0;
+    if (eps < 0.0) {
+      eps = 0.0;
+      for (std::size_t i = 1; i + 1 < p.size(); ++i) eps = std::max(eps, DistanceToSegment<D>(p[i], p.front(), p.back()));
+    }
+    // Rounding allowance: the piece's control points come from `depth` levels of de Casteljau
+    // (each within ~2(n+1) ulps of the coordinates' size), so the bound on the computed polygon
+    // is widened by that much to hold for the exact curve.
+    double scale = 0.0;
+    for (const auto& q : p) scale = std::max(scale, q.template lpNorm<Eigen::Infinity>());
+    eps += 4.0 * std::numeric_limits<double>::epsilon() * (depth + 2) * static_cast<double>(p.size()) * scale;
     bool ok = eps <= tol_.chordal;
     if (ok && tol_.angle > 0.0 && p.size() > 2) {
       const Point<D> chord = p.back() - p.front();
@@ -92,14 +122,22 @@ class Flattener {
       }
       return;
     }
-    const auto [left, right] = b.Split(0.5);
-    const double um = 0.5 * (u0 + u1);
-    Run(left, u0, um, depth + 1);
-    Run(right, um, u1, depth + 1);
+    // ε shrinks like 1/k² when a smooth piece is cut into k equal parameter intervals, so cut
+    // into k = ⌈√(ε/tol)⌉ at once (times 1.1 for uneven parameter speed; 2 to 1024; 2 when only the angle failed): near the fewest
+    // edges instead of the next power of two. Each part is tested again, so the bound stays
+    // proven whatever the estimate.
+    int k = 2;
+    if (eps > tol_.chordal) k = static_cast<int>(std::clamp(std::ceil(1.1 * std::sqrt(eps / tol_.chordal)), 2.0, 1024.0));
+    // Each part straight from this piece (two de Casteljau splits), not by peeling the rest
+    // again and again, which would add k splits' rounding to the last part.
+    for (int j = 0; j < k; ++j) {
+      const double ta = static_cast<double>(j) / k, tb = (j + 1 == k) ? 1.0 : static_cast<double>(j + 1) / k;
+      Run(b.Segment(ta, tb), u0 + (u1 - u0) * ta, j + 1 == k ? u1 : u0 + (u1 - u0) * tb, depth + 1);
+    }
   }
 
  private:
-  // Halving 60 times shrinks ε by ~4⁶⁰ for smooth pieces; only a degenerate input gets here,
+  // 60 levels of at least halving shrink ε by ~4⁶⁰ for smooth pieces; only a degenerate input gets here,
   // and then chordalBound reports honestly what was met.
   static constexpr int kMaxDepth = 60;
   const Tolerance& tol_;

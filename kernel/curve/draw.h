@@ -7,6 +7,9 @@
 // [P_0, P_n] in both directions (Hausdorff), because the piece lies in the convex hull of its
 // control points. For a rational piece with positive weights the curve is a convex combination
 // of the projected control points P_i = (w_i P_i)/w_i, so the same ε (on projected points) holds.
+// For (rational) quadratic pieces — conics — the exact maximum, w/(1+w) times the middle
+// point's distance from the chord (w the normalized middle weight), is used when it applies:
+// about half the hull bound, so half the edges for circles.
 #pragma once
 
 #include <vector>
@@ -41,7 +44,7 @@ struct CurvePolyline {
   double angleBound = 0.0;         // measured: largest turning angle between consecutive edges
 };
 
-// Adaptive subdivision at the parameter midpoint until every piece has ε <= tol.chordal and,
+// Adaptive recursive subdivision until every piece has ε <= tol.chordal and,
 // when tol.angle > 0, its first and last control legs make at most tol.angle/2 with the chord
 // (so neighbouring edges inside a smooth piece turn by at most tol.angle). chordalBound is the
 // largest ε met (<= tol.chordal). Throws InvalidInput on a bad tolerance or one below

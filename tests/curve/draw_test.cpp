@@ -46,7 +46,7 @@ TEST(Tessellate, BezierPolylineStaysWithinItsBound) {
 
 TEST(Tessellate, NurbsCircleMeetsTheToleranceAndTheSegmentCountIsReasonable) {
   // Given the unit circle and tolerance δ, then the polyline deviates by at most δ, and it has
-  // no more than a few times the optimum π / acos(1 − δ) edges.
+  // close to the optimum π / acos(1 − δ) edges.
   const Nurbs<2> c = Circle({0, 0}, 1.0);
   for (double tol : {1e-2, 1e-4, 1e-6}) {
     const CurvePolyline<2> pl = Tessellate(c, Tolerance::Chordal(tol));
@@ -54,11 +54,16 @@ TEST(Tessellate, NurbsCircleMeetsTheToleranceAndTheSegmentCountIsReasonable) {
     EXPECT_LE(MeasuredDeviation<2>(pl, [&](double u) { return c.Evaluate(u); }), pl.chordalBound + 1e-15);
     // Every vertex is on the circle; the edge midpoints are within tol of it.
     for (std::size_t i = 0; i + 1 < pl.points.size(); ++i) {
-      EXPECT_NEAR(pl.points[i].norm(), 1.0, 1e-15);
+      EXPECT_NEAR(pl.points[i].norm(), 1.0, 2e-15);
       EXPECT_GE(0.5 * (pl.points[i] + pl.points[i + 1]).norm(), 1.0 - tol);
     }
+    // The conic bound is exact (attained at the pieces' middles), and cutting into k parts at
+    // once keeps the count within 25% of the optimum.
     const double optimum = std::numbers::pi / std::acos(1.0 - tol);
-    EXPECT_LT(static_cast<double>(pl.points.size() - 1), 4.0 * optimum);
+    EXPECT_LT(static_cast<double>(pl.points.size() - 1), 1.25 * optimum);
+    double sag = 0.0;
+    for (std::size_t i = 0; i + 1 < pl.points.size(); ++i) sag = std::max(sag, 1.0 - (0.5 * (pl.points[i] + pl.points[i + 1])).norm());
+    EXPECT_GT(sag, 0.999 * pl.chordalBound);
   }
 }
 
