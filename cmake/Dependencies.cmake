@@ -25,6 +25,10 @@ gestalt_require(OpenMesh_FOUND "OpenMesh" libopenmesh-dev)
 find_package(draco CONFIG QUIET)
 gestalt_require(draco_FOUND "Draco" libdraco-dev)
 
+# libpng: CMake's FindPNG module gives PNG::PNG (linked PRIVATE by gestalt_io).
+find_package(PNG QUIET)
+gestalt_require(PNG_FOUND "libpng" libpng-dev)
+
 # OpenVDB ships only a find module, and that module sets BUILD_SHARED_LIBS ON in our scope.
 list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
 find_package(OpenVDB QUIET)

@@ -5,7 +5,9 @@ add_library(gestalt_io STATIC
   ply.cpp
   ply_header.cpp
   stl.cpp
+  png_writer.cpp
   internal/byte_stream.cpp
   internal/text_scanner.cpp
 )
 target_link_libraries(gestalt_io PUBLIC gestalt_kernel gestalt_render)
+target_link_libraries(gestalt_io PRIVATE PNG::PNG)

@@ -1,0 +1,48 @@
+#include "io/png_writer.h"
+
+#include <png.h>
+
+#include <cstring>
+#include <vector>
+
+#include "kernel/core/error.h"
+
+namespace gestalt {
+
+// libpng's simplified API (1.6): no setjmp, errors come back in png_image::message.
+void WritePng(const std::string& path, const Image& image) {
+  if (image.Width() <= 0 || image.Height() <= 0) throw InvalidInput("WritePng " + path + ": the image is empty");
+  const std::vector<std::uint8_t> rgba = image.ToRgba8();
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.Width());
+  png.height = static_cast<png_uint_32>(image.Height());
+  png.format = PNG_FORMAT_RGBA;
+  if (!png_image_write_to_file(&png, path.c_str(), 0, rgba.data(), 0, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw Error("cannot write PNG file '" + path + "': " + why);
+  }
+}
+
+Image ReadPng(const std::string& path) {
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw ParseError({path}, "not a readable PNG file: " + why);
+  }
+  png.format = PNG_FORMAT_RGBA;
+  std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, rgba.data(), 0, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw ParseError({path}, "corrupt PNG data: " + why);
+  }
+  return Image::FromRgba8(static_cast<int>(png.width), static_cast<int>(png.height), rgba);
+}
+
+}  // namespace gestalt
