@@ -45,3 +45,42 @@ gestalt_gtest(test_io
   io/ply_test.cpp
   io/fuzz_test.cpp
 )
+
+# ---- Python: the module's pytest suite and the Python wheel example ------------------------
+if(GESTALT_BUILD_PYTHON)
+  # The suite needs numpy and pytest: Debian's python3 has them, the pyenv one does not. Use the
+  # interpreter the module was built for when it has them, else /usr/bin/python3 if it is the
+  # same version (the module's ABI).
+  set(GESTALT_PYTEST_PYTHON "")
+  foreach(candidate IN ITEMS "${Python_EXECUTABLE}" /usr/bin/python3)
+    if(NOT GESTALT_PYTEST_PYTHON)
+      execute_process(COMMAND ${candidate} -c "import sys, numpy, pytest; print('%d.%d' % sys.version_info[:2])"
+        OUTPUT_VARIABLE _gestalt_py_version OUTPUT_STRIP_TRAILING_WHITESPACE
+        RESULT_VARIABLE _gestalt_py_rc ERROR_QUIET)
+      if(_gestalt_py_rc EQUAL 0 AND _gestalt_py_version STREQUAL "${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}")
+        set(GESTALT_PYTEST_PYTHON "${candidate}")
+      endif()
+    endif()
+  endforeach()
+  set(_gestalt_python_env
+    "PYTHONPATH=$<TARGET_FILE_DIR:gestalt_python>"
+    "GESTALT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "PYTHONDONTWRITEBYTECODE=1")
+  if(TARGET example_wheel)
+    list(APPEND _gestalt_python_env "GESTALT_WHEEL_EXE=$<TARGET_FILE:example_wheel>")
+  endif()
+  if(GESTALT_PYTEST_PYTHON)
+    add_test(NAME python_tests
+      COMMAND ${GESTALT_PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+    set_tests_properties(python_tests PROPERTIES ENVIRONMENT "${_gestalt_python_env}")
+  else()
+    message(WARNING "python_tests not registered: neither ${Python_EXECUTABLE} nor /usr/bin/python3 "
+                    "(Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}) has numpy and pytest")
+  endif()
+  # The main job in Python; needs no numpy, so it runs under the module's own interpreter.
+  add_test(NAME python_example_wheel
+    COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/wheel.py --spokes 16 --out ${CMAKE_BINARY_DIR}/out/python)
+  set_tests_properties(python_example_wheel PROPERTIES
+    ENVIRONMENT "${_gestalt_python_env}" PASS_REGULAR_EXPRESSION "closed      yes")
+endif()
+gestalt_gtest(test_primitives mesh/primitives_test.cpp mesh/openscad_primitives_test.cpp)

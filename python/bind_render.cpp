@@ -1,0 +1,36 @@
+// Bindings of render/camera.h.
+#include "python/common.h"
+#include "render/camera.h"
+
+namespace gestalt::python {
+
+void BindRender(py::module_& m) {
+  py::class_<Camera>(m, "Camera",
+      "The viewing pipeline as 4x4 matrices: clip_from_world = projection * camera_from_world.\n"
+      "Setters return the camera, so calls chain: Camera.look_at(...).perspective(...).viewport(...).")
+      .def_static("look_at",
+                  [](const Vec3Arg& eye, const Vec3Arg& target, const Vec3Arg& up) {
+                    return Camera::LookAt(eye, target, up);
+                  },
+                  py::arg("eye"), py::arg("target"), py::arg("up"),
+                  "Looks from eye toward target; up must not be parallel to the view direction.")
+      .def("orthographic", &Camera::Orthographic, py::arg("half_width"), py::arg("half_height"), py::arg("near"),
+           py::arg("far"), py::return_value_policy::reference_internal,
+           "Parallel projection of [-half_width, half_width] x [-half_height, half_height], depth [near, far].")
+      .def("perspective", &Camera::Perspective, py::arg("fov_y"), py::arg("aspect"), py::arg("near"),
+           py::arg("far"), py::return_value_policy::reference_internal,
+           "Perspective projection: vertical field of view fov_y (radians), aspect = width / height.")
+      .def("viewport", &Camera::Viewport, py::arg("width"), py::arg("height"),
+           py::return_value_policy::reference_internal,
+           "Output size in pixels; the window widens in x or y to keep its aspect ratio.")
+      .def_property_readonly("camera_from_world", [](const Camera& c) { return Transform(c.CameraFromWorld()); },
+                             "World to camera coordinates (a Transform).")
+      .def_property_readonly("clip_from_world", &Camera::ClipFromWorld, "World to clip coordinates (a Transform).")
+      .def("to_pixel", [](const Camera& c, const Vec3Arg& p) { return ToNumpy(c.ToPixel(p)); }, py::arg("world"),
+           "Pixel coordinates (x right, y down) and depth in [-1, 1] of a world point.")
+      .def_property_readonly("width", &Camera::Width, "Width in pixels.")
+      .def_property_readonly("height", &Camera::Height, "Height in pixels.")
+      .def_property_readonly("is_perspective", &Camera::IsPerspective, "True for a perspective projection.");
+}
+
+}  // namespace gestalt::python

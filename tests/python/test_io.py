@@ -1,0 +1,109 @@
+"""Mesh files: round trips through every format, and broken files as gestalt.ParseError."""
+import pathlib
+
+import numpy as np
+import pytest
+
+import gestalt
+
+FORMATS = [("stl", True), ("stl", False), ("obj", True), ("ply", True), ("ply", False), ("off", True)]
+
+
+def sample_mesh():
+    """A closed mesh with coordinates that need all 17 digits (binary STL rounds them to float32)."""
+    m = gestalt.sphere(1.0, gestalt.Tolerance(chordal=1e-2)).mesh.transformed(
+        gestalt.Transform.translate((0.1, 1.0 / 3.0, -2.0)) * gestalt.Transform.rotate(0.7, (1, 2, 3)))
+    return m
+
+
+def triangles_by_position(m):
+    """The triangles as sets of corner coordinates, rotated to start at the smallest corner."""
+    out = set()
+    for tri in m.triangles:
+        corners = [tuple(m.positions[i]) for i in tri]
+        k = corners.index(min(corners))
+        out.add(tuple(corners[k:] + corners[:k]))
+    return out
+
+
+@pytest.mark.parametrize("ext, binary", FORMATS)
+def test_round_trip_is_exact(tmp_path, ext, binary):
+    # Given a mesh, when written and read back, then the geometry is the same to the last bit.
+    m = sample_mesh()
+    path = tmp_path / f"mesh.{ext}"
+    gestalt.write_mesh(m, path, binary=binary)
+    back = gestalt.read_mesh(str(path))
+    assert back.triangle_count == m.triangle_count
+    if ext == "stl":  # a triangle soup: welded on read, so compare by position
+        if binary:  # binary STL stores float32
+            m.positions = m.positions.astype(np.float32).astype(np.float64)
+        assert back.vertex_count == m.vertex_count
+        assert triangles_by_position(back) == triangles_by_position(m)
+    else:
+        np.testing.assert_array_equal(back.positions, m.positions)
+        np.testing.assert_array_equal(back.triangles, m.triangles)
+    assert gestalt.validate(back).closed
+
+
+@pytest.mark.parametrize("ext, binary", FORMATS)
+def test_bytes_round_trip_matches_the_file(tmp_path, ext, binary):
+    m = gestalt.box((1, 2, 3))
+    data = gestalt.write_mesh_to_bytes(m, ext, binary=binary)
+    assert isinstance(data, bytes)
+    path = tmp_path / f"box.{ext}"
+    gestalt.write_mesh(m, path, binary=binary)
+    assert path.read_bytes() == data
+    back = gestalt.read_mesh_from_bytes(data, ext)
+    assert gestalt.signed_volume(back) == pytest.approx(6.0, rel=1e-15)
+
+
+def test_format_names():
+    assert gestalt.mesh_format_from_path("a/b/C.STL") == "stl"
+    assert gestalt.mesh_format_from_path(pathlib.Path("x.off")) == "off"
+    with pytest.raises(gestalt.InvalidInput):
+        gestalt.mesh_format_from_path("x.step")
+    with pytest.raises(gestalt.InvalidInput, match="unknown format 'step'"):
+        gestalt.write_mesh_to_bytes(gestalt.box(1.0), "step")
+
+
+BROKEN = {
+    "ascii.stl": b"solid broken\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 zero\n",
+    "truncated.stl": b"\0" * 80 + (5).to_bytes(4, "little") + b"\0" * 60,
+    "garbage.obj": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n",
+    "nan.obj": b"v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    "counts.ply": b"ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\nproperty float y\n"
+                  b"property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
+    "header.off": b"OFF\n3 1 zero\n",
+}
+
+
+@pytest.mark.parametrize("name", sorted(BROKEN))
+def test_broken_file_raises_parse_error_naming_the_file(tmp_path, name):
+    path = tmp_path / name
+    path.write_bytes(BROKEN[name])
+    with pytest.raises(gestalt.ParseError) as info:
+        gestalt.read_mesh(path)
+    e = info.value
+    assert str(path) in str(e)
+    assert e.file == str(path)
+    assert isinstance(e, gestalt.Error) and e.message and e.message in str(e)
+    assert e.line is not None or e.byte_offset is not None
+
+
+def test_bytes_parse_error_uses_the_given_name():
+    with pytest.raises(gestalt.ParseError, match="^in-memory.obj"):
+        gestalt.read_mesh_from_bytes(b"f 1 2 3\n", "obj", "in-memory.obj")
+
+
+def test_missing_file_and_unwritable_path_are_errors(tmp_path):
+    with pytest.raises(gestalt.Error, match="missing.stl"):
+        gestalt.read_mesh(tmp_path / "missing.stl")
+    with pytest.raises(gestalt.Error):
+        gestalt.write_mesh(gestalt.box(1.0), tmp_path / "no" / "such" / "dir" / "box.stl")
+
+
+def test_writing_a_mesh_with_bad_indices_raises_invalid_input(tmp_path):
+    m = gestalt.box(1.0)
+    m.triangles[3, 1] = 100
+    with pytest.raises(gestalt.InvalidInput, match="refers to vertex 100"):
+        gestalt.write_mesh(m, tmp_path / "bad.stl")

@@ -1,0 +1,27 @@
+"""Camera: the viewing pipeline through the Python module."""
+import numpy as np
+import pytest
+
+import gestalt
+
+
+def test_orthographic_camera_maps_the_target_to_the_image_centre():
+    cam = gestalt.Camera.look_at((0, 0, 5), (0, 0, 0), (0, 1, 0))
+    same = cam.orthographic(1.0, 1.0, 0.1, 10.0).viewport(200, 100)
+    assert same is cam  # setters chain on the same camera
+    assert (cam.width, cam.height, cam.is_perspective) == (200, 100, False)
+    px = cam.to_pixel((0, 0, 0))
+    np.testing.assert_allclose(px[:2], (100, 50), atol=1e-9)
+    assert -1.0 <= px[2] <= 1.0
+    above = cam.to_pixel((0, 0.5, 0))
+    assert above[1] < px[1]  # y grows downwards
+    np.testing.assert_allclose(cam.camera_from_world.point((0, 0, 0)), (0, 0, -5), atol=1e-12)
+
+
+def test_perspective_camera_and_bad_up_vector():
+    cam = gestalt.Camera.look_at((0, 0, 5), (0, 0, 0), (0, 1, 0)).perspective(0.8, 1.0, 0.1, 100.0)
+    assert cam.is_perspective
+    near, far = cam.to_pixel((0, 0, 4)), cam.to_pixel((0, 0, -50))
+    assert near[2] < far[2]
+    with pytest.raises(gestalt.InvalidInput):
+        gestalt.Camera.look_at((0, 0, 5), (0, 0, 0), (0, 0, 1))
