@@ -53,14 +53,6 @@ class Flattener {
     }
   }
 
-  // Lecture 9.1.5, "Möglichkeit 2": subdivide (de Casteljau, lecture 9.1.4) until the piece is
-  // flat. ε = max_i dist(P_i, chord) is a bound on the piece's distance from its chord:
-  // the distance to a segment is a convex function, so its maximum over the convex hull of the
-  // control points — which contains the piece — is attained at a control point. Conversely
-  // every chord point is within ε of the piece: the piece runs continuously from P_0 to P_n,
-  // so its orthogonal projection onto the chord's line covers the chord, and a piece point
-  // that projects into the chord is at its distance from the chord, <= ε. Rational pieces are
-  // split in homogeneous form (positive weights stay positive) and measured projected.
   // The exact bound for a (rational) quadratic piece, the conics: with the normalized middle
   // weight w = w_1 / √(w_0 w_2) (1 for a polynomial), the distance from the chord's line is
   // λ(t)·d with λ = 2wt(1−t)/W(t) <= w/(1+w) (λ grows with t(1−t), so t = 1/2 is the maximum)
@@ -81,6 +73,14 @@ class Flattener {
     return w / (1.0 + w) * d;
   }
 
+  // Lecture 9.1.5, "Möglichkeit 2": subdivide (de Casteljau, lecture 9.1.4) until the piece is
+  // flat. ε = max_i dist(P_i, chord) is a bound on the piece's distance from its chord:
+  // the distance to a segment is a convex function, so its maximum over the convex hull of the
+  // control points — which contains the piece — is attained at a control point. Conversely
+  // every chord point is within ε of the piece: the piece runs continuously from P_0 to P_n,
+  // so its orthogonal projection onto the chord's line covers the chord, and a piece point
+  // that projects into the chord is at its distance from the chord, <= ε. Rational pieces are
+  // split in homogeneous form (positive weights stay positive) and measured projected.
   void Run(const Bezier<E>& b, double u0, double u1, int depth) {
     const auto& h = b.ControlPoints();
     std::vector<Point<D>> p(h.size());
@@ -123,11 +123,13 @@ class Flattener {
       return;
     }
     // ε shrinks like 1/k² when a smooth piece is cut into k equal parameter intervals, so cut
-    // into k = ⌈√(ε/tol)⌉ at once (times 1.1 for uneven parameter speed; 2 to 1024; 2 when only the angle failed): near the fewest
-    // edges instead of the next power of two. Each part is tested again, so the bound stays
-    // proven whatever the estimate.
+    // into k = ⌈1.1 √(ε/tol)⌉ parts at once (1.1 for uneven parameter speed; k in 2..1024, and 2
+    // when only the angle failed): close to the fewest edges instead of the next power of two.
+    // Each part is tested again, so the bound stays proven whatever the estimate.
     int k = 2;
-    if (eps > tol_.chordal) k = static_cast<int>(std::clamp(std::ceil(1.1 * std::sqrt(eps / tol_.chordal)), 2.0, 1024.0));
+    if (eps > tol_.chordal) {
+      k = static_cast<int>(std::clamp(std::ceil(1.1 * std::sqrt(eps / tol_.chordal)), 2.0, 1024.0));
+    }
     // Each part straight from this piece (two de Casteljau splits), not by peeling the rest
     // again and again, which would add k splits' rounding to the last part.
     for (int j = 0; j < k; ++j) {
@@ -137,8 +139,8 @@ class Flattener {
   }
 
  private:
-  // 60 levels of at least halving shrink ε by ~4⁶⁰ for smooth pieces; only a degenerate input gets here,
-  // and then chordalBound reports honestly what was met.
+  // 60 levels of at least halving shrink ε by ~4⁶⁰ for smooth pieces; only a degenerate input
+  // gets here, and then chordalBound reports honestly what was met.
   static constexpr int kMaxDepth = 60;
   const Tolerance& tol_;
   CurvePolyline<D>& out_;
