@@ -57,6 +57,11 @@ Mesh Mesh::Transformed(const Transform& t) const {
 }
 
 void Mesh::Append(const Mesh& other) {
+  if (&other == this) {  // inserting a vector's own range into itself is undefined
+    const Mesh copy = other;
+    Append(copy);
+    return;
+  }
   const auto offset = static_cast<std::uint32_t>(positions.size());
   // Optional arrays survive only when both sides have them (an empty mesh has them all).
   const bool keepNormals = (positions.empty() || !normals.empty()) && !other.normals.empty();
