@@ -50,6 +50,14 @@ typename Bezier<D>::P Bezier<D>::Evaluate(double t) const {
 }
 
 template <int D>
+typename Bezier<D>::P Bezier<D>::EvaluateBernstein(double t) const {
+  const std::vector<double> b = BernsteinBasis(Degree(), t);
+  P sum = P::Zero();
+  for (std::size_t i = 0; i < points_.size(); ++i) sum += b[i] * points_[i];
+  return sum;
+}
+
+template <int D>
 Bezier<D> Bezier<D>::Hodograph() const {
   const int n = Degree();
   if (n == 0) return Bezier(std::vector<P>{P::Zero()});

@@ -29,6 +29,9 @@ class Bezier {
 
   // The curve point at t by de Casteljau (any real t; outside [0,1] it extrapolates).
   P Evaluate(double t) const;
+  // The same point in Bernstein form, Σ P_i B_{i,n}(t) with the basis from BernsteinBasis:
+  // O(n²) like de Casteljau, all terms non-negative on [0, 1], so equally stable there.
+  P EvaluateBernstein(double t) const;
   // The k-th derivative at t (zero for k > degree).
   P Derivative(double t, int k = 1) const;
   // The hodograph: the derivative curve, degree n−1, points n(P_{i+1} − P_i).

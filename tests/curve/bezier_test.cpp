@@ -142,3 +142,14 @@ TEST(Bezier, BadInputIsRefused) {
 
 }  // namespace
 }  // namespace gestalt
+
+namespace gestalt {
+namespace {
+
+TEST(Bezier, BernsteinFormEqualsDeCasteljau) {
+  const Bezier<2> c(RandomPolygon(12, 4));
+  for (int k = 0; k <= 30; ++k) EXPECT_LT((c.EvaluateBernstein(k / 30.0) - c.Evaluate(k / 30.0)).norm(), 1e-14);
+}
+
+}  // namespace
+}  // namespace gestalt

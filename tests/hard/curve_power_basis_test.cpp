@@ -1,7 +1,8 @@
-// Hard case: Bézier curves of degree 5, 10, 20, 30 evaluated by de Casteljau and by the power
-// basis (Horner) on [0, 1], against a long double de Casteljau reference (64-bit mantissa,
-// ~2000 times finer than double). de Casteljau stays at a few ulps; the power basis loses
-// digits roughly like 2ⁿ because its coefficients are alternating binomial sums.
+// Hard case: Bézier curves of degree 5, 10, 20, 30 evaluated by de Casteljau, in Bernstein form
+// and by the power basis (Horner) on [0, 1], against a long double de Casteljau reference
+// (64-bit mantissa, ~2000 times finer than double). de Casteljau and the Bernstein sum stay at
+// a few ulps; the power basis loses digits roughly like 2ⁿ (its coefficients are alternating
+// binomial sums that cancel).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,7 +27,7 @@ LPoint ReferenceDeCasteljau(const std::vector<Vec2>& p, long double t) {
 
 TEST(HardCurve, DeCasteljauVersusPowerBasis) {
   static_assert(sizeof(long double) > sizeof(double), "needs an extended long double reference");
-  std::printf("degree  deCasteljau(rel)  powerBasis(rel)  ratio\n");
+  std::printf("degree  deCasteljau(rel)  Bernstein(rel)  powerBasis(rel)  power/deCasteljau\n");
   double ratio30 = 0.0, ratio5 = 0.0;
   for (int n : {5, 10, 20, 30}) {
     std::mt19937 rng(1000 + n);
@@ -37,16 +38,18 @@ TEST(HardCurve, DeCasteljauVersusPowerBasis) {
     const PowerCurve<2> pc = ToPowerBasis(c);
     double scale = 0.0;
     for (const Vec2& v : p) scale = std::max(scale, v.norm());
-    double eC = 0.0, eP = 0.0;
+    double eC = 0.0, eB = 0.0, eP = 0.0;
     for (int k = 0; k <= 1000; ++k) {
       const double t = k / 1000.0;
       const LPoint ref = ReferenceDeCasteljau(p, static_cast<long double>(t));
       eC = std::max(eC, static_cast<double>((c.Evaluate(t).cast<long double>() - ref).norm()) / scale);
+      eB = std::max(eB, static_cast<double>((c.EvaluateBernstein(t).cast<long double>() - ref).norm()) / scale);
       eP = std::max(eP, static_cast<double>((pc.Evaluate(t).cast<long double>() - ref).norm()) / scale);
     }
     const double ratio = eP / std::max(eC, 1e-300);
-    std::printf("%6d  %16.3e  %15.3e  %9.3g\n", n, eC, eP, ratio);
+    std::printf("%6d  %16.3e  %14.3e  %15.3e  %17.3g\n", n, eC, eB, eP, ratio);
     EXPECT_LT(eC, 1e-14) << "degree " << n;
+    EXPECT_LT(eB, 1e-14) << "degree " << n;
     if (n == 5) ratio5 = ratio;
     if (n == 30) ratio30 = ratio;
     if (n >= 20) {
