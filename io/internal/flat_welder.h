@@ -3,10 +3,10 @@
 // The same contract as PositionWelder (kernel/mesh/weld.h): one index per distinct position,
 // in order of first appearance, exact comparison, +0.0 and -0.0 the same position (the first
 // one seen is kept). The table is open addressing over 32-bit indices into the position array
-// (load <= 1/2), so welding costs 8 bytes per distinct vertex on top of the positions, where
-// PositionWelder's node-based map costs about 56 and a second copy of every position; it is
-// also several times faster (bench/mesh_io_bench.cpp prints both). tests/io checks that the
-// two give the same indices.
+// (load <= 1/2): 8 bytes per distinct vertex on top of the positions, where PositionWelder's
+// node-based map holds a second copy of each position in a heap node (bench/mesh_io_bench.cpp
+// measures 16 MB against 52 MB for 500k vertices, and less time). With Prefetch() a reader
+// overlaps the cache misses of a batch of lookups. tests/io checks both give the same indices.
 #pragma once
 
 #include <cstdint>

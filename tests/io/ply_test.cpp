@@ -193,5 +193,17 @@ TEST(PlyRead, AsciiBodyErrorsNameTheLine) {
   ExpectErrorAtLine(h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" + std::string(3, '\0'), ply, name, 14, "after the last element", 1);
 }
 
+TEST(PlyRead, LongHeadersAndMissingEndHeader) {
+  // Given a header of 20000 comment lines (larger than the first look-ahead), the body is found.
+  std::string h = "ply\nformat binary_little_endian 1.0\n";
+  for (int i = 0; i < 20000; ++i) h += "comment a long header line number " + std::to_string(i) + "\n";
+  const std::string tail = Header("binary_little_endian", 3, 1).substr(std::string("ply\nformat binary_little_endian 1.0\n").size());
+  const Mesh m = Read(h + tail + TriangleBody(false));
+  EXPECT_EQ(m.TriangleCount(), 1u);
+  // A file of more than 1 MiB without end_header is refused without reading it all.
+  std::string junk = "ply\nformat ascii 1.0\n" + std::string(std::size_t{3} << 20, 'x');
+  ExpectErrorAtByte(junk, MeshFormat::kPly, "j.ply", 0, "no 'end_header' line in the first 1 MiB");
+}
+
 }  // namespace
 }  // namespace gestalt

@@ -197,6 +197,34 @@ TEST_F(MeshIoFiles, LargeBinaryFilesStreamInChunks) {
   EXPECT_TRUE(SameSoup(small, ReadMesh(Path("big.stl")), [](double d) { return static_cast<double>(static_cast<float>(d)); }));
 }
 
+TEST_F(MeshIoFiles, PlyHeadersAndRecordsLargerThanALookAhead) {
+  // A header of about 800 kB of comments, read from a file.
+  const Mesh m = RandomMesh(5, 50, 80);
+  std::string bytes = WriteMeshToMemory(m, MeshFormat::kPly);
+  std::string comments;
+  for (int i = 0; i < 15000; ++i) comments += "comment padding the header to test chunked reads " + std::to_string(i) + "\n";
+  bytes.insert(bytes.find("element"), comments);
+  ASSERT_GT(bytes.size(), std::size_t{512} << 10);
+  std::ofstream(Path("long.ply"), std::ios::binary) << bytes;
+  EXPECT_TRUE(SameMesh(m, ReadMesh(Path("long.ply"))));
+  // One polygon of 400000 corners (1.6 MB of indices): a record larger than the 1 MiB window.
+  constexpr std::uint32_t kCorners = 400000;
+  std::string big = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(kCorners) +
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+                    "property list uint uint vertex_indices\nend_header\n";
+  for (std::uint32_t i = 0; i < kCorners; ++i) {
+    const float p[3] = {std::cos(i * 1e-5f), std::sin(i * 1e-5f), 0.0f};
+    big.append(reinterpret_cast<const char*>(p), sizeof p);
+  }
+  big.append(reinterpret_cast<const char*>(&kCorners), 4);
+  for (std::uint32_t i = 0; i < kCorners; ++i) big.append(reinterpret_cast<const char*>(&i), 4);
+  std::ofstream(Path("polygon.ply"), std::ios::binary) << big;
+  const Mesh polygon = ReadMesh(Path("polygon.ply"));
+  ASSERT_EQ(polygon.TriangleCount(), kCorners - 2);
+  EXPECT_EQ(polygon.triangles.back(), (Triangle{0, kCorners - 2, kCorners - 1}));
+  EXPECT_EQ(polygon.faceIds.back(), 0u);
+}
+
 TEST_F(MeshIoFiles, MissingFileIsAnErrorNamingThePath) {
   const std::string path = Path("missing.stl");
   try {
