@@ -6,9 +6,11 @@
 namespace gestalt {
 namespace {
 
-// Length of the overlap of [c - 0.5, c + 0.5] with [lo, hi]: a box filter's coverage in 1D.
-double Overlap(double c, double lo, double hi) {
-  return std::clamp(std::min(c + 0.5, hi) - std::max(c - 0.5, lo), 0.0, 1.0);
+// Fraction of [c - a/2, c + a/2] inside [lo, hi]: a pixel seen across a direction at angle has
+// the extent a = |cos| + |sin|, so this box of width a gives the pixel's mean coverage (and
+// the ink of a line is length x width at every slope).
+double Overlap(double c, double lo, double hi, double a) {
+  return std::clamp(std::min(c + 0.5 * a, hi) - std::max(c - 0.5 * a, lo), 0.0, a) / a;
 }
 
 // Coverage of the pixel centred at p by the stroke of segment a-b.
@@ -16,11 +18,12 @@ double Coverage(const Vec2& p, const Vec2& a, const Vec2& b, const LineStyle& st
   const Vec2 d = b - a;
   const double len = d.norm();
   const double half = 0.5 * style.width;
+  const double extent = len > 0 ? (std::abs(d.x()) + std::abs(d.y())) / len : 1.0;
   if (style.roundCaps) {
     const double s = len > 0 ? std::clamp((p - a).dot(d) / (len * len), 0.0, 1.0) : 0.0;
     const double dist = (p - (a + s * d)).norm();
     if (!style.antialias) return dist <= std::max(half, 0.5) ? 1.0 : 0.0;
-    return Overlap(dist, -half, half);
+    return Overlap(dist, -half, half, extent);
   }
   if (!(len > 0)) return 0.0;
   const Vec2 u = d / len;
@@ -29,7 +32,7 @@ double Coverage(const Vec2& p, const Vec2& a, const Vec2& b, const LineStyle& st
   if (!style.antialias) {
     return (std::abs(across) <= std::max(half, 0.5) && along >= 0 && along <= len) ? 1.0 : 0.0;
   }
-  return Overlap(across, -half, half) * Overlap(along, 0.0, len);
+  return Overlap(across, -half, half, extent) * Overlap(along, 0.0, len, extent);
 }
 
 // The largest coverage per pixel over a set of strokes, within a clamped pixel box.

@@ -1,9 +1,9 @@
 // Lines and polygons into an Image: anti-aliased, with width and dash patterns (lecture 3.4).
 //
 // A stroke of width d is the rectangle around the segment (3.4.1, approach 1; round caps make
-// it the "circular brush"). Each pixel gets the coverage of a one-pixel box filter centred on it
-// by that rectangle, computed separably across and along the segment (exact for axis-parallel
-// strokes, a close approximation otherwise). Dashes follow 3.4.2, approach 2: the length and
+// it the "circular brush"). Each pixel gets its coverage by that rectangle, computed separably
+// across and along the segment with the pixel's extent in those directions (exact for
+// axis-parallel strokes; at other slopes the ink still equals length x width). Dashes follow 3.4.2, approach 2: the length and
 // place of each dash is computed along the polyline (the pattern runs on across vertices) and
 // each dash is drawn as its own stroke, so dash lengths do not depend on the slope.
 #pragma once
@@ -19,7 +19,7 @@ namespace gestalt {
 struct LineStyle {
   Color color = {0, 0, 0, 1};
   double width = 1.0;
-  std::vector<double> dashes;  // on, off, on, off, ... lengths; empty = solid
+  std::vector<double> dashes = {};  // on, off, on, off, ... lengths; empty = solid
   double dashOffset = 0;       // how far into the pattern the line starts
   bool roundCaps = false;      // round caps and joins (the circular brush); else butt caps
   bool antialias = true;       // false: a pixel is covered when its centre is inside the stroke

@@ -36,7 +36,7 @@ enum class Shading {
 // How one mesh is drawn.
 struct RasterOptions {
   Shading shading = Shading::kPhong;
-  Material material;
+  Material material = {};
   bool cullBackFaces = false;  // skip triangles facing away (for closed, outward meshes)
   bool twoSided = true;        // light back faces with the flipped normal
   // Without mesh normals, corner normals average the faces around a vertex whose normals lie

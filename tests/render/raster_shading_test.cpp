@@ -1,0 +1,185 @@
+// Shading (7.2-7.4): Lambert on a sphere, attenuation and depth cueing monotone; PNG round trip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <random>
+
+#include "io/png_writer.h"
+#include "kernel/core/error.h"
+#include "render/camera.h"
+#include "render/shading.h"
+#include "render/zbuffer.h"
+
+namespace gestalt {
+namespace {
+
+// UV sphere of radius 1 with exact unit normals.
+Mesh UvSphere(int rings, int segments) {
+  Mesh m;
+  const double pi = std::numbers::pi;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double theta = pi * i / rings, phi = 2 * pi * j / segments;
+      m.positions.push_back({std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
+    }
+  m.normals = m.positions;
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const std::uint32_t a = i * segments + j, b = i * segments + (j + 1) % segments;
+      const std::uint32_t c = a + segments, d = b + segments;
+      m.triangles.push_back({a, c, d});
+      m.triangles.push_back({a, d, b});
+    }
+  return m;
+}
+
+// Lambert only: one directional light toward +z, diffuse 1, nothing else.
+Lighting LambertLight() {
+  Lighting l;
+  l.ambient = Vec3::Zero();
+  Light light;
+  light.direction = {0, 0, 1};
+  l.lights = {light};
+  return l;
+}
+
+double MaxLambertError(Shading shading, int rings, int segments) {
+  Camera c = Camera::LookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
+  c.Orthographic(1.1, 1.1, 1, 10).Viewport(128, 128);
+  ZBuffer z(c, {.background = {0, 0, 0, 1}});
+  const Material lambert{.ambient = Vec3::Zero(), .diffuse = Vec3::Ones(), .specular = Vec3::Zero()};
+  z.Draw(UvSphere(rings, segments), LambertLight(), {.shading = shading, .material = lambert});
+  double worst = 0;
+  int samples = 0;
+  for (int y = 0; y < 128; y += 3)
+    for (int x = 0; x < 128; x += 3) {
+      const Vec3 p = c.WorldFromPixel({x + 0.5, y + 0.5, 0});
+      const double r2 = p.x() * p.x() + p.y() * p.y();
+      if (r2 > 0.81) continue;
+      const double expected = std::sqrt(1 - r2);  // n . l on the exact sphere
+      worst = std::max(worst, std::abs(z.GetImage().At(x, y).g - expected));
+      ++samples;
+    }
+  EXPECT_GT(samples, 500);
+  return worst;
+}
+
+TEST(RasterShading, GouraudAndPhongOnASphereMatchLambert) {
+  EXPECT_LT(MaxLambertError(Shading::kGouraud, 48, 96), 0.01);
+  EXPECT_LT(MaxLambertError(Shading::kPhong, 48, 96), 0.003);
+  // Phong's per-pixel evaluation beats Gouraud's interpolation on a coarse mesh
+  const double gouraud = MaxLambertError(Shading::kGouraud, 12, 24);
+  const double phong = MaxLambertError(Shading::kPhong, 12, 24);
+  EXPECT_LT(phong, gouraud);
+  EXPECT_LT(phong, 0.03);
+  // flat shading is off by up to the facet angle
+  EXPECT_LT(MaxLambertError(Shading::kFlat, 48, 96), 0.1);
+}
+
+TEST(RasterShading, PhongModelTermsMatchHandValues) {
+  Lighting l;
+  l.ambient = Vec3(0.5, 0.5, 0.5);
+  Light light;
+  light.direction = Vec3(0, 1, 1);  // 45 degrees
+  l.lights = {light};
+  const Material m{.ambient = Vec3(0.2, 0.2, 0.2), .diffuse = Vec3(1, 0.5, 0), .specular = Vec3(0, 0, 1), .shininess = 1};
+  // viewer along the mirror direction (0, -1, 1)/sqrt2: specular (v . s)^1 = 1
+  const Vec3 c = Illuminate(l, m, Vec3::Zero(), Vec3(0, 0, 1), Vec3(0, -1, 1).normalized());
+  const double cosPhi = std::sqrt(0.5);
+  EXPECT_NEAR(c.x(), 0.1 + cosPhi, 1e-12);
+  EXPECT_NEAR(c.y(), 0.1 + 0.5 * cosPhi, 1e-12);
+  EXPECT_NEAR(c.z(), 0.1 + 1.0, 1e-12);
+  // a light behind the surface gives only ambient; two-sided flips a back-facing normal
+  EXPECT_NEAR(Illuminate(l, m, Vec3::Zero(), Vec3(0, 0, -1), Vec3(0, 0, -1), false).x(), 0.1, 1e-12);
+  EXPECT_NEAR(Illuminate(l, m, Vec3::Zero(), Vec3(0, 0, -1), Vec3(0, -1, 1).normalized(), true).x(), 0.1 + cosPhi, 1e-12);
+  // several lights add up
+  l.lights.push_back(light);
+  EXPECT_NEAR(Illuminate(l, m, Vec3::Zero(), Vec3(0, 0, 1), Vec3(0, -1, 1).normalized()).x(), 0.1 + 2 * cosPhi, 1e-12);
+}
+
+TEST(RasterShading, AttenuationAndDepthCueingAreMonotone) {
+  Light point{.kind = Light::Kind::kPoint, .c0 = 1, .c1 = 0.1, .c2 = 0.5};
+  double last = 2;
+  for (double d : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 100.0}) {
+    const double f = Attenuation(point, d);
+    EXPECT_LE(f, 1.0);
+    EXPECT_LT(f, last + (d == 0 ? 1 : 0));
+    last = f;
+  }
+  // a point light moving away along the normal dims the lit point monotonically
+  Lighting l;
+  l.ambient = Vec3::Zero();
+  const Material m{.ambient = Vec3::Zero(), .diffuse = Vec3::Ones(), .specular = Vec3::Zero()};
+  last = INFINITY;
+  for (double h : {0.5, 1.0, 2.0, 3.0, 6.0}) {
+    point.position = {0, 0, h};
+    l.lights = {point};
+    const double v = Illuminate(l, m, Vec3::Zero(), Vec3(0, 0, 1), Vec3(0, 0, 1)).x();
+    EXPECT_LT(v, last);
+    last = v;
+  }
+  // Warn spot: brightest along the preferred direction, dark outside the cone
+  Light spot{.kind = Light::Kind::kPoint, .position = Vec3(0, 0, 1), .spotDirection = Vec3(0, 0, -1),
+             .spotExponent = 4, .spotCone = 0.5};
+  EXPECT_NEAR(SpotFactor(spot, Vec3(0, 0, 1)), 1, 1e-12);
+  EXPECT_LT(SpotFactor(spot, Vec3(0.3, 0, 1).normalized()), 1);
+  EXPECT_EQ(SpotFactor(spot, Vec3(1, 0, 1).normalized()), 0);
+  // depth cueing on a receding plane: the image darkens toward the far colour with depth
+  DepthCue cue{.kind = DepthCue::Kind::kLinear, .farColor = Vec3::Zero(), .nearDepth = 2, .farDepth = 12};
+  EXPECT_NEAR(ApplyDepthCue(cue, Vec3::Ones(), 7).x(), 0.5, 1e-12);
+  EXPECT_NEAR(ApplyDepthCue(cue, Vec3::Ones(), 1).x(), 1, 1e-12);
+  EXPECT_NEAR(ApplyDepthCue(cue, Vec3::Ones(), 20).x(), 0, 1e-12);
+  Mesh floor;
+  floor.positions = {{-5, 0, 0}, {5, 0, 0}, {5, 20, 0}, {-5, 20, 0}};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Camera c = Camera::LookAt({0, -1, 2}, {0, 10, 0}, {0, 0, 1});
+  c.Perspective(1.0, 1, 0.5, 40).Viewport(40, 40);
+  Lighting lit;
+  lit.ambient = Vec3::Ones();
+  lit.depthCue = cue;
+  ZBuffer z(c);
+  z.Draw(floor, lit, {.shading = Shading::kGouraud, .material = {.ambient = Vec3::Ones()}});
+  float above = INFINITY;
+  int rows = 0;
+  for (int y = 39; y >= 0; --y) {  // bottom rows are nearest
+    if (z.TriangleAt(20, y) == ZBuffer::kNoTriangle) break;
+    const float v = z.GetImage().At(20, y).r;
+    EXPECT_LE(v, above + 1e-6f);
+    above = v;
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
+}
+
+TEST(RasterPng, WritesAFileLibpngReadsBackWithTheSamePixels) {
+  std::mt19937 rng(3);
+  std::vector<std::uint8_t> bytes(37 * 23 * 4);
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(rng() & 0xff);
+  const Image image = Image::FromRgba8(37, 23, bytes);
+  const std::string path = (std::filesystem::temp_directory_path() / "gestalt_raster_png_test.png").string();
+  WritePng(path, image);
+  const Image back = ReadPng(path);
+  EXPECT_EQ(back.Width(), 37);
+  EXPECT_EQ(back.Height(), 23);
+  EXPECT_EQ(back.ToRgba8(), bytes);
+  std::remove(path.c_str());
+  // errors name the file
+  try {
+    WritePng("/nonexistent-dir/x.png", image);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.png"), std::string::npos);
+  }
+  try {
+    ReadPng("/nonexistent-dir/y.png");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/y.png"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gestalt
