@@ -3,3 +3,5 @@ target_link_libraries(bench_sphere PRIVATE gestalt_kernel)
 # Mesh file throughput and peak memory, gestalt against OpenMesh's IO (io/README.md).
 add_executable(bench_mesh_io mesh_io_bench.cpp)
 target_link_libraries(bench_mesh_io PRIVATE gestalt_io OpenMeshCore)
+add_executable(bench_render_raster render_raster_bench.cpp)
+target_link_libraries(bench_render_raster PRIVATE gestalt_render gestalt_kernel)

@@ -103,22 +103,24 @@ class ZBufferRasterizer {
     const Vec3 centroid = (mesh_.positions[t[0]] + mesh_.positions[t[1]] + mesh_.positions[t[2]]) / 3.0;
     if (options_.cullBackFaces && normal.dot(b_.camera_.ToViewer(centroid)) < 0) return;
     tri_ = &t;
-    if (shade) PrepareShading(f, centroid);
+    face_ = f;
+    centroid_ = centroid;
+    prepared_ = false;  // shading inputs are computed at the first visible fragment
     shading_ = shade ? options_.shading : Shading::kNone;
     // Clip against the view volume before the divide (5.3); weights start as the corners.
-    std::vector<ClipVertex> poly = {{clip_[t[0]], {1, 0, 0}}, {clip_[t[1]], {0, 1, 0}}, {clip_[t[2]], {0, 0, 1}}};
-    if ((codes_[t[0]] | codes_[t[1]] | codes_[t[2]]) != 0) poly = ClipPolygonHomogeneous(std::move(poly));
-    if (poly.size() < 3) return;
-    std::vector<ScreenVertex> screen;
-    screen.reserve(poly.size());
-    for (const ClipVertex& v : poly) {
+    poly_.assign({{clip_[t[0]], {1, 0, 0}}, {clip_[t[1]], {0, 1, 0}}, {clip_[t[2]], {0, 0, 1}}});
+    if ((codes_[t[0]] | codes_[t[1]] | codes_[t[2]]) != 0) poly_ = ClipPolygonHomogeneous(std::move(poly_));
+    if (poly_.size() < 3) return;
+    screen_.clear();
+    for (const ClipVertex& v : poly_) {
       if (!(v.position.w() > 0)) return;
       const Vec4 p = pixelFromClip_ * v.position;
       const double invW = 1.0 / p.w();
       const double x = p.x() * invW, y = p.y() * invW;
       if (!std::isfinite(x) || !std::isfinite(y)) return;
-      screen.push_back({std::llround(x * kSub), std::llround(y * kSub), p.z() * invW, 1.0 / v.position.w(), v.weights});
+      screen_.push_back({std::llround(x * kSub), std::llround(y * kSub), p.z() * invW, 1.0 / v.position.w(), v.weights});
     }
+    const std::vector<ScreenVertex>& screen = screen_;
     for (std::size_t i = 1; i + 1 < screen.size(); ++i) Rasterize(screen[0], screen[i], screen[i + 1], id);
   }
 
@@ -143,7 +145,11 @@ class ZBufferRasterizer {
   }
 
   // Colour of a fragment with weights `w` on the original triangle.
-  Vec3 Shade(const Vec3& w) const {
+  Vec3 Shade(const Vec3& w) {
+    if (!prepared_) {
+      PrepareShading(face_, centroid_);
+      prepared_ = true;
+    }
     Vec3 c;
     if (shading_ == Shading::kFlat) return flatColor_;
     if (shading_ == Shading::kGouraud) {
@@ -234,7 +240,12 @@ class ZBufferRasterizer {
   bool cueing_ = false;
   // The triangle being drawn.
   const Triangle* tri_ = nullptr;
+  std::size_t face_ = 0;
+  Vec3 centroid_;
+  bool prepared_ = false;
   Shading shading_ = Shading::kNone;
+  std::vector<ClipVertex> poly_;
+  std::vector<ScreenVertex> screen_;
   Vec3 flatColor_;
   std::array<Vec3, 3> cornerColor_, cornerNormal_;
   std::array<double, 3> cornerDepth_ = {0, 0, 0};
