@@ -5,6 +5,7 @@ add_library(gestalt_io STATIC
   ply.cpp
   ply_header.cpp
   stl.cpp
+  svg_writer.cpp
   png_writer.cpp
   internal/byte_stream.cpp
   internal/text_scanner.cpp

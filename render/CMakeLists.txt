@@ -1,5 +1,9 @@
 add_library(gestalt_render STATIC
   camera.cpp
+  edges.cpp
+  hidden_line.cpp
+  internal/mesh_view.cpp
+  internal/exact_geometry.cpp
   clip.cpp
   framing.cpp
   image.cpp
@@ -9,3 +13,5 @@ add_library(gestalt_render STATIC
   zbuffer.cpp
 )
 target_link_libraries(gestalt_render PUBLIC gestalt_kernel)
+# Only internal/exact_geometry.cpp includes CGAL (the vector renderer's exact predicates).
+target_link_libraries(gestalt_render PRIVATE CGAL::CGAL)

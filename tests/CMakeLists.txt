@@ -84,6 +84,10 @@ if(GESTALT_BUILD_PYTHON)
     ENVIRONMENT "${_gestalt_python_env}" PASS_REGULAR_EXPRESSION "closed      yes")
 endif()
 gestalt_gtest(test_primitives mesh/primitives_test.cpp mesh/openscad_primitives_test.cpp)
+gestalt_gtest(test_render_vector
+  render/vector_hlr_test.cpp
+  render/vector_svg_test.cpp
+)
 gestalt_gtest(test_render_raster
   render/raster_camera_test.cpp
   render/raster_clip_test.cpp

@@ -1,0 +1,383 @@
+// Hidden-line removal for polygon scenes (lecture 6.2.1, algorithm 6.9) with the polyhedron
+// optimisations of 6.2.2 and the cell raster of 6.1.2.
+//
+// Screen space. Every point is mapped by the camera to (pixel x, pixel y, normalized depth).
+// The map is projective, so straight edges stay straight and planes stay planes, and a
+// perspective view becomes a parallel one along the depth axis: "behind a triangle" is
+// "deeper than its plane at the same pixel". An edge is parametrized by mu in [0, 1] along its
+// clipped screen segment.
+//
+// For an edge s and a candidate triangle T (not one of s's own triangles):
+//   1. the part of s behind T's plane (6.2.1, sub-problem 1). The signs at the end points are
+//      exact: orient3d of the world points against T's corners, compared with the side the
+//      eye is on (T's facing). An edge lying in T's plane is therefore never behind it, and an
+//      end point shared with T is exactly on it. The crossing parameter, needed only when the
+//      signs differ strictly, comes from the screen-space depths.
+//   2. the part of s inside T's projection (sub-problem 2): the intersection of the three
+//      closed half-planes of T's edges, each sign again exact (orient2d on the projected
+//      points; shared vertices project to identical doubles, so triangles that share an edge
+//      share it exactly in the image and leave no crack). Closed: an edge running exactly
+//      along the projected border of a triangle that lies in front of it is hidden (it is
+//      drawn by that border).
+//   3. the intersection of both is inserted into s's interval set (6.10).
+// Back-face culling (6.2.2): on a closed mesh only front-facing triangles occlude, and edges
+// with no front-facing triangle are hidden without a test. Candidates come from a cell raster
+// over the image region of the edges (6.1.2, method II: each triangle in the cells of its
+// bounding box), sized to about one triangle per cell.
+//
+// Clipping: edges are clipped to the view volume in homogeneous coordinates (Liang-Barsky on
+// the six planes, a private helper here; render/clip.h is the general module), occluding
+// triangles to the near plane only (Sutherland-Hodgman, one plane), so the eye may stand
+// inside or next to the model.
+#include "render/hidden_line.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+
+#include "render/internal/cell_raster.h"
+#include "render/internal/interval_set.h"
+#include "render/internal/mesh_view.h"
+#include "render/internal/predicates.h"
+
+namespace gestalt {
+namespace {
+
+using internal::Orient2d;
+using internal::Orient3d;
+
+// Maps world points to screen space: clip = clipFromWorld p, then the divide by w and the
+// camera's viewport (pixelFromClip, affine).
+struct ScreenMap {
+  Mat4 clipFromWorld;
+  Mat4 pixelFromClip;
+
+  explicit ScreenMap(const Camera& camera)
+      : clipFromWorld(camera.ClipFromWorld().Matrix()), pixelFromClip(camera.PixelFromClip().Matrix()) {}
+
+  Vec4 Clip(const Vec3& p) const { return clipFromWorld * Vec4(p.x(), p.y(), p.z(), 1.0); }
+  Vec3 Screen(const Vec4& h) const {
+    const Vec4 ndc(h.x() / h.w(), h.y() / h.w(), h.z() / h.w(), 1.0);
+    return (pixelFromClip * ndc).head<3>();
+  }
+};
+
+// Liang-Barsky in homogeneous coordinates: the parameter range [t0, t1] of a -> b inside the
+// view volume -w <= x, y, z <= w. False when nothing is left.
+bool ClipSegment(const Vec4& a, const Vec4& b, double& t0, double& t1) {
+  constexpr double xLimit = 1.0, yLimit = 1.0;
+  t0 = 0.0;
+  t1 = 1.0;
+  // Each plane as a linear form d(h) >= 0.
+  auto plane = [&](double da, double db) {
+    if (da < 0 && db < 0) return false;
+    if (da >= 0 && db >= 0) return true;
+    const double t = da / (da - db);
+    if (da < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    return t0 <= t1;
+  };
+  return plane(xLimit * a.w() - a.x(), xLimit * b.w() - b.x()) && plane(xLimit * a.w() + a.x(), xLimit * b.w() + b.x()) &&
+         plane(yLimit * a.w() - a.y(), yLimit * b.w() - b.y()) && plane(yLimit * a.w() + a.y(), yLimit * b.w() + b.y()) &&
+         plane(a.w() - a.z(), b.w() - b.z()) && plane(a.w() + a.z(), b.w() + b.z()) && t0 < t1;
+}
+
+// A triangle that may hide edges, as it appears in the image.
+struct Occluder {
+  std::uint32_t object;
+  std::uint32_t face;
+  int count;              // 3, or 4 after near-plane clipping
+  Vec2 p[4];              // convex, counter-clockwise in (x, y) as stored
+  Vec3 plane;             // screen depth = plane.x() * x + plane.y() * y + plane.z()
+  std::int8_t eyeSide;    // sign of orient3d(corners, eye side): which side is "in front"
+};
+
+// The screen-space depth plane through three screen points (non-degenerate projection).
+Vec3 DepthPlane(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  // n . (p - a) = 0  =>  z = a.z - (n.x (x - a.x) + n.y (y - a.y)) / n.z
+  return {-n.x() / n.z(), -n.y() / n.z(), a.z() + (n.x() * a.x() + n.y() * a.y()) / n.z()};
+}
+
+struct Scene {
+  std::vector<const Mesh*> objects;
+  std::vector<internal::MeshView> views;
+  std::vector<Occluder> occluders;
+};
+
+// Occluders of one object: facing triangles (all non-degenerate ones of an open mesh),
+// clipped to the near plane, projected; edge-on and zero-area projections are dropped.
+void AddOccluders(std::uint32_t object, const internal::MeshView& view, const ScreenMap& map,
+                  std::vector<Occluder>& out) {
+  const Mesh& mesh = *view.mesh;
+  for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const int facing = view.facing[f];
+    if (view.degenerate[f] || facing == 0 || (view.cullBackFaces && facing < 0)) continue;
+    const Triangle& t = mesh.triangles[f];
+    Vec4 h[3];
+    for (int k = 0; k < 3; ++k) h[k] = map.Clip(mesh.positions[t[k]]);
+    // Sutherland-Hodgman against the near plane w + z >= 0.
+    Vec4 poly[4];
+    int n = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Vec4& a = h[k];
+      const Vec4& b = h[(k + 1) % 3];
+      const double da = a.w() + a.z(), db = b.w() + b.z();
+      if (da >= 0) poly[n++] = a;
+      if ((da >= 0) != (db >= 0)) poly[n++] = a + (da / (da - db)) * (b - a);
+    }
+    if (n < 3) continue;
+    Occluder o;
+    o.object = object;
+    o.face = f;
+    o.count = n;
+    Vec3 s[4];
+    for (int k = 0; k < n; ++k) {
+      if (!(poly[k].w() > 0)) goto skip;
+      s[k] = map.Screen(poly[k]);
+      o.p[k] = s[k].head<2>();
+    }
+    {
+      const int orient = Orient2d(o.p[0], o.p[1], o.p[2]);
+      if (orient == 0) continue;  // edge-on in the image: covers no area
+      if (orient < 0) std::reverse(o.p, o.p + n), std::reverse(s, s + n);
+      o.plane = DepthPlane(s[0], s[1], s[2]);
+      if (!o.plane.allFinite()) continue;
+      o.eyeSide = static_cast<std::int8_t>(facing);
+      out.push_back(o);
+    }
+  skip:;
+  }
+}
+
+// The parameter range of the screen segment s0 -> s1 that `o` hides, or false.
+// w0, w1: the world points of the segment's ends (for the exact side tests).
+bool Covered(const Occluder& o, const Mesh& mesh, const Vec3& w0, const Vec3& w1, const Vec3& s0, const Vec3& s1,
+             double& lo, double& hi) {
+  // 1. Behind the plane. side * eyeSide < 0 means behind.
+  const Triangle& t = mesh.triangles[o.face];
+  const Vec3& a = mesh.positions[t[0]];
+  const Vec3& b = mesh.positions[t[1]];
+  const Vec3& c = mesh.positions[t[2]];
+  const int b0 = -Orient3d(a, b, c, w0) * o.eyeSide;  // > 0: behind
+  const int b1 = -Orient3d(a, b, c, w1) * o.eyeSide;
+  if (b0 <= 0 && b1 <= 0) return false;
+  lo = 0.0;
+  hi = 1.0;
+  if (b0 <= 0 || b1 <= 0) {
+    double mu;
+    if (b0 == 0) mu = 0.0;
+    else if (b1 == 0) mu = 1.0;
+    else {
+      const double d0 = s0.z() - (o.plane.x() * s0.x() + o.plane.y() * s0.y() + o.plane.z());
+      const double d1 = s1.z() - (o.plane.x() * s1.x() + o.plane.y() * s1.y() + o.plane.z());
+      mu = (d0 - d1) != 0.0 ? std::clamp(d0 / (d0 - d1), 0.0, 1.0) : 0.5;
+    }
+    if (b0 > 0) hi = mu;
+    else lo = mu;
+  }
+  // 2. Inside the projection: the closed half-planes left of each edge.
+  const Vec2 p0 = s0.head<2>(), p1 = s1.head<2>();
+  for (int k = 0; k < o.count && lo < hi; ++k) {
+    const Vec2& q = o.p[k];
+    const Vec2& r = o.p[(k + 1) % o.count];
+    const int f0 = Orient2d(q, r, p0);
+    const int f1 = Orient2d(q, r, p1);
+    if (f0 >= 0 && f1 >= 0) continue;
+    if (f0 < 0 && f1 < 0) return false;
+    double mu;
+    if (f0 == 0) mu = 0.0;
+    else if (f1 == 0) mu = 1.0;
+    else {
+      const Vec2 e = r - q;
+      const double g0 = e.x() * (p0.y() - q.y()) - e.y() * (p0.x() - q.x());
+      const double g1 = e.x() * (p1.y() - q.y()) - e.y() * (p1.x() - q.x());
+      mu = std::clamp(g0 / (g0 - g1), 0.0, 1.0);
+    }
+    if (f0 < 0) lo = std::max(lo, mu);
+    else hi = std::min(hi, mu);
+  }
+  return lo < hi;
+}
+
+Vec3 Lerp(const Vec3& a, const Vec3& b, double t) { return t == 0.0 ? a : (t == 1.0 ? b : Vec3(a + t * (b - a))); }
+
+}  // namespace
+
+std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& objects, const Camera& camera,
+                                              const HiddenLineOptions& options) {
+  Scene scene;
+  scene.objects = objects;
+  for (const Mesh* mesh : objects) {
+    mesh->CheckIndices("HiddenLineSegments");
+    scene.views.push_back(internal::ViewMesh(*mesh, camera));
+  }
+  const std::vector<FeatureEdge> edges = internal::ClassifyEdges(scene.views, options.edges);
+  const ScreenMap map(camera);
+
+  // Clip and project the edges.
+  struct Work {
+    std::uint32_t edge;
+    Vec3 w0, w1;  // world end points after clipping
+    Vec3 s0, s1;  // screen end points
+  };
+  std::vector<Work> work;
+  std::vector<ScreenSegment> out;
+  Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (std::uint32_t i = 0; i < edges.size(); ++i) {
+    const FeatureEdge& e = edges[i];
+    const Vec4 ha = map.Clip(e.a), hb = map.Clip(e.b);
+    double t0, t1;
+    if (!ClipSegment(ha, hb, t0, t1)) continue;
+    Work w{i, Lerp(e.a, e.b, t0), Lerp(e.a, e.b, t1), {}, {}};
+    w.s0 = map.Screen(t0 == 0.0 ? ha : Vec4(ha + t0 * (hb - ha)));
+    w.s1 = map.Screen(t1 == 1.0 ? hb : Vec4(ha + t1 * (hb - ha)));
+    if (w.s0.head<2>() == w.s1.head<2>()) continue;  // seen end-on: a point
+    if (e.culled) {
+      if (options.keepHidden) out.push_back({w.s0, w.s1, LineKind::kHidden, e.edgeClass, e.object});
+      continue;
+    }
+    lo = lo.cwiseMin(w.s0.head<2>()).cwiseMin(w.s1.head<2>());
+    hi = hi.cwiseMax(w.s0.head<2>()).cwiseMax(w.s1.head<2>());
+    work.push_back(w);
+  }
+  if (work.empty()) return out;
+
+  for (std::uint32_t o = 0; o < objects.size(); ++o) AddOccluders(o, scene.views[o], map, scene.occluders);
+  const std::vector<Occluder>& occ = scene.occluders;
+  std::vector<std::pair<Vec2, Vec2>> boxes(occ.size());
+  for (std::size_t i = 0; i < occ.size(); ++i) {
+    Vec2 mn = occ[i].p[0], mx = occ[i].p[0];
+    for (int k = 1; k < occ[i].count; ++k) mn = mn.cwiseMin(occ[i].p[k]), mx = mx.cwiseMax(occ[i].p[k]);
+    boxes[i] = {mn, mx};
+  }
+  int cells = options.cellsPerAxis;
+  if (cells <= 0) cells = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(occ.size()))), 1, 2048);
+  const Vec2 extent = (hi - lo).cwiseMax(Vec2(1e-9, 1e-9));
+  const double aspect = extent.x() / extent.y();
+  const int nx = std::clamp(static_cast<int>(std::lround(cells * std::sqrt(aspect))), 1, 4096);
+  const int ny = std::clamp(static_cast<int>(std::lround(cells / std::sqrt(aspect))), 1, 4096);
+  const internal::CellRaster raster(lo, hi, nx, ny, boxes);
+
+  std::vector<std::uint32_t> stamp(occ.size(), 0xffffffffu);
+  internal::IntervalSet hidden;
+  for (std::uint32_t wi = 0; wi < work.size(); ++wi) {
+    const Work& w = work[wi];
+    const FeatureEdge& e = edges[w.edge];
+    const Vec2 p0 = w.s0.head<2>(), p1 = w.s1.head<2>();
+    const Vec2 bmin = p0.cwiseMin(p1), bmax = p0.cwiseMax(p1);
+    const double minPiece = options.minPiece;
+    hidden.Clear();
+    bool full = false;
+    raster.ForSegment(p0, p1, [&](std::uint32_t k) {
+      if (full || stamp[k] == wi) return;
+      stamp[k] = wi;
+      const Occluder& o = occ[k];
+      if ((o.face == e.faces[0] && o.object == e.faceObjects[0]) || (o.face == e.faces[1] && o.object == e.faceObjects[1]))
+        return;  // never hidden by its own triangles
+      if ((boxes[k].second.array() < bmin.array()).any() || (boxes[k].first.array() > bmax.array()).any()) return;
+      double a, b;
+      if (!Covered(o, *objects[o.object], w.w0, w.w1, w.s0, w.s1, a, b) || b - a <= minPiece) return;
+      hidden.Insert(a, b);
+      full = hidden.Covers(0.0, 1.0);
+    });
+    // Emit the complement (visible) and the set (hidden), dropping slivers.
+    double at = 0.0;
+    auto emit = [&](double a, double b, LineKind kind) {
+      if (b - a <= minPiece) return;
+      out.push_back({Lerp(w.s0, w.s1, a), Lerp(w.s0, w.s1, b), kind, e.edgeClass, e.object});
+    };
+    for (const auto& [a, b] : hidden.Intervals()) {
+      emit(at, a, LineKind::kVisible);
+      if (options.keepHidden) emit(a, b, LineKind::kHidden);
+      at = b;
+    }
+    emit(at, 1.0, LineKind::kVisible);
+  }
+  return out;
+}
+
+Drawing SegmentsToDrawing(const std::vector<ScreenSegment>& segments, int width, int height,
+                          std::size_t objectCount, bool chain) {
+  Drawing d;
+  d.width = width;
+  d.height = height;
+  for (std::size_t i = 0; i < objectCount; ++i) d.objects.push_back("object-" + std::to_string(i));
+  if (!chain) {
+    for (const ScreenSegment& s : segments)
+      d.lines.push_back({{s.a.head<2>(), s.b.head<2>()}, s.kind, s.edgeClass, s.object});
+    return d;
+  }
+  // Group by (object, kind, class), then walk end points that match exactly.
+  auto groupKey = [](const ScreenSegment& s) {
+    return (std::uint64_t{s.object} << 16) | (std::uint64_t(s.kind) << 8) | std::uint64_t(s.edgeClass);
+  };
+  std::vector<std::uint32_t> order(segments.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t x, std::uint32_t y) { return groupKey(segments[x]) < groupKey(segments[y]); });
+  struct PointHash {
+    std::size_t operator()(const std::pair<double, double>& p) const {
+      std::uint64_t a, b;
+      std::memcpy(&a, &p.first, 8);
+      std::memcpy(&b, &p.second, 8);
+      return static_cast<std::size_t>((a * 0x9E3779B97F4A7C15ull) ^ (b + 0x632BE59BD9B4E019ull + (a << 6)));
+    }
+  };
+  std::vector<char> used(segments.size(), 0);
+  for (std::size_t g = 0; g < order.size();) {
+    std::size_t h = g;
+    while (h < order.size() && groupKey(segments[order[h]]) == groupKey(segments[order[g]])) ++h;
+    std::unordered_multimap<std::pair<double, double>, std::uint32_t, PointHash> ends;
+    ends.reserve(2 * (h - g));
+    auto key = [](const Vec3& p) { return std::make_pair(p.x() + 0.0, p.y() + 0.0); };
+    for (std::size_t k = g; k < h; ++k) {
+      ends.emplace(key(segments[order[k]].a), order[k]);
+      ends.emplace(key(segments[order[k]].b), order[k]);
+    }
+    // The far end of an unused segment touching p, or false.
+    auto next = [&](const Vec3& p, Vec3& far) {
+      auto [it, last] = ends.equal_range(key(p));
+      for (; it != last; ++it) {
+        if (used[it->second]) continue;
+        used[it->second] = 1;
+        const ScreenSegment& s = segments[it->second];
+        far = key(s.a) == key(p) ? s.b : s.a;
+        return true;
+      }
+      return false;
+    };
+    for (std::size_t k = g; k < h; ++k) {
+      const std::uint32_t i = order[k];
+      if (used[i]) continue;
+      used[i] = 1;
+      const ScreenSegment& s = segments[i];
+      std::vector<Vec2> forward{s.a.head<2>(), s.b.head<2>()};
+      Vec3 at = s.b, far;
+      while (next(at, far)) forward.push_back(far.head<2>()), at = far;
+      std::vector<Vec2> backward;
+      at = s.a;
+      while (next(at, far)) backward.push_back(far.head<2>()), at = far;
+      Polyline line{{}, s.kind, s.edgeClass, s.object};
+      line.points.assign(backward.rbegin(), backward.rend());
+      line.points.insert(line.points.end(), forward.begin(), forward.end());
+      d.lines.push_back(std::move(line));
+    }
+    g = h;
+  }
+  return d;
+}
+
+Drawing HiddenLineDrawing(const std::vector<const Mesh*>& objects, const Camera& camera,
+                          const HiddenLineOptions& options) {
+  return SegmentsToDrawing(HiddenLineSegments(objects, camera, options), camera.Width(), camera.Height(),
+                           objects.size(), options.chain);
+}
+
+Drawing HiddenLineDrawing(const Mesh& mesh, const Camera& camera, const HiddenLineOptions& options) {
+  return HiddenLineDrawing(std::vector<const Mesh*>{&mesh}, camera, options);
+}
+
+}  // namespace gestalt

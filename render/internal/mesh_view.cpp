@@ -1,0 +1,141 @@
+#include "render/internal/mesh_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+#include "render/internal/predicates.h"
+
+namespace gestalt::internal {
+namespace {
+
+// Relative size of n . towardEye (to |n|) below which a triangle counts as edge-on in a
+// parallel view: the rounding of a view direction computed through a rotation (~1e-16).
+constexpr double kEdgeOnRelative = 1e-13;
+
+bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c) {
+  // Exact: three points are collinear iff all three coordinate-plane projections are.
+  return Orient2d({a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}) == 0 &&
+         Orient2d({a.y(), a.z()}, {b.y(), b.z()}, {c.y(), c.z()}) == 0 &&
+         Orient2d({a.z(), a.x()}, {b.z(), b.x()}, {c.z(), c.x()}) == 0;
+}
+
+struct PositionHash {
+  std::size_t operator()(const Vec3& p) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (int i = 0; i < 3; ++i) {
+      const double v = p[i] == 0.0 ? 0.0 : p[i];  // -0 and +0 weld
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+      h ^= h >> 29;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+
+}  // namespace
+
+EyeFrame EyeOf(const Camera& camera) {
+  EyeFrame e;
+  e.perspective = camera.IsPerspective();
+  e.eye = camera.Eye();
+  // Parallel (also oblique): the world direction the projection collapses, d = -L^-1 e_z with
+  // L the linear part of clipFromWorld, points toward smaller depth, i.e. toward the eye.
+  const Mat3 linear = camera.ClipFromWorld().Matrix().block<3, 3>(0, 0);
+  e.towardEye = -(linear.inverse() * Vec3::UnitZ()).normalized();
+  return e;
+}
+
+int Facing(const EyeFrame& eye, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
+  if (eye.perspective) return Orient3d(a, b, c, eye.eye);
+  const double d = n.dot(eye.towardEye);
+  if (std::abs(d) <= kEdgeOnRelative * n.norm()) return 0;
+  return d > 0 ? 1 : -1;
+}
+
+MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
+  MeshView v;
+  v.mesh = &mesh;
+  const EyeFrame eye = EyeOf(camera);
+  const std::size_t nf = mesh.triangles.size();
+  v.normals.resize(nf);
+  v.facing.assign(nf, 0);
+  v.degenerate.assign(nf, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Triangle& t = mesh.triangles[f];
+    const Vec3& a = mesh.positions[t[0]];
+    const Vec3& b = mesh.positions[t[1]];
+    const Vec3& c = mesh.positions[t[2]];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || Collinear(a, b, c)) {
+      v.degenerate[f] = 1;
+      v.normals[f] = Vec3::Zero();
+      continue;
+    }
+    v.normals[f] = (b - a).cross(c - a);
+    v.facing[f] = static_cast<std::int8_t>(Facing(eye, a, b, c, v.normals[f]));
+  }
+
+  // Weld by exact position so meshes with split vertices (STL) still have topology.
+  std::vector<std::uint32_t> canon(mesh.positions.size());
+  {
+    std::unordered_map<Vec3, std::uint32_t, PositionHash> first;
+    first.reserve(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      Vec3 p = mesh.positions[i];
+      for (int k = 0; k < 3; ++k) p[k] = p[k] == 0.0 ? 0.0 : p[k];
+      canon[i] = first.try_emplace(p, static_cast<std::uint32_t>(i)).first->second;
+    }
+  }
+  struct HalfEdge {
+    std::uint64_t key;
+    std::uint32_t face;
+    std::uint32_t a, b;  // original indices, in the triangle's direction
+    bool forward;        // canon(a) < canon(b)
+  };
+  std::vector<HalfEdge> half;
+  half.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (v.degenerate[f]) continue;
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      const std::uint32_t ca = canon[a], cb = canon[b];
+      const std::uint64_t key = (std::uint64_t{std::min(ca, cb)} << 32) | std::max(ca, cb);
+      half.push_back({key, static_cast<std::uint32_t>(f), a, b, ca < cb});
+    }
+  }
+  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.key != y.key ? x.key < y.key : x.face < y.face;
+  });
+  v.closed = !half.empty();
+  for (std::size_t i = 0; i < half.size();) {
+    std::size_t j = i;
+    while (j < half.size() && half[j].key == half[i].key) ++j;
+    ViewEdge e;
+    e.a = half[i].a;
+    e.b = half[i].b;
+    e.faceCount = static_cast<std::uint32_t>(j - i);
+    e.faces[0] = half[i].face;
+    e.faces[1] = j - i > 1 ? half[i + 1].face : half[i].face;
+    e.consistent = j - i == 2 && half[i].forward != half[i + 1].forward;
+    if (!(e.faceCount == 2 && e.consistent)) v.closed = false;
+    v.edges.push_back(e);
+    i = j;
+  }
+  if (v.closed) {
+    const Mat4 clipFromWorld = camera.ClipFromWorld().Matrix();
+    v.cullBackFaces = true;
+    for (const Vec3& p : mesh.positions) {
+      const Vec4 h = clipFromWorld * Vec4(p.x(), p.y(), p.z(), 1.0);
+      if (!(h.w() > 0 && h.z() + h.w() > 0)) {
+        v.cullBackFaces = false;
+        break;
+      }
+    }
+  }
+  return v;
+}
+
+}  // namespace gestalt::internal
