@@ -73,7 +73,8 @@ class Camera {
   Transform PixelFromClip() const;
   Transform PixelFromWorld() const { return PixelFromClip() * ClipFromWorld(); }
 
-  // Pixel coordinates (x right, y down) and NDC depth in [-1, 1] of a world point.
+  // Pixel coordinates (x right, y down) and NDC depth in [-1, 1] of a world point. Builds the
+  // matrices on each call: for many points take PixelFromWorld() once.
   Vec3 ToPixel(const Vec3& world) const;
   // The world point at pixel (x, y) and NDC depth z (inverse of ToPixel).
   Vec3 WorldFromPixel(const Vec3& pixelAndDepth) const;

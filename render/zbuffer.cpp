@@ -255,6 +255,8 @@ ZBuffer::ZBuffer(const Camera& camera, const ZBufferOptions& options)
     : camera_(camera), options_(options), width_(camera.Width()), height_(camera.Height()) {
   const std::size_t n = static_cast<std::size_t>(width_) * height_;
   cameraFromPixel_ = (camera.PixelFromClip() * camera.ClipFromCamera()).InverseMatrix();
+  pixelFromWorld_ = camera.PixelFromWorld().Matrix();
+  cameraFromWorld_ = camera.CameraFromWorld().Matrix();
   depth_.assign(n, kInf);
   ids_.assign(n, kNoTriangle);
   if (options.countFragments) fragments_.assign(n, 0);
@@ -280,11 +282,14 @@ double ZBuffer::CameraDepth(int x, int y) const {
 }
 
 bool ZBuffer::Occluded(const Vec3& world, double tolerance) const {
-  const Vec3 p = camera_.ToPixel(world);
+  const Vec4 h = pixelFromWorld_ * world.homogeneous();
+  if (!(h.w() > 0)) return false;  // behind the eye
+  const Vec3 p = h.head<3>() / h.w();
   if (!p.allFinite()) return false;
   const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
   if (x < 0 || y < 0 || x >= width_ || y >= height_) return false;
-  return CameraDepth(x, y) < camera_.CameraDepth(world) - tolerance;
+  const double depth = -(cameraFromWorld_.row(2).dot(world.homogeneous()));
+  return CameraDepth(x, y) < depth - tolerance;
 }
 
 }  // namespace gestalt

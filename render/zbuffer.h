@@ -86,6 +86,8 @@ class ZBuffer {
   ZBufferOptions options_;
   int width_ = 0, height_ = 0;
   Mat4 cameraFromPixel_;
+  Mat4 pixelFromWorld_;
+  Mat4 cameraFromWorld_;
   std::vector<double> depth_;
   std::vector<std::uint32_t> ids_;
   std::vector<std::uint16_t> fragments_;
