@@ -152,6 +152,14 @@ TEST(RasterShading, AttenuationAndDepthCueingAreMonotone) {
     ++rows;
   }
   EXPECT_GT(rows, 10);
+  // perspective-correct interpolation: the cue follows the true camera depth of every pixel
+  // (affine interpolation in the image would be off by up to ~0.3 here)
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) {
+      if (z.TriangleAt(x, y) == ZBuffer::kNoTriangle) continue;
+      const double expected = ApplyDepthCue(cue, Vec3::Ones(), z.CameraDepth(x, y)).x();
+      ASSERT_NEAR(z.GetImage().At(x, y).r, expected, 2e-3) << x << "," << y;
+    }
 }
 
 TEST(RasterPng, WritesAFileLibpngReadsBackWithTheSamePixels) {
