@@ -2,6 +2,7 @@ add_library(gestalt_render STATIC
   camera.cpp
   edges.cpp
   hidden_line.cpp
+  painter.cpp
   internal/mesh_view.cpp
   internal/exact_geometry.cpp
   clip.cpp
