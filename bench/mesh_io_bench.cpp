@@ -24,7 +24,6 @@
 #include <string>
 #include <vector>
 
-#include "io/internal/flat_welder.h"
 #include "io/mesh_io.h"
 #include "kernel/mesh/weld.h"
 
@@ -114,15 +113,6 @@ int Child(const std::string& op, const std::string& path) {
     check = r.n_faces();
   } else if (op == "write-om") {
     if (!OpenMesh::IO::write_mesh(om, path, OpenMesh::IO::Options::Binary)) return 1;
-  } else if (op == "weld-flat" || op == "weld-position") {
-    // The corners of the soup, in STL order, through each welder (the soup itself is not held).
-    const bool flat = op == "weld-flat";
-    gestalt::internal::FlatWelder a(mesh.triangles.size() / 2 + 4);
-    gestalt::PositionWelder b(flat ? 0 : mesh.triangles.size() / 2 + 4);
-    for (const auto& t : mesh.triangles) {
-      for (std::uint32_t v : t) check += flat ? a.Insert(mesh.positions[v]) : b.Insert(mesh.positions[v]);
-    }
-    check = flat ? a.Size() : b.Size();
   } else {
     return 2;
   }
@@ -205,13 +195,6 @@ int main(int argc, char** argv) {
       if (o.check != torus.TriangleCount()) std::fprintf(stderr, "OpenMesh read %zu triangles\n", o.check);
       row(f.label, "read", "OpenMesh", ours, o);
     }
-  }
-  std::printf("\nwelding the 3M corners of the STL soup (what the STL readers do while streaming):\n");
-  for (const char* welder : {"weld-flat", "weld-position"}) {
-    const Result r = Run(self, welder, "-", runs);
-    std::printf("  %-28s %7.3f s  %7.1f MB  (%zu vertices)\n",
-                std::string(welder) == "weld-flat" ? "internal::FlatWelder" : "PositionWelder (kernel)", r.seconds, r.peakKb * 1024 / 1e6,
-                r.check);
   }
   std::filesystem::remove_all(dir);
   return 0;

@@ -1,5 +1,5 @@
 // STL, binary and ASCII. STL is a triangle soup: exactly equal positions are welded while
-// reading (internal::FlatWelder), so the soup is never held and a closed STL reads as a closed
+// reading (PositionWelder), so the soup is never held and a closed STL reads as a closed
 // mesh. Facet normals are ignored on read and written as the computed unit normals. Triangles
 // whose corners weld together are kept (the mesh stays faithful; validation reports them).
 //
@@ -12,11 +12,11 @@
 #include <string>
 
 #include "io/internal/endian.h"
-#include "io/internal/flat_welder.h"
 #include "io/internal/mesh_formats.h"
 #include "io/internal/number_text.h"
 #include "io/internal/text_scanner.h"
 #include "kernel/core/error.h"
+#include "kernel/mesh/weld.h"
 
 namespace gestalt::internal {
 namespace {
@@ -66,7 +66,7 @@ Mesh ReadBinaryStl(ByteStream& in) {
   in.Advance(kPreambleBytes);
   Mesh mesh;
   mesh.triangles.reserve(n);
-  FlatWelder welder(n / 2 + 4);  // a closed mesh has about half as many vertices as triangles
+  PositionWelder welder(n / 2 + 4);  // a closed mesh has about half as many vertices as triangles
   // In batches: decode and hash the corners of kBatch records, prefetch their table slots,
   // then weld them (the cache misses of the batch overlap instead of adding up).
   constexpr std::uint32_t kBatch = 32;
@@ -87,7 +87,7 @@ Mesh ReadBinaryStl(ByteStream& in) {
         }
       }
       corners[i] = Vec3(std::bit_cast<float>(bits[0]), std::bit_cast<float>(bits[1]), std::bit_cast<float>(bits[2]));
-      hashes[i] = FlatWelder::Hash(corners[i]);
+      hashes[i] = PositionWelder::Hash(corners[i]);
       welder.Prefetch(hashes[i]);
     }
     for (std::uint32_t i = 0; i < 3 * count; i += 3) {
@@ -119,7 +119,7 @@ Mesh ReadAsciiStl(ByteStream& in) {
   TextScanner s(text, in.Name());
   Mesh mesh;
   mesh.triangles.reserve(text.size() / 256);  // a guess (typical facets are 200-300 bytes)
-  FlatWelder welder(text.size() / 512);
+  PositionWelder welder(text.size() / 512);
   bool anySolid = false;
   for (;;) {
     s.SkipWhitespace();

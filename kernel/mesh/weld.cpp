@@ -4,18 +4,12 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 
 #include "kernel/core/error.h"
 
 namespace gestalt {
 namespace {
-
-std::uint64_t Bits(double d) {
-  if (d == 0.0) d = 0.0;  // -0.0 and +0.0 hash alike
-  std::uint64_t u;
-  std::memcpy(&u, &d, sizeof u);
-  return u;
-}
 
 std::uint64_t Mix(std::uint64_t h) {  // splitmix64 finalizer
   h ^= h >> 30;
@@ -33,22 +27,6 @@ struct CellHash {
 };
 
 }  // namespace
-
-std::size_t PositionWelder::Hash::operator()(const Vec3& p) const {
-  return Mix(Bits(p.x()) ^ Mix(Bits(p.y()) ^ Mix(Bits(p.z()))));
-}
-
-PositionWelder::PositionWelder(std::size_t expectedUnique) {
-  index_.reserve(expectedUnique);
-  positions_.reserve(expectedUnique);
-}
-
-std::uint32_t PositionWelder::Insert(const Vec3& p) {
-  const auto next = static_cast<std::uint32_t>(positions_.size());
-  const auto [it, inserted] = index_.try_emplace(p, next);
-  if (inserted) positions_.push_back(p);
-  return it->second;
-}
 
 WeldResult Weld(const Mesh& mesh, double epsilon, bool dropCollapsed) {
   mesh.CheckIndices("Weld");

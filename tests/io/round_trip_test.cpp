@@ -9,7 +9,6 @@
 
 #include <unistd.h>
 
-#include "io/internal/flat_welder.h"
 #include "io/mesh_io.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/weld.h"
@@ -125,21 +124,6 @@ TEST(MeshIoRoundTrip, StlKeepsDegenerateTrianglesAndWeldsSignedZeros) {
   EXPECT_EQ(r.VertexCount(), 3u);
   EXPECT_EQ(r.triangles[1], (Triangle{0, 1, 2}));
   EXPECT_EQ(r.triangles[2], (Triangle{1, 1, 1}));
-}
-
-TEST(MeshIoRoundTrip, FlatWelderMatchesPositionWelder) {
-  // Given a soup with many repeats (and signed zeros), the readers' welder gives the same
-  // indices and positions as the kernel's PositionWelder.
-  std::mt19937_64 rng(42);
-  PositionWelder reference;
-  internal::FlatWelder flat(3);  // small, so it rehashes many times
-  for (int i = 0; i < 20000; ++i) {
-    Vec3 p(static_cast<double>(rng() % 17) - 8, static_cast<double>(rng() % 13) * 0.1, (rng() % 5) == 0 ? -0.0 : static_cast<double>(rng() % 11));
-    ASSERT_EQ(flat.Insert(p), reference.Insert(p)) << i;
-  }
-  const std::vector<Vec3> a = flat.TakePositions(), b = reference.TakePositions();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]);
 }
 
 TEST(MeshIoRoundTrip, BinaryStlRefusesCoordinatesBeyondFloat) {

@@ -38,6 +38,24 @@ TEST(Weld, MinusZeroAndPlusZeroAreOnePosition) {
   EXPECT_EQ(welder.Insert({1e-300, 1, 2}), 1u);
 }
 
+TEST(Weld, WelderMatchesAMapThroughManyRehashes) {
+  // Given a stream with many repeats (and signed zeros), the open-addressing welder gives the
+  // indices a plain map of first appearances gives, while growing from a tiny table.
+  std::mt19937_64 rng(42);
+  PositionWelder welder(3);
+  std::vector<Vec3> firsts;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 p(static_cast<double>(rng() % 17) - 8, static_cast<double>(rng() % 13) * 0.1,
+                 (rng() % 5) == 0 ? -0.0 : static_cast<double>(rng() % 11));
+    std::uint32_t expected = static_cast<std::uint32_t>(firsts.size());
+    for (std::size_t k = 0; k < firsts.size(); ++k)
+      if (firsts[k] == p) expected = static_cast<std::uint32_t>(k);
+    if (expected == firsts.size()) firsts.push_back(p);
+    ASSERT_EQ(welder.Insert(p), expected) << i;
+  }
+  EXPECT_EQ(welder.TakePositions(), firsts);
+}
+
 TEST(Weld, EpsilonWeldMergesJitteredCopiesAndDropsCollapsedTriangles) {
   // Given a soup whose vertices are jittered by at most 1e-9, when welded at 1e-7, then the
   // cube comes back; a sliver triangle narrower than epsilon collapses and is dropped.
