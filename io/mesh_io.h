@@ -3,8 +3,11 @@
 // The format follows from the file's extension (case-insensitive). Readers never trust a
 // count in a header: a file that claims more elements than its size can hold, a truncated
 // file, NaN or Inf, an index out of range or garbage bytes give a ParseError naming the file
-// and the line (text) or byte offset (binary). Binary round trips are exact; text formats
-// write the shortest decimal that reads back to the same double, so they are exact too.
+// and the line (text) or byte offset (binary). Binary PLY stores doubles, so its round trip
+// is exact; binary STL stores float32 by definition, so it is exact for float-representable
+// coordinates and rounds others to the nearest float (a coordinate beyond float range is
+// refused). Text formats write the shortest decimal that reads back to the same double, so
+// their round trips are exact too.
 #pragma once
 
 #include <string>
