@@ -31,6 +31,7 @@ add_library(gestalt_kernel STATIC
   mesh/validate.cpp
   mesh/info.cpp
   mesh/internal/topology.cpp
+  csg/csg_tree.cpp
 )
 target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gestalt_kernel
@@ -41,6 +42,10 @@ target_link_libraries(gestalt_kernel
 # library, so nothing else pays for CGAL's headers. Linked PRIVATE into the kernel.
 add_library(gestalt_kernel_cgal STATIC
   mesh/internal/self_intersections.cpp
+  csg/solid.cpp
+  csg/boolean.cpp
+  csg/coplanar_merge.cpp
+  csg/hull.cpp
 )
 target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
 target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)

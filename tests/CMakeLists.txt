@@ -96,3 +96,7 @@ gestalt_gtest(test_render_raster
   render/raster_shading_test.cpp
   render/raster_lines_test.cpp
 )
+gestalt_gtest(test_csg
+  csg/solid_test.cpp
+  hard/csg_touching_test.cpp
+)

@@ -1,0 +1,144 @@
+// Regularized booleans of Solids through CGAL's corefinement with exact constructions.
+//
+// Lecture 8.2.1: A op* B = closure(interior(A op B)). Corefinement splits both surfaces along
+// their intersection curves, classifies each patch as inside or outside the other solid and
+// keeps the patches the operation needs. All predicates and all constructed points are exact
+// (Epeck), so coplanar and touching configurations are decided correctly: coplanar faces with
+// the same orientation are kept once (union, intersection), opposite ones cancel (which is the
+// regularization: two cubes sharing a face unite without an inner face, and intersect to
+// nothing). CGAL reports a result that is not 2-manifold (operands touching along an edge or
+// at a vertex only) instead of producing it; we turn that into a GeometryError.
+//
+// Face provenance rides on a face property through a corefinement visitor: a split face's
+// pieces inherit its id, and faces copied from the second operand keep theirs.
+// Bounding boxes are checked first: disjoint operands need no corefinement at all.
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "kernel/core/error.h"
+#include "kernel/csg/internal/exact_mesh.h"
+#include "kernel/csg/solid.h"
+
+namespace gestalt {
+namespace internal {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using FaceDescriptor = ExactSurface::Face_index;
+
+struct IdState {
+  const ExactSurface* first = nullptr;
+  FaceIdMap firstIds, secondIds;
+  std::uint32_t pending = 0;
+  FaceIdMap& Of(const ExactSurface& m) { return &m == first ? firstIds : secondIds; }
+};
+
+// Carries face ids through the corefinement (copied by value inside CGAL: shares its state).
+struct IdVisitor : PMP::Corefinement::Default_visitor<ExactSurface> {
+  std::shared_ptr<IdState> state;
+  void before_subface_creations(FaceDescriptor f, ExactSurface& tm) { state->pending = state->Of(tm)[f]; }
+  void after_subface_created(FaceDescriptor f, ExactSurface& tm) { state->Of(tm)[f] = state->pending; }
+  void after_face_copy(FaceDescriptor fOld, const ExactSurface& src, FaceDescriptor fNew, ExactSurface& tgt) {
+    state->Of(tgt)[fNew] = state->Of(src)[fOld];
+  }
+};
+
+enum class Op { kUnion, kIntersection, kDifference };
+
+const char* Name(Op op) {
+  switch (op) {
+    case Op::kUnion: return "Union";
+    case Op::kIntersection: return "Intersection";
+    case Op::kDifference: return "Difference";
+  }
+  return "";
+}
+
+// Replaces every constructed coordinate by a leaf holding its exact value, so the lazy
+// evaluation graph does not grow along a chain of booleans (input coordinates, whose interval
+// is a single double, are leaves already).
+void Flatten(ExactSurface& s) {
+  for (ExactSurface::Vertex_index v : s.vertices()) {
+    const ExactPoint& p = s.point(v);
+    const auto x = CGAL::to_interval(p.x()), y = CGAL::to_interval(p.y()), z = CGAL::to_interval(p.z());
+    if (x.first == x.second && y.first == y.second && z.first == z.second) continue;
+    s.point(v) = ExactPoint(Epeck::FT(p.x().exact()), Epeck::FT(p.y().exact()), Epeck::FT(p.z().exact()));
+  }
+}
+
+// A position held by two distinct vertices: corefinement's answer where the result touches
+// itself in a point (operands meeting only in a vertex). Sorted with exact comparisons.
+std::optional<Vec3> CoincidentVertex(const ExactSurface& s) {
+  std::vector<ExactSurface::Vertex_index> vs(s.vertices().begin(), s.vertices().end());
+  std::sort(vs.begin(), vs.end(), [&](auto a, auto b) { return CGAL::compare_xyz(s.point(a), s.point(b)) == CGAL::SMALLER; });
+  for (std::size_t i = 1; i < vs.size(); ++i)
+    if (s.point(vs[i - 1]) == s.point(vs[i])) {
+      const ExactPoint& p = s.point(vs[i]);
+      return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    }
+  return std::nullopt;
+}
+
+Solid Corefine(Op op, const Solid& a, const Solid& b) {
+  ExactSurface sa = a.Exact()->surface;  // corefinement modifies its inputs: copies
+  ExactSurface sb = b.Exact()->surface;
+  IdVisitor visitor;
+  visitor.state = std::make_shared<IdState>();
+  visitor.state->first = &sa;
+  visitor.state->firstIds = FaceIds(sa);
+  visitor.state->secondIds = FaceIds(sb);
+  const auto np = CGAL::parameters::visitor(visitor);
+  bool ok = false;
+  switch (op) {
+    case Op::kUnion: ok = PMP::corefine_and_compute_union(sa, sb, sa, np); break;
+    case Op::kIntersection: ok = PMP::corefine_and_compute_intersection(sa, sb, sa, np); break;
+    case Op::kDifference: ok = PMP::corefine_and_compute_difference(sa, sb, sa, np); break;
+  }
+  if (!ok)
+    throw GeometryError(std::string(Name(op)) +
+                        ": the result would not be a 2-manifold (the operands touch only along an edge or at a "
+                        "vertex there); a Solid cannot hold it: move an operand apart or let them overlap");
+  if (sa.has_garbage()) sa.collect_garbage();
+  if (const std::optional<Vec3> p = CoincidentVertex(sa)) {
+    char where[96];
+    std::snprintf(where, sizeof where, "(%.9g, %.9g, %.9g)", p->x(), p->y(), p->z());
+    throw GeometryError(std::string(Name(op)) + ": the result would not be a 2-manifold (it touches itself only at the vertex " +
+                        where + "); a Solid cannot hold it: move an operand apart or let them overlap");
+  }
+  Flatten(sa);
+  MergeCoplanarFaces(sa);
+  return Solid::FromExact(MakeExactSolid(std::move(sa)));
+}
+
+}  // namespace
+}  // namespace internal
+
+Solid Union(const Solid& a, const Solid& b) {
+  if (a.Empty()) return b;
+  if (b.Empty()) return a;
+  if (a.Exact() == b.Exact()) return a;
+  if (!a.Bounds().Overlaps(b.Bounds())) {
+    const std::array<Solid, 2> both = {a, b};
+    return JoinDisjoint(both);
+  }
+  return internal::Corefine(internal::Op::kUnion, a, b);
+}
+
+Solid Intersection(const Solid& a, const Solid& b) {
+  if (a.Empty() || b.Empty() || !a.Bounds().Overlaps(b.Bounds())) return {};
+  if (a.Exact() == b.Exact()) return a;
+  return internal::Corefine(internal::Op::kIntersection, a, b);
+}
+
+Solid Difference(const Solid& a, const Solid& b) {
+  if (a.Empty() || b.Empty() || !a.Bounds().Overlaps(b.Bounds())) return a;
+  if (a.Exact() == b.Exact()) return {};
+  return internal::Corefine(internal::Op::kDifference, a, b);
+}
+
+}  // namespace gestalt

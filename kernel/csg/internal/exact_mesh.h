@@ -1,0 +1,53 @@
+// The exact representation behind Solid: a CGAL Surface_mesh over Epeck points with one face
+// id per face. Internal: included only by the CGAL translation units of kernel/csg (the
+// gestalt_kernel_cgal library), never by a public header.
+#pragma once
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "kernel/mesh/mesh.h"
+
+namespace gestalt::internal {
+
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+using ExactPoint = Epeck::Point_3;
+using ExactSurface = CGAL::Surface_mesh<ExactPoint>;
+using FaceIdMap = ExactSurface::Property_map<ExactSurface::Face_index, std::uint32_t>;
+
+inline constexpr const char* kFaceIdProperty = "f:gestalt_id";
+
+// The face-id map of `m`, added (filled with 0) when missing.
+inline FaceIdMap FaceIds(ExactSurface& m) {
+  return m.add_property_map<ExactSurface::Face_index, std::uint32_t>(kFaceIdProperty, 0).first;
+}
+
+// The exact solid: immutable once built and shared between Solids. The rounded Mesh is made
+// on first request (it forces the exact evaluation of every coordinate).
+struct ExactSolid {
+  ExactSurface surface;  // closed, outward, 2-manifold; no garbage (collected)
+  BBox bounds;           // conservative: from the coordinates' interval approximations
+
+  const Mesh& Rounded() const;
+
+ private:
+  mutable std::once_flag roundedOnce_;
+  mutable Mesh rounded_;
+};
+
+// Builds the shared solid from a finished surface (collects garbage, computes the bounds).
+std::shared_ptr<const ExactSolid> MakeExactSolid(ExactSurface&& surface);
+
+// The exact surface of a checked mesh (unused vertices dropped; face ids copied, or 0).
+ExactSurface ToExactSurface(const Mesh& mesh);
+
+// Merges coplanar neighbouring triangles into planar faces and re-triangulates each face with
+// no more triangles than it needs (kernel/csg/coplanar_merge.cpp). Exact predicates only.
+void MergeCoplanarFaces(ExactSurface& surface);
+
+}  // namespace gestalt::internal

@@ -1,0 +1,184 @@
+// Hard cases of regularized booleans: touching, coincident and nearly coincident operands,
+// slivers and small features far from the origin. Each checks an exact volume and that the
+// result is a valid closed 2-manifold (Validate, with the exact self-intersection test).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "kernel/core/error.h"
+#include "kernel/csg/solid.h"
+#include "kernel/mesh/measures.h"
+#include "kernel/mesh/openscad_primitives.h"
+#include "kernel/mesh/primitives.h"
+#include "kernel/mesh/validate.h"
+
+namespace gestalt {
+namespace {
+
+Solid Cuboid(const Vec3& lo, const Vec3& hi) { return Solid(Box(hi - lo).Transformed(Transform::Translate(lo))); }
+
+void ExpectSolid(const Solid& s, double volume, double tolerance, const char* what) {
+  SCOPED_TRACE(what);
+  ASSERT_FALSE(s.Empty());
+  const ValidationReport r = Validate(s.ToMesh());
+  EXPECT_TRUE(r.ValidSolid());
+  EXPECT_NEAR(s.Volume(), volume, tolerance);
+}
+
+std::string UnionError(const Solid& a, const Solid& b) {
+  try {
+    (void)Union(a, b);
+  } catch (const GeometryError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const Solid kUnit = Cuboid({0, 0, 0}, {1, 1, 1});
+
+TEST(CsgTouching, CubesSharingAFaceUniteIntoOneBox) {
+  // Given two unit cubes sharing the face x = 1, the union is a 2x1x1 box with no inner face.
+  const Solid b = Cuboid({1, 0, 0}, {2, 1, 1});
+  const Solid u = kUnit + b;
+  ExpectSolid(u, 2.0, 1e-15, "union");
+  EXPECT_EQ(u.TriangleCount(), 12u);
+  EXPECT_EQ(u.ToMesh().Bounds().max.x(), 2.0);
+  // They only touch: the regularized intersection is empty, the difference is the first cube.
+  EXPECT_TRUE((kUnit & b).Empty());
+  const Solid d = kUnit - b;
+  ExpectSolid(d, 1.0, 1e-15, "difference");
+  EXPECT_EQ(d.TriangleCount(), 12u);
+  // A partly shared face: an L-shaped union.
+  const Solid shifted = Cuboid({1, 0.5, 0}, {2, 1.5, 1});
+  ExpectSolid(kUnit + shifted, 2.0, 1e-15, "shifted union");
+  EXPECT_TRUE((kUnit & shifted).Empty());
+  ExpectSolid(kUnit - shifted, 1.0, 1e-15, "shifted difference");
+}
+
+TEST(CsgTouching, CubesSharingAnEdgeOrAVertex) {
+  // Touching along an edge or in a vertex: the union is not a 2-manifold and is refused with a
+  // message saying so; the intersection is empty; the difference leaves the first cube.
+  for (const Vec3& lo : {Vec3(1, 1, 0), Vec3(1, 1, 1)}) {
+    const Solid b = Cuboid(lo, lo + Vec3(1, 1, 1));
+    const std::string e = UnionError(kUnit, b);
+    EXPECT_NE(e.find("not be a 2-manifold"), std::string::npos) << e;
+    EXPECT_TRUE((kUnit & b).Empty());
+    const Solid d = kUnit - b;
+    ExpectSolid(d, 1.0, 1e-15, "difference");
+    EXPECT_EQ(d.TriangleCount(), 12u);
+  }
+}
+
+TEST(CsgTouching, ASolidWithItself) {
+  // Built twice, so the booleans really run on coincident surfaces.
+  const Solid a = Cuboid({0, 0, 0}, {1, 2, 3});
+  const Solid b = Cuboid({0, 0, 0}, {1, 2, 3});
+  EXPECT_TRUE((a - b).Empty());
+  const Solid u = a + b, i = a & b;
+  ExpectSolid(u, 6.0, 1e-14, "A u A");
+  ExpectSolid(i, 6.0, 1e-14, "A n A");
+  EXPECT_EQ(u.TriangleCount(), 12u);
+  EXPECT_EQ(i.TriangleCount(), 12u);
+  // The same for a sphere (no coplanar faces to merge).
+  const Solid s1(OpenScadSphere(1.0, {.fn = 24}));
+  const Solid s2(OpenScadSphere(1.0, {.fn = 24}));
+  EXPECT_TRUE((s1 - s2).Empty());
+  ExpectSolid(s1 + s2, s1.Volume(), 1e-14, "S u S");
+  EXPECT_EQ((s1 + s2).TriangleCount(), s1.TriangleCount());
+}
+
+TEST(CsgTouching, TangentSpheres) {
+  // OpenSCAD spheres with $fn = 10 have an equator ring with vertices at (+-r, 0, 0) exactly,
+  // so spheres at distance 2r touch in exactly one point.
+  const Solid a(OpenScadSphere(1.0, {.fn = 10}));
+  const Solid b = a.Transformed(Transform::Translate({2, 0, 0}));
+  EXPECT_NE(UnionError(a, b).find("2-manifold"), std::string::npos);
+  EXPECT_TRUE((a & b).Empty());
+  ExpectSolid(a - b, a.Volume(), 1e-15, "difference");
+  // Slightly overlapping: a lens, symmetric about x = 0.99.
+  const Solid c = a.Transformed(Transform::Translate({1.98, 0, 0}));
+  const Solid u = a + c, i = a & c;
+  ExpectSolid(u, 2 * a.Volume() - i.Volume(), 1e-13, "overlapping union");
+  EXPECT_TRUE(Validate(i.ToMesh()).ValidSolid());
+  EXPECT_GT(i.Volume(), 0.0);
+}
+
+TEST(CsgCoplanar, PocketFlushWithAFace) {
+  // A cutter whose top is exactly the cube's top: an open pocket.
+  const Solid p = kUnit - Cuboid({0.25, 0.25, 0.5}, {0.75, 0.75, 1.0});
+  ExpectSolid(p, 0.875, 1e-15, "pocket");
+  // Top: a square with a square hole, 8 triangles; walls 8; bottom 2; five faces 10.
+  EXPECT_EQ(p.TriangleCount(), 28u);
+  EXPECT_EQ(ComputeTopology(p.ToMesh()).genus, 0);
+}
+
+TEST(CsgCoplanar, CutterOnAndNearAFace) {
+  // The cutter's bottom face at 1 + d, against the cube's top face at 1.
+  for (double d : {0.0, 1e-9, -1e-9, 1e-12, -1e-12}) {
+    SCOPED_TRACE(d);
+    const Solid r = kUnit - Cuboid({0.25, 0.25, 1.0 + d}, {0.75, 0.75, 2.0});
+    const double depth = d < 0 ? (1.0 - (1.0 + d)) : 0.0;
+    ExpectSolid(r, 1.0 - 0.25 * depth, 1e-15, "cutter bottom near the top face");
+    if (d >= 0) {
+      EXPECT_EQ(r.TriangleCount(), 12u);
+    }
+  }
+  // The cutter's top face at 1 + d: an open pocket (d >= 0) or a cavity under a lid |d| thick.
+  for (double d : {0.0, 1e-9, -1e-9, 1e-12, -1e-12}) {
+    SCOPED_TRACE(d);
+    const Solid r = kUnit - Cuboid({0.25, 0.25, 0.5}, {0.75, 0.75, 1.0 + d});
+    const double top = d < 0 ? 1.0 + d : 1.0;
+    ExpectSolid(r, 1.0 - 0.25 * (top - 0.5), 1e-15, "cutter top near the top face");
+    EXPECT_EQ(ComputeTopology(r.ToMesh()).components, d < 0 ? 2u : 1u);
+  }
+  // The same thin configurations as unions: a plate 1e-12 above the cube is separate.
+  const Solid plate = Cuboid({0, 0, 1.0 + 1e-12}, {1, 1, 1.5});
+  const Solid u = kUnit + plate;
+  ExpectSolid(u, 1.0 + 0.5 - 1e-12, 1e-15, "union with a gap");
+  EXPECT_EQ(ComputeTopology(u.ToMesh()).components, 2u);
+}
+
+TEST(CsgCoplanar, SliverResult) {
+  // Two cubes overlapping by 1e-9: the intersection is a 1e-9-thin slab.
+  const double x = 1.0 - 1e-9;
+  const Solid b = Cuboid({x, 0, 0}, {2, 1, 1});
+  const Solid i = kUnit & b;
+  ExpectSolid(i, 1.0 - x, 1e-22, "slab");
+  EXPECT_EQ(i.TriangleCount(), 12u);
+  ExpectSolid(kUnit + b, 2.0, 1e-15, "union");
+  ExpectSolid(kUnit - b, x, 1e-15, "difference");
+  // A wedge: a cube cut by a plane through an edge, nearly parallel to a face.
+  Mesh wedge;
+  wedge.positions = {{-1, -1, 1}, {2, -1, 1}, {2, 2, 1}, {-1, 2, 1}, {-1, -1, 2}, {2, -1, 2}, {2, 2, 2}, {-1, 2, 2}};
+  wedge.positions[0].z() = wedge.positions[1].z() = 1.0 - 3e-9;  // the slab's bottom tilts
+  wedge.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                     {2, 3, 7}, {2, 7, 6}, {1, 2, 6}, {1, 6, 5}, {3, 0, 4}, {3, 4, 7}};
+  const Solid w(wedge);
+  const Solid cut = kUnit - w;
+  // The plane z = 1 - 1e-9 (2 - y) over y in [0, 1]... removed volume: integral of 1e-9 (2 - y) - 1e-9 ... >= 0
+  // for y < 2 within the cube: thickness t(y) = 3e-9 (2 - y) / 3 = 1e-9 (2 - y).
+  const double removed = 1e-9 * (2.0 - 0.5);
+  ExpectSolid(cut, 1.0 - removed, 1e-15, "wedge cut");
+}
+
+TEST(CsgPrecision, SmallFeaturesFarFromTheOrigin) {
+  // A unit part at 1e6 with a 1e-3 slot and a 1e-3 boss.
+  const double o = 1e6;
+  const Solid part = Cuboid({o, o, o}, {o + 1, o + 1, o + 1});
+  const double x0 = o + 0.5, x1 = o + 0.501;
+  const Solid slot = Cuboid({x0, o - 1, o + 0.5}, {x1, o + 2, o + 2});
+  const Solid boss = Cuboid({o + 0.2, o + 0.2, o + 1 - 0.5e-3}, {o + 0.201, o + 0.201, o + 1 + 1e-3});
+  const double w = x1 - x0;  // exact (Sterbenz)
+  const Solid s = part - slot;
+  ExpectSolid(s, 1.0 - w * 0.5, 1e-9, "slot");
+  EXPECT_EQ(ComputeTopology(s.ToMesh()).genus, 0);
+  const double bw = (o + 0.201) - (o + 0.2);
+  const double bh = (o + 1 + 1e-3) - (o + 1);
+  const Solid t = s + boss;
+  ExpectSolid(t, 1.0 - w * 0.5 + bw * bw * bh, 1e-9, "slot and boss");
+  // Bounds are exact doubles.
+  EXPECT_EQ(t.ToMesh().Bounds().max.z(), o + 1 + 1e-3);
+}
+
+}  // namespace
+}  // namespace gestalt
