@@ -3,6 +3,7 @@ add_library(gestalt_render STATIC
   edges.cpp
   hidden_line.cpp
   painter.cpp
+  heightfield.cpp
   internal/mesh_view.cpp
   internal/exact_geometry.cpp
   clip.cpp

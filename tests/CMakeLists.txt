@@ -88,6 +88,7 @@ gestalt_gtest(test_render_vector
   render/vector_hlr_test.cpp
   render/vector_svg_test.cpp
   render/vector_painter_test.cpp
+  render/vector_heightfield_test.cpp
 )
 gestalt_gtest(test_render_raster
   render/raster_camera_test.cpp
