@@ -31,7 +31,7 @@ void AppendNumber(std::string& out, double v, int decimals) {
 }
 
 std::string Hex(const Color& c) {
-  auto channel = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+  auto channel = [](float v) { return static_cast<int>(std::lround(std::clamp(static_cast<double>(v), 0.0, 1.0) * 255.0)); };
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", channel(c.r), channel(c.g), channel(c.b));
   return buf;
@@ -80,6 +80,11 @@ std::string SvgString(const Drawing& d, const SvgOptions& opt) {
     for (const FilledPolygon& p : d.polygons) {
       const std::string fill = Hex(p.fill);
       out += "<polygon class=\"object-" + std::to_string(p.object) + "\" fill=\"" + fill + "\"";
+      if (p.fill.a < 1.0f) {
+        out += " fill-opacity=\"";
+        num(std::max(0.0f, p.fill.a));
+        out += "\"";
+      }
       if (opt.polygonSeamWidth > 0) out += " stroke=\"" + fill + "\"";
       out += " points=\"";
       for (std::size_t i = 0; i < p.points.size(); ++i) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "kernel/core/vec.h"
+#include "render/image.h"  // Color, the one colour type of the renderer
 
 namespace gestalt {
 
@@ -42,13 +43,6 @@ inline const char* Name(EdgeClass c) {
   }
   return "curve";
 }
-
-// Linear RGB colour, each channel in [0, 1].
-struct Color {
-  double r = 0.0;
-  double g = 0.0;
-  double b = 0.0;
-};
 
 // An open polyline of at least two points (pixels).
 struct Polyline {

@@ -178,7 +178,8 @@ PainterResult Paint(const std::vector<const Mesh*>& objects, const Camera& camer
       Vec3 n = cameraFromWorld.Normal(view.normals[f]).normalized();
       if (view.facing[f] < 0) n = -n;
       const double intensity = options.ambient + options.diffuse * std::max(0.0, n.dot(light));
-      poly.fill = {std::min(1.0, base.r * intensity), std::min(1.0, base.g * intensity), std::min(1.0, base.b * intensity)};
+      auto channel = [&](float c) { return static_cast<float>(std::min(1.0, c * intensity)); };
+      poly.fill = {channel(base.r), channel(base.g), channel(base.b), 1.0f};
       poly.object = o;
       poly.face = f;
       Finish(poly);

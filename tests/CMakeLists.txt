@@ -89,6 +89,7 @@ gestalt_gtest(test_render_vector
   render/vector_svg_test.cpp
   render/vector_painter_test.cpp
   render/vector_heightfield_test.cpp
+  render/vector_zbuffer_test.cpp
 )
 gestalt_gtest(test_render_raster
   render/raster_camera_test.cpp

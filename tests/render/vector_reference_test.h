@@ -73,10 +73,11 @@ struct Agreement {
   double Ratio() const { return total ? double(agree) / total : 1.0; }
 };
 
-// Samples every hidden-line segment and checks its kind against the ray-cast reference, away
+// Samples every hidden-line segment and checks its kind against `hiddenAt(world point)`, away
 // from a `band`-pixel band around the projections of all feature edges other than its own.
-inline Agreement CheckAgainstRayCast(const std::vector<const Mesh*>& objects, const Camera& camera,
-                                     const std::vector<ScreenSegment>& segments, double band = 1.0) {
+template <typename Oracle>
+Agreement CheckAgainst(const std::vector<const Mesh*>& objects, const Camera& camera,
+                       const std::vector<ScreenSegment>& segments, Oracle&& hiddenAt, double band = 1.0) {
   std::vector<std::pair<Vec3, Vec3>> lines;
   for (const FeatureEdge& e : FeatureEdges(objects, camera)) lines.push_back({camera.ToPixel(e.a), camera.ToPixel(e.b)});
   Agreement r;
@@ -86,11 +87,13 @@ inline Agreement CheckAgainstRayCast(const std::vector<const Mesh*>& objects, co
     for (int i = 0; i < n; ++i) {
       const double t = (i + 0.5) / n;
       const Vec3 sp = s.a + t * (s.b - s.a);
-      const Vec2 q = sp.head<2>();
+      const Vec2 q(sp.x(), sp.y());
       // In the band: near any edge that does not contain this sample.
       bool nearOther = false;
-      for (const auto& [a3, b3] : lines) {
-        const Vec2 a = a3.head<2>(), b = b3.head<2>();
+      for (const std::pair<Vec3, Vec3>& line : lines) {
+        const Vec3& a3 = line.first;
+        const Vec3& b3 = line.second;
+        const Vec2 a(a3.x(), a3.y()), b(b3.x(), b3.y());
         const double dist = SegmentDistance(q, a, b);
         if (dist >= band) continue;
         // Its own edge: on it at the same depth; then only its end points are in the band.
@@ -102,11 +105,17 @@ inline Agreement CheckAgainstRayCast(const std::vector<const Mesh*>& objects, co
       }
       if (nearOther) continue;
       ++r.total;
-      const bool hidden = PointHidden(objects, camera, WorldOfScreen(camera, sp));
+      const bool hidden = hiddenAt(WorldOfScreen(camera, sp));
       if (hidden == (s.kind == LineKind::kHidden)) ++r.agree;
     }
   }
   return r;
+}
+
+// The same against the ray-cast reference.
+inline Agreement CheckAgainstRayCast(const std::vector<const Mesh*>& objects, const Camera& camera,
+                                     const std::vector<ScreenSegment>& segments, double band = 1.0) {
+  return CheckAgainst(objects, camera, segments, [&](const Vec3& p) { return PointHidden(objects, camera, p); }, band);
 }
 
 }  // namespace gestalt::testing
