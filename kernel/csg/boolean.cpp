@@ -73,7 +73,22 @@ void Flatten(ExactSurface& s) {
 
 // A position held by two distinct vertices: corefinement's answer where the result touches
 // itself in a point (operands meeting only in a vertex). Sorted with exact comparisons.
+// Also a vertex shared by two fans of triangles (CGAL keeps those in some configurations):
+// its incoming halfedges outnumber the ones met circulating around it.
 std::optional<Vec3> CoincidentVertex(const ExactSurface& s) {
+  std::vector<std::uint32_t> incoming(s.num_vertices(), 0);
+  for (ExactSurface::Halfedge_index h : s.halfedges()) ++incoming[s.target(h).idx()];
+  for (ExactSurface::Vertex_index v : s.vertices()) {
+    std::uint32_t fan = 0;
+    for (ExactSurface::Halfedge_index h : CGAL::halfedges_around_target(s.halfedge(v), s)) {
+      (void)h;
+      ++fan;
+    }
+    if (fan != incoming[v.idx()]) {
+      const ExactPoint& p = s.point(v);
+      return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    }
+  }
   std::vector<ExactSurface::Vertex_index> vs(s.vertices().begin(), s.vertices().end());
   std::sort(vs.begin(), vs.end(), [&](auto a, auto b) { return CGAL::compare_xyz(s.point(a), s.point(b)) == CGAL::SMALLER; });
   for (std::size_t i = 1; i < vs.size(); ++i)
