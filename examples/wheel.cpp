@@ -1,5 +1,6 @@
 // The main job: the lecture's wheel (section 4.3, zeichneRad / zeichneSpeicheReifen), built
-// from a hub and unit cubes placed with a TransformStack, exported as STL, OBJ and PLY.
+// from a hub and unit cubes placed with a TransformStack, exported as STL, OBJ and PLY and
+// drawn as out/wheel.svg (hidden-line) and out/wheel.png (shaded).
 //
 //   example_wheel [--spokes N] [--out DIR]
 //
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "io/mesh_io.h"
+#include "io/render_file.h"
 #include "kernel/core/error.h"
 #include "kernel/core/transform_stack.h"
 #include "kernel/mesh/info.h"

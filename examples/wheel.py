@@ -46,7 +46,7 @@ def build_wheel(spokes=16):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description="The lecture's wheel (section 4.3) as STL, OBJ and PLY.")
+    parser = argparse.ArgumentParser(description="The lecture's wheel (section 4.3) as STL, OBJ and PLY, drawn as SVG and PNG.")
     parser.add_argument("--spokes", type=int, default=16, help="number of spoke/tyre units (default 16)")
     parser.add_argument("--out", default="out", help="output directory (default out)")
     args = parser.parse_args(argv)
@@ -55,10 +55,12 @@ def main(argv=None):
         os.makedirs(args.out, exist_ok=True)
         for ext in ("stl", "obj", "ply"):
             gestalt.write_mesh(wheel, os.path.join(args.out, "wheel." + ext))
+        gestalt.render(wheel, os.path.join(args.out, "wheel.svg"), style="hidden-line")
+        gestalt.render(wheel, os.path.join(args.out, "wheel.png"), style="shaded")
     except gestalt.Error as e:
         print(f"wheel.py: {e}", file=sys.stderr)
         return 2
-    print(f"wheel with {args.spokes} spokes -> {args.out}/wheel.{{stl,obj,ply}}")
+    print(f"wheel with {args.spokes} spokes -> {args.out}/wheel.{{stl,obj,ply,svg,png}}")
     print(gestalt.info_text(wheel), end="")
     return 0
 

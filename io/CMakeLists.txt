@@ -7,6 +7,7 @@ add_library(gestalt_io STATIC
   stl.cpp
   svg_writer.cpp
   png_writer.cpp
+  render_file.cpp
   internal/byte_stream.cpp
   internal/text_scanner.cpp
 )

@@ -1,6 +1,8 @@
 // Bindings of render/camera.h.
 #include "python/common.h"
+#include "io/render_file.h"
 #include "render/camera.h"
+#include "render/framing.h"
 
 namespace gestalt::python {
 
@@ -31,6 +33,31 @@ void BindRender(py::module_& m) {
       .def_property_readonly("width", &Camera::Width, "Width in pixels.")
       .def_property_readonly("height", &Camera::Height, "Height in pixels.")
       .def_property_readonly("is_perspective", &Camera::IsPerspective, "True for a perspective projection.");
+
+  m.def(
+      "render",
+      [](py::object meshes, const std::string& path, const std::string& view, const std::string& style,
+         std::pair<int, int> size, bool perspective) {
+        std::vector<const Mesh*> objects;
+        if (py::isinstance<Mesh>(meshes)) {
+          objects.push_back(&meshes.cast<const Mesh&>());
+        } else {
+          for (py::handle h : meshes) objects.push_back(&h.cast<const Mesh&>());
+        }
+        RenderOptions options;
+        options.towardEye = ParseViewDirection(view);
+        options.style = ParseRenderStyle(style);
+        options.width = size.first;
+        options.height = size.second;
+        options.perspective = perspective;
+        py::gil_scoped_release release;
+        RenderToFile(objects, options, path);
+      },
+      py::arg("meshes"), py::arg("path"), py::kw_only(), py::arg("view") = "iso", py::arg("style") = "hidden-dashed",
+      py::arg("size") = std::pair<int, int>(800, 600), py::arg("perspective") = false,
+      "Draws a Mesh or a list of Meshes (one object each) to path (.svg or .png), as `gestalt render` does.\n"
+      "view: iso, front, back, top, bottom, right, left or 'x,y,z' (direction from the model toward the eye).\n"
+      "style: hidden-line, hidden-dashed, painter or shaded (shaded needs .png). size: (width, height).");
 }
 
 }  // namespace gestalt::python

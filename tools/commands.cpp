@@ -11,21 +11,32 @@
 namespace gestalt::tools {
 namespace {
 
-// Splits arguments into positional ones and flags; refuses flags not in `known`.
-struct Parsed {
-  std::vector<std::string> positional;
-  std::vector<std::pair<std::string, std::string>> flags;  // name, value ("" for a switch)
-  bool Has(const std::string& name) const {
-    for (const auto& f : flags)
-      if (f.first == name) return true;
-    return false;
+void ExpectPositional(const Parsed& p, std::size_t n, const char* what) {
+  if (p.positional.size() != n) throw UsageError(std::string("expected ") + what);
+}
+
+double ParsePositive(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(v > 0.0)) {
+    throw UsageError(flag + " needs a positive number, got '" + text + "'");
   }
-  std::string Value(const std::string& name) const {
-    for (const auto& f : flags)
-      if (f.first == name) return f.second;
-    return {};
-  }
-};
+  return v;
+}
+
+}  // namespace
+
+bool Parsed::Has(const std::string& name) const {
+  for (const auto& f : flags)
+    if (f.first == name) return true;
+  return false;
+}
+
+std::string Parsed::Value(const std::string& name) const {
+  for (const auto& f : flags)
+    if (f.first == name) return f.second;
+  return {};
+}
 
 Parsed Parse(const Args& args, const std::vector<std::string>& switches, const std::vector<std::string>& valued) {
   Parsed p;
@@ -58,21 +69,6 @@ bool WantsHelp(const Args& args, const char* text) {
   }
   return false;
 }
-
-void ExpectPositional(const Parsed& p, std::size_t n, const char* what) {
-  if (p.positional.size() != n) throw UsageError(std::string("expected ") + what);
-}
-
-double ParsePositive(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(v > 0.0)) {
-    throw UsageError(flag + " needs a positive number, got '" + text + "'");
-  }
-  return v;
-}
-
-}  // namespace
 
 int Info(const Args& args) {
   if (WantsHelp(args, "usage: gestalt info FILE [--json]\n"

@@ -16,9 +16,22 @@ struct UsageError : std::runtime_error {
 
 using Args = std::vector<std::string>;
 
+// Splits arguments into positional ones and flags; refuses flags not in `switches` (no value)
+// or `valued` (one value).
+struct Parsed {
+  std::vector<std::string> positional;
+  std::vector<std::pair<std::string, std::string>> flags;  // name, value ("" for a switch)
+  bool Has(const std::string& name) const;
+  std::string Value(const std::string& name) const;
+};
+Parsed Parse(const Args& args, const std::vector<std::string>& switches, const std::vector<std::string>& valued);
+// Prints `text` and returns true when args ask for --help.
+bool WantsHelp(const Args& args, const char* text);
+
 int Info(const Args& args);
 int Convert(const Args& args);
 int Check(const Args& args);
 int Compare(const Args& args);
+int Render(const Args& args);
 
 }  // namespace gestalt::tools

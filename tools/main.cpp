@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "  convert IN OUT [--ascii]    convert between STL, OBJ, PLY, OFF (format from extension)\n"
     "  check FILE                  exit 0 only for a valid closed 2-manifold; else list problems, exit 1\n"
     "  compare A B [--json]        volumes, areas, symmetric Hausdorff distance\n"
+    "  render IN... -o OUT         draw meshes as SVG or PNG (hidden-line, hidden-dashed, painter, shaded)\n"
     "\n"
     "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
 
@@ -35,10 +36,13 @@ int main(int argc, char** argv) {
     if (command == "convert") return Convert(args);
     if (command == "check") return Check(args);
     if (command == "compare") return Compare(args);
+    if (command == "render") return Render(args);
     throw UsageError("unknown command '" + command + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "gestalt %s: %s (see gestalt %s --help)\n", command.c_str(), e.what(),
-                 command == "info" || command == "convert" || command == "check" || command == "compare" ? command.c_str() : "");
+                 command == "info" || command == "convert" || command == "check" || command == "compare" || command == "render"
+                     ? command.c_str()
+                     : "");
   } catch (const gestalt::Error& e) {
     std::fprintf(stderr, "gestalt %s: %s\n", command.c_str(), e.what());
   } catch (const std::bad_alloc&) {

@@ -100,7 +100,7 @@ def test_compare_reports_the_hausdorff_distance_of_a_shifted_cube(cube, tmp_path
     assert c["hausdorff_bound"] <= 1e-4 * c["diagonal"]
 
 
-@pytest.mark.parametrize("command", ["info", "convert", "check", "compare"])
+@pytest.mark.parametrize("command", ["info", "convert", "check", "compare", "render"])
 def test_help_everywhere(command):
     r = run(command, "--help")
     assert r.returncode == 0 and r.stdout.startswith("usage: gestalt " + command)
@@ -122,3 +122,30 @@ def test_errors_are_one_line_with_exit_code_2(tmp_path, cube):
     err = one_line_error(run("info", str(bad)))
     assert "bad.off:4" in err, err
     assert run().returncode == 2
+
+
+@pytest.mark.parametrize("style,ext", [("hidden-line", "svg"), ("hidden-dashed", "svg"), ("painter", "svg"),
+                                       ("hidden-dashed", "png"), ("shaded", "png")])
+def test_render_writes_every_style(cube, tmp_path, style, ext):
+    out = tmp_path / f"cube-{style}.{ext}"
+    r = run("render", str(cube), "-o", str(out), "--style", style, "--view", "iso", "--size", "320x240")
+    assert r.returncode == 0, r.stderr
+    data = out.read_bytes()
+    if ext == "svg":
+        text = data.decode()
+        assert 'width="320"' in text and 'height="240"' in text
+        if style == "painter":
+            assert "<polygon" in text
+        else:
+            assert 'class="visible' in text
+            assert ('class="hidden' in text) == (style == "hidden-dashed")
+    else:
+        assert data[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_render_refuses_bad_arguments(cube, tmp_path):
+    assert "--size" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--size", "0x5"))
+    assert "style" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--style", "fancy"))
+    assert "shaded" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--style", "shaded"))
+    assert ".svg or .png" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.jpg")))
+    assert "view" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--view", "1,2")).lower()
