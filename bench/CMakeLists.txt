@@ -7,3 +7,6 @@ add_executable(bench_render_raster render_raster_bench.cpp)
 target_link_libraries(bench_render_raster PRIVATE gestalt_render gestalt_kernel)
 add_executable(bench_render_hlr render_hlr_bench.cpp)
 target_link_libraries(bench_render_hlr PRIVATE gestalt_kernel gestalt_render gestalt_io)
+# CSG benchmark: the issue's cases with triangle counts, optionally against openscad (--openscad).
+add_executable(bench_csg csg_bench.cpp)
+target_link_libraries(bench_csg PRIVATE gestalt_kernel)

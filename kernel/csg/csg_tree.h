@@ -40,7 +40,7 @@ class CsgCache {
 using CsgProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct CsgEvaluateOptions {
-  CsgProgress progress;        // optional
+  CsgProgress progress = {};   // optional
   CsgCache* cache = nullptr;   // optional, shared across evaluations
   bool parallel = true;        // evaluate operands and balanced unions with TBB
 };
