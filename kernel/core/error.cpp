@@ -6,12 +6,19 @@ namespace {
 std::string Describe(const FileLocation& at, const std::string& message) {
   std::string s = at.file.empty() ? std::string("<input>") : at.file;
   if (at.line > 0) {
-    s += ":" + std::to_string(at.line);
-    if (at.column > 0) s += ":" + std::to_string(at.column);
+    s += ':';
+    s += std::to_string(at.line);
+    if (at.column > 0) {
+      s += ':';
+      s += std::to_string(at.column);
+    }
   } else if (at.hasByteOffset) {
-    s += ": byte " + std::to_string(at.byteOffset);
+    s += ": byte ";
+    s += std::to_string(at.byteOffset);
   }
-  return s + ": " + message;
+  s += ": ";
+  s += message;
+  return s;
 }
 
 }  // namespace
