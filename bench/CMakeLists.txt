@@ -1,3 +1,8 @@
+# Benchmarks: executables that print tables (docs/BENCHMARKS.md quotes them with their commands).
+add_executable(bench_hausdorff hausdorff_bench.cpp)
+target_link_libraries(bench_hausdorff PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
+# CGAL's parallel code paths (Parallel_if_available_tag) need this; CGAL::CGAL alone is serial.
+target_compile_definitions(bench_hausdorff PRIVATE CGAL_LINKED_WITH_TBB)
 add_executable(bench_sphere sphere_bench.cpp)
 target_link_libraries(bench_sphere PRIVATE gestalt_kernel)
 # Mesh file throughput and peak memory, gestalt against OpenMesh's IO (io/README.md).

@@ -30,6 +30,9 @@ add_library(gestalt_kernel STATIC
   mesh/measures.cpp
   mesh/validate.cpp
   mesh/info.cpp
+  mesh/hausdorff.cpp
+  mesh/internal/hausdorff_cells.cpp
+  mesh/internal/triangle_bvh.cpp
   mesh/internal/topology.cpp
   csg/csg_tree.cpp
 )

@@ -37,6 +37,7 @@ set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE
 add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
 set_tests_properties(example_wheel PROPERTIES PASS_REGULAR_EXPRESSION "closed      yes")
 gestalt_gtest(test_primitives mesh/primitives_test.cpp mesh/openscad_primitives_test.cpp)
+gestalt_gtest(test_hausdorff mesh/hausdorff_test.cpp)
 gestalt_gtest(test_io
   io/round_trip_test.cpp
   io/stl_test.cpp
