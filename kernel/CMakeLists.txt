@@ -49,6 +49,7 @@ add_library(gestalt_kernel_cgal STATIC
   csg/boolean.cpp
   csg/coplanar_merge.cpp
   csg/hull.cpp
+  csg/rounding.cpp
 )
 target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
 target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)

@@ -106,4 +106,5 @@ gestalt_gtest(test_csg
   hard/csg_menger_test.cpp
   hard/csg_fuzz_test.cpp
   hard/csg_bad_input_test.cpp
+  hard/csg_rounding_test.cpp
 )

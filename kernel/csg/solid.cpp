@@ -22,12 +22,6 @@ namespace gestalt {
 namespace internal {
 namespace {
 
-double Rounded(const Epeck::FT& x) {
-  const std::pair<double, double> i = CGAL::to_interval(x);
-  if (i.first == i.second) return i.first;
-  return CGAL::to_double(x.exact());
-}
-
 // What the first defect of a kind says about the mesh as a whole.
 const char* MeshProblem(DefectKind k) {
   switch (k) {
@@ -47,25 +41,7 @@ const char* MeshProblem(DefectKind k) {
 }  // namespace
 
 const Mesh& ExactSolid::Rounded() const {
-  std::call_once(roundedOnce_, [this] {
-    Mesh m;
-    m.positions.reserve(surface.number_of_vertices());
-    for (ExactSurface::Vertex_index v : surface.vertices()) {
-      const ExactPoint& p = surface.point(v);
-      m.positions.emplace_back(internal::Rounded(p.x()), internal::Rounded(p.y()), internal::Rounded(p.z()));
-    }
-    auto [ids, hasIds] = surface.property_map<ExactSurface::Face_index, std::uint32_t>(kFaceIdProperty);
-    m.triangles.reserve(surface.number_of_faces());
-    m.faceIds.reserve(surface.number_of_faces());
-    for (ExactSurface::Face_index f : surface.faces()) {
-      Triangle t;
-      int i = 0;
-      for (ExactSurface::Vertex_index v : CGAL::vertices_around_face(surface.halfedge(f), surface)) t[i++] = v.idx();
-      m.triangles.push_back(t);
-      m.faceIds.push_back(hasIds ? ids[f] : 0u);
-    }
-    rounded_ = std::move(m);
-  });
+  std::call_once(roundedOnce_, [this] { rounded_ = RoundToMesh(surface); });
   return rounded_;
 }
 

@@ -46,6 +46,10 @@ std::shared_ptr<const ExactSolid> MakeExactSolid(ExactSurface&& surface);
 // The exact surface of a checked mesh (unused vertices dropped; face ids copied, or 0).
 ExactSurface ToExactSurface(const Mesh& mesh);
 
+// The surface rounded to doubles (faceIds filled), repaired where rounding broke it: never an
+// invalid solid; GeometryError when it cannot be repaired (kernel/csg/rounding.cpp).
+Mesh RoundToMesh(const ExactSurface& surface);
+
 // Merges coplanar neighbouring triangles into planar faces and re-triangulates each face with
 // no more triangles than it needs (kernel/csg/coplanar_merge.cpp). Exact predicates only.
 void MergeCoplanarFaces(ExactSurface& surface);
