@@ -29,6 +29,14 @@ gestalt_require(draco_FOUND "Draco" libdraco-dev)
 find_package(PNG QUIET)
 gestalt_require(PNG_FOUND "libpng" libpng-dev)
 
+# Clipper 6.4 (2D booleans and offsets): Debian ships a pkg-config file, no CMake config.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(POLYCLIPPING QUIET IMPORTED_TARGET polyclipping)
+endif()
+gestalt_require(POLYCLIPPING_FOUND "Clipper (polyclipping)" libpolyclipping-dev)
+add_library(Polyclipping::polyclipping ALIAS PkgConfig::POLYCLIPPING)
+
 # OpenVDB ships only a find module, and that module sets BUILD_SHARED_LIBS ON in our scope.
 list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
 find_package(OpenVDB QUIET)

@@ -10,6 +10,9 @@ add_library(gestalt_io STATIC
   render_file.cpp
   internal/byte_stream.cpp
   internal/text_scanner.cpp
+  internal/csg_syntax.cpp
+  csg_reader.cpp
+  read_input.cpp
 )
 target_link_libraries(gestalt_io PUBLIC gestalt_kernel gestalt_render)
 target_link_libraries(gestalt_io PRIVATE PNG::PNG)

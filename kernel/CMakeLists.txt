@@ -35,11 +35,13 @@ add_library(gestalt_kernel STATIC
   mesh/internal/triangle_bvh.cpp
   mesh/internal/topology.cpp
   csg/csg_tree.cpp
+  shape2d/shape2d.cpp
+  shape2d/extrude.cpp
 )
 target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gestalt_kernel
   PUBLIC Eigen3::Eigen
-  PRIVATE TBB::tbb)
+  PRIVATE TBB::tbb Polyclipping::polyclipping)
 
 # The translation units that include CGAL (50-80 s each to compile here) form their own
 # library, so nothing else pays for CGAL's headers. Linked PRIVATE into the kernel.
@@ -49,6 +51,7 @@ add_library(gestalt_kernel_cgal STATIC
   csg/boolean.cpp
   csg/coplanar_merge.cpp
   csg/hull.cpp
+  shape2d/triangulate.cpp
   csg/rounding.cpp
 )
 target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)

@@ -108,3 +108,8 @@ gestalt_gtest(test_csg
   hard/csg_bad_input_test.cpp
   hard/csg_rounding_test.cpp
 )
+gestalt_gtest(test_shape2d
+  shape2d/shape2d_test.cpp
+  shape2d/extrude_test.cpp
+)
+gestalt_gtest(test_csg_reader io/csg_reader_test.cpp)

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "io/mesh_io.h"
+#include "io/read_input.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/info.h"
 #include "kernel/mesh/validate.h"
@@ -78,7 +79,7 @@ int Info(const Args& args) {
     return 0;
   const Parsed p = Parse(args, {"--json"}, {});
   ExpectPositional(p, 1, "one mesh file");
-  const MeshInfo info = ComputeInfo(ReadMesh(p.positional[0]));
+  const MeshInfo info = ComputeInfo(ReadAnyMesh(p.positional[0]));
   if (p.Has("--json")) {
     std::printf("%s\n", ToJson(info).c_str());
   } else {
@@ -88,14 +89,18 @@ int Info(const Args& args) {
 }
 
 int Convert(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii]\n"
-                      "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off).\n"
+  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T]\n"
+                      "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off; IN may also be an\n"
+                      "OpenSCAD .csg file, evaluated with OpenSCAD's $fn/$fa/$fs tessellation, or with gestalt's own\n"
+                      "within chordal tolerance T when --tolerance is given).\n"
                       "STL and PLY are written binary unless --ascii is given.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--ascii"}, {});
+  const Parsed p = Parse(args, {"--ascii"}, {"--tolerance"});
   ExpectPositional(p, 2, "an input and an output file");
   MeshFormatFromPath(p.positional[1]);  // refuse an unknown output format before reading
-  const Mesh mesh = ReadMesh(p.positional[0]);
+  InputOptions input;
+  if (p.Has("--tolerance")) input.tolerance = ParsePositive("--tolerance", p.Value("--tolerance"));
+  const Mesh mesh = ReadAnyMesh(p.positional[0], input);
   WriteMesh(mesh, p.positional[1], {.binary = !p.Has("--ascii")});
   return 0;
 }
@@ -108,7 +113,7 @@ int Check(const Args& args) {
     return 0;
   const Parsed p = Parse(args, {}, {});
   ExpectPositional(p, 1, "one mesh file");
-  const Mesh mesh = ReadMesh(p.positional[0]);
+  const Mesh mesh = ReadAnyMesh(p.positional[0]);
   const ValidationReport r = Validate(mesh);
   if (r.ValidSolid()) {
     std::printf("%s: valid closed 2-manifold (%zu vertices, %zu triangles)\n", p.positional[0].c_str(),
@@ -143,8 +148,8 @@ int Compare(const Args& args) {
   ExpectPositional(p, 2, "two mesh files");
   HausdorffOptions options;
   if (p.Has("--rel-error")) options.relativeError = ParsePositive("--rel-error", p.Value("--rel-error"));
-  const Mesh a = ReadMesh(p.positional[0]);
-  const Mesh b = ReadMesh(p.positional[1]);
+  const Mesh a = ReadAnyMesh(p.positional[0]);
+  const Mesh b = ReadAnyMesh(p.positional[1]);
   if (a.Empty() || b.Empty()) throw InvalidInput("compare: " + p.positional[a.Empty() ? 0 : 1] + " has no triangles");
   const MeshComparison c = Compare(a, b, options);
   if (p.Has("--json")) {

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "io/mesh_io.h"
+#include "io/read_input.h"
 #include "io/render_file.h"
 #include "render/framing.h"
 #include "tools/commands.h"
@@ -48,7 +49,7 @@ int Render(const Args& args) {
   if (p.Has("--size")) ParseSize(p.Value("--size"), options.width, options.height);
   options.perspective = p.Has("--perspective");
   std::vector<Mesh> meshes;
-  for (const std::string& in : p.positional) meshes.push_back(ReadMesh(in));
+  for (const std::string& in : p.positional) meshes.push_back(ReadAnyMesh(in));
   std::vector<const Mesh*> objects;
   for (const Mesh& m : meshes) objects.push_back(&m);
   RenderToFile(objects, options, p.Value("-o"));

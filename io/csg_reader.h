@@ -1,0 +1,58 @@
+// OpenSCAD .csg files: what `openscad -o x.csg` writes, read into a CSG tree (3D) or a Shape2d
+// (2D) and evaluated.
+//
+// Nodes: group, union, difference, intersection, multmatrix, color, render, cube, sphere,
+// cylinder, polyhedron, square, circle, polygon, linear_extrude, rotate_extrude, hull, offset,
+// minkowski (operands that are convex: the hull of the pairwise vertex sums; others are
+// refused), import of STL and OFF (a relative path against the .csg file's folder). Modifiers:
+// '%' (background) and '*' (disabled) subtrees are left out, as OpenSCAD renders them; '#' and
+// '!' are read as plain nodes. Circles, spheres, cylinders and extrusions follow OpenSCAD
+// 2021.01's $fn / $fa / $fs rules vertex for vertex, so a file gives the vertices OpenSCAD
+// gives; `CsgReadOptions::tolerance` > 0 switches to gestalt's error-driven tessellation
+// (primitives.h with Tolerance::Chordal(tolerance); circles, arcs of offset(r), rotate_extrude
+// and twisted linear_extrude with chords within it).
+//
+// Errors: a malformed file, an unknown node or argument, a wrong argument type or value give a
+// ParseError at file:line:column saying what was expected; nodes gestalt does not implement
+// (text, surface, projection, import of DXF / SVG, resize, ...) a ParseError starting
+// "unsupported:". A boolean that cannot give a valid solid is a GeometryError naming the node
+// and its place. No input crashes the reader.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "kernel/csg/csg_tree.h"
+#include "kernel/mesh/mesh.h"
+#include "kernel/shape2d/shape2d.h"
+
+namespace gestalt {
+
+struct CsgReadOptions {
+  double tolerance = 0.0;  // > 0: our own tessellation with this chordal tolerance
+  CsgCache* cache = nullptr;  // optional, shared between evaluations
+};
+
+// What a .csg file describes. OpenSCAD renders one dimension: a top level of only 2D
+// nodes is a 2D design (`shape`), otherwise 3D (`tree`); mixing them is an error.
+struct CsgDesign {
+  enum class Dimension { kEmpty, k2d, k3d };
+  Dimension dimension = Dimension::kEmpty;
+  CsgTree tree;   // for k3d: built, not yet evaluated
+  Shape2d shape;  // for k2d
+};
+
+// Parses and builds (3D subtrees are evaluated only where a 2D or hull / minkowski operation
+// needs them). `name` names the file in errors; relative imports are resolved against
+// `baseDirectory`.
+CsgDesign ReadCsgDesign(const std::string& path, const CsgReadOptions& options = {});
+CsgDesign ReadCsgDesignFromMemory(std::string_view text, const std::string& name, const std::string& baseDirectory,
+                                  const CsgReadOptions& options = {});
+
+// The evaluated 3D result. A 2D design is refused with InvalidInput ("... is a 2D design; a
+// 3D mesh needs linear_extrude or rotate_extrude"); an empty design gives the empty solid.
+Solid ReadCsgSolid(const std::string& path, const CsgReadOptions& options = {});
+Solid EvaluateCsgDesign(const CsgDesign& design, const std::string& name, const CsgReadOptions& options = {});
+Mesh ReadCsgMesh(const std::string& path, const CsgReadOptions& options = {});
+
+}  // namespace gestalt

@@ -1,0 +1,50 @@
+// The syntax of OpenSCAD .csg files (what `openscad -o x.csg` writes): a tree of module
+// calls `[modifiers] name(arguments) { children }` or `... ;`, arguments `name = value` or
+// positional, values numbers, true / false / undef, strings and vectors. Comments (// and
+// /* */) are skipped. Every node and value keeps its line and column for error messages.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gestalt::internal {
+
+struct CsgPlace {
+  std::uint64_t line = 0;
+  std::uint64_t column = 0;
+};
+
+struct CsgValue {
+  enum class Kind { kNumber, kBool, kUndef, kString, kVector };
+  Kind kind = Kind::kUndef;
+  double number = 0.0;
+  bool boolean = false;
+  std::string text;
+  std::vector<CsgValue> items;
+  CsgPlace place;
+};
+const char* ToString(CsgValue::Kind kind);
+
+struct CsgArgument {
+  std::string name;  // empty for a positional argument
+  CsgValue value;
+  CsgPlace place;
+};
+
+struct CsgNode {
+  std::string name;
+  char modifier = 0;  // one of % # ! * or 0
+  std::vector<CsgArgument> arguments;
+  std::vector<CsgNode> children;
+  CsgPlace place;
+};
+
+// Parses a whole file into its top-level nodes; throws ParseError at file:line:column naming
+// what was expected. Nesting deeper than kMaxCsgDepth is refused (no stack overflow).
+inline constexpr int kMaxCsgDepth = 10000;
+std::vector<CsgNode> ParseCsg(std::string_view text, const std::string& name);
+
+}  // namespace gestalt::internal

@@ -1,0 +1,20 @@
+// Reading any supported input into a Mesh: mesh files (mesh_io.h) and OpenSCAD .csg designs
+// (csg_reader.h, evaluated). What the `gestalt` commands read.
+#pragma once
+
+#include <string>
+
+#include "kernel/mesh/mesh.h"
+
+namespace gestalt {
+
+struct InputOptions {
+  double tolerance = 0.0;  // .csg only: > 0 uses gestalt's tessellation (CsgReadOptions)
+};
+
+// True when the path names a .csg file (case-insensitive extension).
+bool IsCsgPath(const std::string& path);
+// ReadCsgMesh for .csg, ReadMesh for everything else.
+Mesh ReadAnyMesh(const std::string& path, const InputOptions& options = {});
+
+}  // namespace gestalt

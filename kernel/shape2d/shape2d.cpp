@@ -1,0 +1,272 @@
+// Shape2d through Clipper 6.4 (libpolyclipping): fixed-point conversion, booleans, offsets.
+#include "kernel/shape2d/shape2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <polyclipping/clipper.hpp>
+
+#include "kernel/core/error.h"
+#include "kernel/core/tolerance.h"
+
+namespace gestalt {
+namespace {
+
+namespace cl = ClipperLib;
+constexpr double kPi = 3.14159265358979323846;
+
+// Coordinates beyond this (in grid units) are refused: Clipper's own limit is 2^62.
+constexpr double kMaxGridCoordinate = 4.0e18;
+
+cl::cInt ToGrid(double v, const Grid2d& grid, const char* where) {
+  const double s = std::round(v * grid.scale);
+  if (!std::isfinite(s) || std::fabs(s) > kMaxGridCoordinate) {
+    throw InvalidInput(std::string(where) + ": coordinate " + std::to_string(v) +
+                       " is not finite or beyond the 2D grid's range (scale " + std::to_string(grid.scale) + ")");
+  }
+  return static_cast<cl::cInt>(s);
+}
+
+void CheckGrid(const Grid2d& grid, const char* where) {
+  if (!(grid.scale > 0.0) || !std::isfinite(grid.scale)) {
+    throw InvalidInput(std::string(where) + ": Grid2d.scale must be positive and finite");
+  }
+}
+
+cl::Paths ToPaths(const Shape2d& shape, const Grid2d& grid, const char* where) {
+  cl::Paths paths;
+  paths.reserve(shape.Contours().size());
+  for (const Contour2d& c : shape.Contours()) {
+    cl::Path p;
+    p.reserve(c.size());
+    for (const Vec2& v : c) p.emplace_back(ToGrid(v.x(), grid, where), ToGrid(v.y(), grid, where));
+    if (p.size() >= 3) paths.push_back(std::move(p));
+  }
+  return paths;
+}
+
+Shape2d FromPaths(const cl::Paths& paths, const Grid2d& grid) {
+  std::vector<Contour2d> contours;
+  contours.reserve(paths.size());
+  for (const cl::Path& p : paths) {
+    if (p.size() < 3) continue;
+    Contour2d c;
+    c.reserve(p.size());
+    for (const cl::IntPoint& q : p) c.emplace_back(double(q.X) / grid.scale, double(q.Y) / grid.scale);
+    contours.push_back(std::move(c));
+  }
+  return Shape2d(std::move(contours));
+}
+
+// Runs one Clipper operation; Clipper reports trouble by throwing clipperException.
+Shape2d Clip(const cl::Paths& subject, const cl::Paths& clip, cl::ClipType type, cl::PolyFillType fill,
+             const Grid2d& grid, const char* where) {
+  cl::Clipper c;
+  c.StrictlySimple(true);
+  cl::Paths out;
+  try {
+    c.AddPaths(subject, cl::ptSubject, true);
+    if (!clip.empty()) c.AddPaths(clip, cl::ptClip, true);
+    if (!c.Execute(type, out, fill, fill)) throw GeometryError(std::string(where) + ": Clipper failed");
+  } catch (const cl::clipperException& e) {
+    throw InvalidInput(std::string(where) + ": " + e.what());
+  }
+  return FromPaths(out, grid);
+}
+
+double ContourArea(const Contour2d& c) {
+  double a = 0.0;
+  for (std::size_t i = 0, n = c.size(); i < n; ++i) {
+    const Vec2& p = c[i];
+    const Vec2& q = c[(i + 1) % n];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+}  // namespace
+
+std::size_t Shape2d::VertexCount() const {
+  std::size_t n = 0;
+  for (const auto& c : contours_) n += c.size();
+  return n;
+}
+
+double Shape2d::Area() const {
+  double a = 0.0;
+  for (const auto& c : contours_) a += ContourArea(c);
+  return a;
+}
+
+BBox Shape2d::Bounds() const {
+  BBox b;
+  for (const auto& c : contours_)
+    for (const Vec2& v : c) b.Add(Vec3(v.x(), v.y(), 0.0));
+  return b;
+}
+
+Shape2d Shape2d::Transformed(const Affine2d& t) const {
+  const bool mirror = t.linear.determinant() < 0.0;
+  std::vector<Contour2d> out = contours_;
+  for (Contour2d& c : out) {
+    for (Vec2& v : c) v = t.linear * v + t.translation;
+    if (mirror) std::reverse(c.begin(), c.end());
+  }
+  return Shape2d(std::move(out));
+}
+
+Shape2d Shape2d::Normalized(const Grid2d& grid) const {
+  CheckGrid(grid, "Shape2d::Normalized");
+  return Clip(ToPaths(*this, grid, "Shape2d::Normalized"), {}, cl::ctUnion, cl::pftNonZero, grid,
+              "Shape2d::Normalized");
+}
+
+Shape2d Union(const Shape2d& a, const Shape2d& b, const Grid2d& grid) {
+  CheckGrid(grid, "Union");
+  return Clip(ToPaths(a, grid, "Union"), ToPaths(b, grid, "Union"), cl::ctUnion, cl::pftNonZero, grid, "Union");
+}
+
+Shape2d Difference(const Shape2d& a, const Shape2d& b, const Grid2d& grid) {
+  CheckGrid(grid, "Difference");
+  return Clip(ToPaths(a, grid, "Difference"), ToPaths(b, grid, "Difference"), cl::ctDifference, cl::pftNonZero,
+              grid, "Difference");
+}
+
+Shape2d Intersection(const Shape2d& a, const Shape2d& b, const Grid2d& grid) {
+  CheckGrid(grid, "Intersection");
+  const cl::Paths pa = ToPaths(a, grid, "Intersection"), pb = ToPaths(b, grid, "Intersection");
+  if (pa.empty() || pb.empty()) return {};
+  return Clip(pa, pb, cl::ctIntersection, cl::pftNonZero, grid, "Intersection");
+}
+
+Shape2d UnionAll(const std::vector<Shape2d>& shapes, const Grid2d& grid) {
+  CheckGrid(grid, "UnionAll");
+  cl::Paths all;
+  for (const Shape2d& s : shapes) {
+    cl::Paths p = ToPaths(s, grid, "UnionAll");
+    all.insert(all.end(), p.begin(), p.end());
+  }
+  return Clip(all, {}, cl::ctUnion, cl::pftNonZero, grid, "UnionAll");
+}
+
+Shape2d Offset(const Shape2d& shape, const OffsetOptions& o, const Grid2d& grid) {
+  CheckGrid(grid, "Offset");
+  if (!std::isfinite(o.amount)) throw InvalidInput("Offset: the amount must be finite");
+  const cl::Paths input = ToPaths(shape.Normalized(grid), grid, "Offset");
+  if (o.amount == 0.0) return FromPaths(input, grid);
+  cl::JoinType join = cl::jtMiter;
+  double arcTolerance = 0.25;  // Clipper's default; only used by jtRound
+  if (o.kind == OffsetOptions::Kind::kRound) {
+    join = cl::jtRound;
+    const double r = std::fabs(o.amount);
+    if (o.chordal > 0.0) {
+      arcTolerance = std::min(o.chordal, r);
+    } else {
+      const int n = OpenScadFragmentCount(r, o.fragments);
+      arcTolerance = r * (1.0 - std::cos(kPi / n));  // OpenSCAD: |r| (1 - cos_degrees(180 / n))
+    }
+    arcTolerance *= grid.scale;
+  } else if (o.chamfer) {
+    join = cl::jtSquare;
+  }
+  cl::ClipperOffset co(1000000.0, arcTolerance);
+  cl::Paths out;
+  try {
+    co.AddPaths(input, join, cl::etClosedPolygon);
+    co.Execute(out, o.amount * grid.scale);
+  } catch (const cl::clipperException& e) {
+    throw InvalidInput(std::string("Offset: ") + e.what());
+  }
+  // Clipper's offset output may touch itself; one union makes it simple again.
+  return Clip(out, {}, cl::ctUnion, cl::pftNonZero, grid, "Offset");
+}
+
+Shape2d ConvexHull2d(const Shape2d& shape) {
+  std::vector<Vec2> pts;
+  for (const auto& c : shape.Contours()) pts.insert(pts.end(), c.begin(), c.end());
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return {};
+  // Andrew's monotone chain. The orientation test is the plain double determinant: hull
+  // vertices are input vertices, so a misjudged nearly-collinear point changes the hull by at
+  // most that point's distance from the chord (~1e-16 relative).
+  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Vec2> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  if (hull.size() < 3) return {};
+  return Shape2d({hull});
+}
+
+Shape2d MinkowskiConvex2d(const Shape2d& a, const Shape2d& b) {
+  std::vector<Vec2> sums;
+  for (const auto& ca : a.Contours())
+    for (const Vec2& p : ca)
+      for (const auto& cb : b.Contours())
+        for (const Vec2& q : cb) sums.push_back(p + q);
+  return ConvexHull2d(Shape2d({sums}));
+}
+
+Shape2d Square(const Vec2& size, bool center) {
+  if (!(size.x() > 0.0) || !(size.y() > 0.0) || !size.allFinite()) {
+    throw InvalidInput("Square: size must be positive and finite in x and y");
+  }
+  const Vec2 lo = center ? Vec2(-size / 2.0) : Vec2::Zero();
+  const Vec2 hi = lo + size;
+  return Shape2d({{lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())}});
+}
+
+Shape2d Circle(double r, const OpenScadFragments& fragments) { return Shape2d({OpenScadCircle(r, fragments)}); }
+
+Shape2d Circle(double r, const Tolerance& tol) {
+  CheckTolerance(tol, "Circle");
+  if (!(r > 0.0) || !std::isfinite(r)) throw InvalidInput("Circle: r must be positive and finite");
+  if (!(tol.chordal < r)) throw InvalidInput("Circle: the chordal tolerance must be below the radius");
+  int n = 3;
+  while (r * (1.0 - std::cos(kPi / n)) > tol.chordal || (tol.angle > 0.0 && 2.0 * kPi / n > tol.angle)) {
+    if (++n > eps::kMaxSegments) throw InvalidInput("Circle: the tolerance asks for too many segments");
+  }
+  Contour2d c;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n;
+    c.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return Shape2d({c});
+}
+
+Shape2d Polygon(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& paths, const Grid2d& grid) {
+  CheckGrid(grid, "Polygon");
+  std::vector<Contour2d> contours;
+  auto point = [&](long i) {
+    if (i < 0 || std::size_t(i) >= points.size()) {
+      throw InvalidInput("Polygon: path index " + std::to_string(i) + " out of range (" +
+                         std::to_string(points.size()) + " points)");
+    }
+    return points[std::size_t(i)];
+  };
+  if (paths.empty()) {
+    contours.push_back(points);
+  } else {
+    for (const auto& path : paths) {
+      Contour2d c;
+      for (int i : path) c.push_back(point(i));
+      contours.push_back(std::move(c));
+    }
+  }
+  return Clip(ToPaths(Shape2d(std::move(contours)), grid, "Polygon"), {}, cl::ctUnion, cl::pftEvenOdd, grid, "Polygon");
+}
+
+}  // namespace gestalt
