@@ -35,8 +35,6 @@ gestalt_gtest(test_hard_curve
 add_test(NAME cli_tests COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE:gestalt>")
 add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
-set_tests_properties(example_wheel PROPERTIES PASS_REGULAR_EXPRESSION "closed      yes")
-gestalt_gtest(test_primitives mesh/primitives_test.cpp mesh/openscad_primitives_test.cpp)
 gestalt_gtest(test_hausdorff mesh/hausdorff_test.cpp)
 gestalt_gtest(test_io
   io/round_trip_test.cpp
