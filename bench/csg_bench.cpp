@@ -1,7 +1,8 @@
 // CSG benchmark: the cases, time and triangles out, optionally side by side with
 // OpenSCAD 2021.01 on the same parts (its CGAL Nef backend; wall time of `openscad -o x.stl`).
 // Run: build/bench/bench_csg [--openscad] [--level4] [--1000]
-// Times are for the booleans only (the operands are made and checked as Solids beforehand).
+// Times are for the booleans and the exit to a double Mesh (Solid::ToMesh: rounding, checked
+// and repaired to a valid solid); the operands are made and checked as Solids beforehand.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -58,7 +59,10 @@ void Print(const Row& r) {
 Row Measure(const std::string& name, const CsgTree& tree) {
   Row r{name};
   Solid s;
-  r.seconds = Seconds([&] { s = tree.Evaluate(); });
+  r.seconds = Seconds([&] {
+    s = tree.Evaluate();
+    (void)s.ToMesh();
+  });
   r.triangles = s.TriangleCount();
   r.valid = Validate(s.ToMesh()).ValidSolid();
   return r;

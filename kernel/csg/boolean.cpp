@@ -33,20 +33,47 @@ using FaceDescriptor = ExactSurface::Face_index;
 
 struct IdState {
   const ExactSurface* first = nullptr;
-  FaceIdMap firstIds, secondIds;
-  std::uint32_t pending = 0;
+  FaceIdMap firstIds, secondIds, firstPlanes, secondPlanes;
+  std::uint32_t pending = 0, pendingPlane = kUnknownPlane;
   FaceIdMap& Of(const ExactSurface& m) { return &m == first ? firstIds : secondIds; }
+  FaceIdMap& PlanesOf(const ExactSurface& m) { return &m == first ? firstPlanes : secondPlanes; }
 };
 
-// Carries face ids through the corefinement (copied by value inside CGAL: shares its state).
+// Carries face ids and plane classes through the corefinement (copied by value inside CGAL:
+// shares its state). A split face's pieces lie in its plane: they inherit its class, or,
+// when it had none, get a fresh one.
 struct IdVisitor : PMP::Corefinement::Default_visitor<ExactSurface> {
   std::shared_ptr<IdState> state;
-  void before_subface_creations(FaceDescriptor f, ExactSurface& tm) { state->pending = state->Of(tm)[f]; }
-  void after_subface_created(FaceDescriptor f, ExactSurface& tm) { state->Of(tm)[f] = state->pending; }
+  std::shared_ptr<std::uint32_t> nextPlane;
+  void before_subface_creations(FaceDescriptor f, ExactSurface& tm) {
+    state->pending = state->Of(tm)[f];
+    std::uint32_t& p = state->PlanesOf(tm)[f];
+    if (p == kUnknownPlane) p = (*nextPlane)++;
+    state->pendingPlane = p;
+  }
+  void after_subface_created(FaceDescriptor f, ExactSurface& tm) {
+    state->Of(tm)[f] = state->pending;
+    state->PlanesOf(tm)[f] = state->pendingPlane;
+  }
   void after_face_copy(FaceDescriptor fOld, const ExactSurface& src, FaceDescriptor fNew, ExactSurface& tgt) {
     state->Of(tgt)[fNew] = state->Of(src)[fOld];
+    state->PlanesOf(tgt)[fNew] = state->PlanesOf(src)[fOld];
   }
 };
+
+// Renumbers the second operand's plane classes after the first's; returns the next free one.
+std::uint32_t SeparatePlanes(FaceIdMap& first, const ExactSurface& a, FaceIdMap& second, const ExactSurface& b) {
+  std::uint32_t n = 0;
+  for (FaceDescriptor f : a.faces())
+    if (first[f] != kUnknownPlane) n = std::max(n, first[f] + 1);
+  std::uint32_t m = n;
+  for (FaceDescriptor f : b.faces())
+    if (second[f] != kUnknownPlane) {
+      second[f] += n;
+      m = std::max(m, second[f] + 1);
+    }
+  return m;
+}
 
 enum class Op { kUnion, kIntersection, kDifference };
 
@@ -107,6 +134,10 @@ Solid Corefine(Op op, const Solid& a, const Solid& b) {
   visitor.state->first = &sa;
   visitor.state->firstIds = FaceIds(sa);
   visitor.state->secondIds = FaceIds(sb);
+  visitor.state->firstPlanes = PlaneIds(sa);
+  visitor.state->secondPlanes = PlaneIds(sb);
+  visitor.nextPlane = std::make_shared<std::uint32_t>(
+      SeparatePlanes(visitor.state->firstPlanes, sa, visitor.state->secondPlanes, sb));
   const auto np = CGAL::parameters::visitor(visitor);
   bool ok = false;
   switch (op) {

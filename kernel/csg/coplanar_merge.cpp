@@ -119,8 +119,10 @@ void MergeCoplanarFaces(ExactSurface& s) {
   const std::size_t faceCount = s.number_of_faces();
   if (faceCount < 3) return;
   FaceIdMap ids = FaceIds(s);
+  FaceIdMap planes = PlaneIds(s);
 
-  // 1. Regions.
+  // 1. Regions. Faces of one known plane class are coplanar and, in a valid solid, on
+  // opposite sides of a shared edge (else they would overlap): no predicate needed.
   UnionFind regions(faceCount);
   bool anyMerged = false;
   for (ExactSurface::Edge_index e : s.edges()) {
@@ -128,6 +130,10 @@ void MergeCoplanarFaces(ExactSurface& s) {
     if (s.is_border(h) || s.is_border(o)) continue;
     const FaceIndex f1 = s.face(h), f2 = s.face(o);
     if (ids[f1] != ids[f2]) continue;
+    if (planes[f1] != kUnknownPlane && planes[f1] == planes[f2]) {
+      anyMerged |= regions.Unite(f1.idx(), f2.idx());
+      continue;
+    }
     const ExactPoint& u = s.point(s.source(h));
     const ExactPoint& v = s.point(s.target(h));
     const ExactPoint& a = s.point(s.target(s.next(h)));
@@ -135,9 +141,11 @@ void MergeCoplanarFaces(ExactSurface& s) {
     if (!CGAL::coplanar(u, v, a, b) || CGAL::coplanar_orientation(u, v, a, b) != CGAL::NEGATIVE) continue;
     anyMerged |= regions.Unite(f1.idx(), f2.idx());
   }
-  if (!anyMerged) return;
   std::vector<std::uint32_t> regionOf(faceCount);
   for (FaceIndex f : s.faces()) regionOf[f.idx()] = regions.Find(f.idx());
+  // Each region is one plane class from now on (numbered by its root face).
+  for (FaceIndex f : s.faces()) planes[f] = regionOf[f.idx()];
+  if (!anyMerged) return;
   auto region = [&](HalfedgeIndex h) { return s.is_border(h) ? UINT32_MAX : regionOf[s.face(h).idx()]; };
 
   // 2. Removable vertices.
@@ -184,6 +192,7 @@ void MergeCoplanarFaces(ExactSurface& s) {
     for (VertexIndex v : CGAL::vertices_around_face(s.halfedge(f), s)) t[i++] = newIndex[v.idx()];
     out.triangles.push_back(t);
     out.faceIds.push_back(ids[f]);
+    out.planes.push_back(r);
   }
 
   try {
@@ -224,6 +233,7 @@ void MergeCoplanarFaces(ExactSurface& s) {
         if (reversed) std::swap(t[1], t[2]);
         out.triangles.push_back(t);
         out.faceIds.push_back(ids[ref]);
+        out.planes.push_back(r);
       }
     }
     ExactSurface merged = FromArrays(out);

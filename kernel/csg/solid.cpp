@@ -68,12 +68,14 @@ ExactArrays ToArrays(const ExactSurface& s) {
     a.points.push_back(s.point(v));
   }
   auto [ids, hasIds] = s.property_map<ExactSurface::Face_index, std::uint32_t>(kFaceIdProperty);
+  auto [planes, hasPlanes] = s.property_map<ExactSurface::Face_index, std::uint32_t>(kPlaneProperty);
   for (ExactSurface::Face_index f : s.faces()) {
     Triangle t;
     int i = 0;
     for (ExactSurface::Vertex_index v : CGAL::vertices_around_face(s.halfedge(f), s)) t[i++] = index[v.idx()];
     a.triangles.push_back(t);
     a.faceIds.push_back(hasIds ? ids[f] : 0u);
+    a.planes.push_back(hasPlanes ? planes[f] : kUnknownPlane);
   }
   return a;
 }
@@ -85,11 +87,13 @@ ExactSurface FromArrays(const ExactArrays& a) {
   vs.reserve(a.points.size());
   for (const ExactPoint& p : a.points) vs.push_back(s.add_vertex(p));
   FaceIdMap ids = FaceIds(s);
+  FaceIdMap planes = PlaneIds(s);
   for (std::size_t f = 0; f < a.triangles.size(); ++f) {
     const Triangle& t = a.triangles[f];
     const ExactSurface::Face_index face = s.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
     if (face == ExactSurface::null_face()) throw GeometryError("CSG: internal error: a triangle could not be added to the exact mesh (non-manifold)");
     ids[face] = a.faceIds.empty() ? 0u : a.faceIds[f];
+    planes[face] = a.planes.empty() ? kUnknownPlane : a.planes[f];
   }
   return s;
 }

@@ -92,7 +92,11 @@ TEST(CsgTouching, TangentSpheres) {
   // so spheres at distance 2r touch in exactly one point.
   const Solid a(OpenScadSphere(1.0, {.fn = 10}));
   const Solid b = a.Transformed(Transform::Translate({2, 0, 0}));
-  EXPECT_NE(UnionError(a, b).find("2-manifold"), std::string::npos);
+  // The union is two shells touching in one point: not a 2-manifold, refused naming the point
+  // (kernel/csg/README.md, "Touching in a point or along an edge").
+  const std::string e = UnionError(a, b);
+  EXPECT_NE(e.find("2-manifold"), std::string::npos) << e;
+  EXPECT_NE(e.find("at the vertex (1, 0, 0)"), std::string::npos) << e;
   EXPECT_TRUE((a & b).Empty());
   ExpectSolid(a - b, a.Volume(), 1e-15, "difference");
   // Slightly overlapping: a lens, symmetric about x = 0.99.
@@ -101,6 +105,31 @@ TEST(CsgTouching, TangentSpheres) {
   ExpectSolid(u, 2 * a.Volume() - i.Volume(), 1e-13, "overlapping union");
   EXPECT_TRUE(Validate(i.ToMesh()).ValidSolid());
   EXPECT_GT(i.Volume(), 0.0);
+}
+
+TEST(CsgTouching, APointTouchingTheInsideOfAFace) {
+  // Given an octahedron standing on its lower corner, placed exactly on the flat top cap of an
+  // OpenSCAD sphere (caps are polygons, so the contact point is inside a face, not a vertex):
+  // the union is refused, the intersection is empty, the difference leaves the sphere.
+  const Solid sphere(OpenScadSphere(1.0, {.fn = 10}));
+  const double top = sphere.Bounds().max.z();
+  EXPECT_EQ(top, sphere.ToMesh().Bounds().max.z());  // the cap's height is a double: exact contact
+  const std::vector<Vec3> corners = {{0, 0, top},      {0.25, 0, top + 0.25}, {-0.25, 0, top + 0.25},
+                                     {0, 0.25, top + 0.25}, {0, -0.25, top + 0.25}, {0, 0, top + 0.5}};
+  const Solid octahedron = ConvexHull(corners);
+  ASSERT_FALSE(octahedron.Empty());
+  const std::string e = UnionError(sphere, octahedron);
+  EXPECT_NE(e.find("not be a 2-manifold"), std::string::npos) << e;
+  EXPECT_TRUE((sphere & octahedron).Empty());
+  ExpectSolid(sphere - octahedron, sphere.Volume(), 1e-15, "difference");
+  // Lifted by 1e-12 the two are disjoint and unite; lowered by 1e-12 they overlap and unite.
+  for (double dz : {1e-12, -1e-12}) {
+    SCOPED_TRACE(dz);
+    const Solid o = octahedron.Transformed(Transform::Translate({0, 0, dz}));
+    const Solid u = sphere + o;
+    ExpectSolid(u, sphere.Volume() + o.Volume() - (sphere & o).Volume(), 1e-14, "union");
+    EXPECT_EQ(ComputeTopology(u.ToMesh()).components, dz > 0 ? 2u : 1u);
+  }
 }
 
 TEST(CsgCoplanar, PocketFlushWithAFace) {

@@ -2,6 +2,7 @@
 // transformed, joined and rebuilt. Internal to the CGAL translation units of kernel/csg.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,22 @@ struct ExactArrays {
   std::vector<ExactPoint> points;
   std::vector<Triangle> triangles;
   std::vector<std::uint32_t> faceIds;  // one per triangle
+  std::vector<std::uint32_t> planes;   // one per triangle, or empty (all kUnknownPlane)
+
+  std::uint32_t PlaneCount() const {
+    std::uint32_t n = 0;
+    for (std::uint32_t p : planes)
+      if (p != kUnknownPlane) n = std::max(n, p + 1);
+    return n;
+  }
 
   void Append(const ExactArrays& o) {
+    const std::uint32_t planeOffset = PlaneCount();
+    planes.resize(triangles.size(), kUnknownPlane);
+    for (std::size_t f = 0; f < o.triangles.size(); ++f) {
+      const std::uint32_t p = o.planes.empty() ? kUnknownPlane : o.planes[f];
+      planes.push_back(p == kUnknownPlane ? p : p + planeOffset);
+    }
     const auto offset = static_cast<std::uint32_t>(points.size());
     points.insert(points.end(), o.points.begin(), o.points.end());
     for (const Triangle& t : o.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});

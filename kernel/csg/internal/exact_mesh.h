@@ -21,10 +21,21 @@ using ExactSurface = CGAL::Surface_mesh<ExactPoint>;
 using FaceIdMap = ExactSurface::Property_map<ExactSurface::Face_index, std::uint32_t>;
 
 inline constexpr const char* kFaceIdProperty = "f:gestalt_id";
+// Plane classes: faces with the same known class lie exactly in one plane (pieces of one
+// input face, or of one merged planar face), so coplanar merging needs no predicate for
+// them. kUnknownPlane: no such knowledge (each face its own class). Classes are local to one
+// surface; booleans and joins renumber them.
+inline constexpr const char* kPlaneProperty = "f:gestalt_plane";
+inline constexpr std::uint32_t kUnknownPlane = UINT32_MAX;
 
 // The face-id map of `m`, added (filled with 0) when missing.
 inline FaceIdMap FaceIds(ExactSurface& m) {
   return m.add_property_map<ExactSurface::Face_index, std::uint32_t>(kFaceIdProperty, 0).first;
+}
+
+// The plane-class map of `m`, added (filled with kUnknownPlane) when missing.
+inline FaceIdMap PlaneIds(ExactSurface& m) {
+  return m.add_property_map<ExactSurface::Face_index, std::uint32_t>(kPlaneProperty, kUnknownPlane).first;
 }
 
 // The exact solid: immutable once built and shared between Solids. The rounded Mesh is made
