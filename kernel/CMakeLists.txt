@@ -37,6 +37,8 @@ add_library(gestalt_kernel STATIC
   csg/csg_tree.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
+  scene/shape.cpp
+  scene/scene.cpp
 )
 target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gestalt_kernel

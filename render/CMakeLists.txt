@@ -13,6 +13,7 @@ add_library(gestalt_render STATIC
   shading.cpp
   view_tolerance.cpp
   zbuffer.cpp
+  scene_render.cpp
 )
 target_link_libraries(gestalt_render PUBLIC gestalt_kernel)
 # Only internal/exact_geometry.cpp includes CGAL (the vector renderer's exact predicates).

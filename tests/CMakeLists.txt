@@ -111,3 +111,7 @@ gestalt_gtest(test_shape2d
   shape2d/extrude_test.cpp
 )
 gestalt_gtest(test_csg_reader io/csg_reader_test.cpp)
+gestalt_gtest(test_render_scene
+  render/scene_view_test.cpp
+  render/wheel_lines_test.cpp
+)
