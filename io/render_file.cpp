@@ -10,6 +10,7 @@
 #include "render/hidden_line.h"
 #include "render/painter.h"
 #include "render/raster_lines.h"
+#include "render/scene_render.h"
 #include "render/zbuffer.h"
 
 namespace gestalt {
@@ -69,8 +70,9 @@ const char* Name(RenderStyle style) {
   return "hidden-dashed";
 }
 
-Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const RenderOptions& options) {
-  const Camera camera = FrameAll(objects, options);
+namespace {
+
+Drawing DrawingFor(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
   HiddenLineOptions lines;
   switch (options.style) {
     case RenderStyle::kHiddenLine:
@@ -85,31 +87,70 @@ Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const RenderOptio
   throw InvalidInput("render: the shaded style makes an image, not a drawing (write .png)");
 }
 
-Image RenderImage(const std::vector<const Mesh*>& objects, const RenderOptions& options) {
+Image ImageFor(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
   if (options.style != RenderStyle::kShaded) {
-    const Drawing d = RenderDrawing(objects, options);
+    const Drawing d = DrawingFor(objects, camera, options);
     Image image(options.width, options.height, Color{1, 1, 1, 1});
     Rasterise(d, image);
     return image;
   }
-  const Camera camera = FrameAll(objects, options);
   ZBuffer z(camera);
   const Lighting light = Lighting::Headlight(options.towardEye, UpForViewDirection(options.towardEye));
   for (const Mesh* m : objects) z.Draw(*m, light, {.shading = Shading::kPhong});
   return z.GetImage();
 }
 
-void RenderToFile(const std::vector<const Mesh*>& objects, const RenderOptions& options, const std::string& path) {
+Camera FrameScene(const Scene& scene, const RenderOptions& o) {
+  const BBox box = scene.Bounds();
+  if (box.Empty()) throw InvalidInput("render: nothing to draw (the scene has no geometry)");
+  return FrameBox(box, o.towardEye, o.width, o.height, {.perspective = o.perspective});
+}
+
+// Writes what `drawing` / `image` make, by the extension of `path`.
+template <typename MakeDrawing, typename MakeImage>
+void WriteByExtension(const std::string& path, const RenderOptions& options, MakeDrawing&& drawing, MakeImage&& image) {
   const std::string ext = Extension(path);
   if (ext == "svg") {
     SvgOptions svg;
     svg.drawHidden = options.style != RenderStyle::kHiddenLine;
-    WriteSvg(path, RenderDrawing(objects, options), svg);
+    WriteSvg(path, drawing(), svg);
   } else if (ext == "png") {
-    WritePng(path, RenderImage(objects, options));
+    WritePng(path, image());
   } else {
     throw InvalidInput("render: cannot tell the picture format of '" + path + "' (use .svg or .png)");
   }
+}
+
+}  // namespace
+
+Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const RenderOptions& options) {
+  return DrawingFor(objects, FrameAll(objects, options), options);
+}
+
+Image RenderImage(const std::vector<const Mesh*>& objects, const RenderOptions& options) {
+  return ImageFor(objects, FrameAll(objects, options), options);
+}
+
+void RenderToFile(const std::vector<const Mesh*>& objects, const RenderOptions& options, const std::string& path) {
+  WriteByExtension(path, options, [&] { return RenderDrawing(objects, options); }, [&] { return RenderImage(objects, options); });
+}
+
+Drawing RenderDrawing(const Scene& scene, const RenderOptions& options) {
+  const Camera camera = FrameScene(scene, options);
+  const SceneMeshes meshes = TessellateForView(scene, camera);
+  Drawing d = DrawingFor(meshes.Objects(), camera, options);
+  d.objects = meshes.names;
+  return d;
+}
+
+Image RenderImage(const Scene& scene, const RenderOptions& options) {
+  const Camera camera = FrameScene(scene, options);
+  const SceneMeshes meshes = TessellateForView(scene, camera);
+  return ImageFor(meshes.Objects(), camera, options);
+}
+
+void RenderToFile(const Scene& scene, const RenderOptions& options, const std::string& path) {
+  WriteByExtension(path, options, [&] { return RenderDrawing(scene, options); }, [&] { return RenderImage(scene, options); });
 }
 
 }  // namespace gestalt

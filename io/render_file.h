@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernel/mesh/mesh.h"
+#include "kernel/scene/scene.h"
 #include "render/drawing.h"
 #include "render/image.h"
 
@@ -36,5 +37,12 @@ Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const RenderOptio
 Image RenderImage(const std::vector<const Mesh*>& objects, const RenderOptions& options);
 // Writes `path` (.svg or .png). A shaded style cannot be written as SVG (InvalidInput).
 void RenderToFile(const std::vector<const Mesh*>& objects, const RenderOptions& options, const std::string& path);
+
+// The same for a Scene: the camera frames the scene's bounds (no tessellation needed for
+// that), then only the nodes in view are tessellated, each at half a pixel of error for its
+// distance (render/scene_render.h). The drawing's objects (SVG groups) are the node names.
+Drawing RenderDrawing(const Scene& scene, const RenderOptions& options);
+Image RenderImage(const Scene& scene, const RenderOptions& options);
+void RenderToFile(const Scene& scene, const RenderOptions& options, const std::string& path);
 
 }  // namespace gestalt

@@ -5,10 +5,14 @@
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "kernel/core/error.h"
 #include "kernel/core/transform_stack.h"
 #include "kernel/mesh/primitives.h"
+#include "io/render_file.h"
 #include "kernel/scene/scene.h"
 #include "render/scene_render.h"
 #include "render/view_tolerance.h"
@@ -227,6 +231,42 @@ TEST(SceneView, ACameraInsideASphereIsFlooredNotExploded) {
   EXPECT_TRUE(m.nodes[0].floored);
   EXPECT_LT(m.nodes[0].triangles, 200000u);
   EXPECT_THROW(TessellateForView(scene, cam, {.pixels = 0, .minRelativeChordal = 0, .shareTessellations = true}), InvalidInput);
+}
+
+TEST(SceneView, RenderToFileWritesOneNamedGroupPerVisibleNode) {
+  // Given a scene of a hub and two instanced boxes, when written as hidden-dashed SVG and
+  // shaded PNG, then the SVG has one object group per node, named after it, each holding a
+  // visible group; a shaded SVG is refused as for meshes.
+  Scene scene;
+  const ShapePtr box = MeshShape(Box({1, 1, 1}, true));
+  scene.Add(CylinderShape(0.4, 0.5, true), Transform(), "hub");
+  scene.Add(box, Transform::Translate({1.5, 0, 0}), "left");
+  scene.Add(box, Transform::Translate({-1.5, 0, 0}), "right");
+  const std::string dir = (std::filesystem::temp_directory_path() / "gestalt_scene_render_test").string();
+  std::filesystem::create_directories(dir);
+  RenderOptions options;
+  options.width = 400;
+  options.height = 300;
+  RenderToFile(scene, options, dir + "/scene.svg");
+  std::ifstream in(dir + "/scene.svg");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string svg = text.str();
+  for (const char* name : {"hub", "left", "right"}) {
+    const std::string open = std::string("<g class=\"object\" id=\"") + name + "\"";
+    const auto at = svg.find(open);
+    ASSERT_NE(at, std::string::npos) << name;
+    EXPECT_EQ(svg.find(open, at + 1), std::string::npos) << name;
+  }
+  EXPECT_NE(svg.find("<g class=\"visible\""), std::string::npos);
+  EXPECT_NE(svg.find("<g class=\"hidden\""), std::string::npos);
+  EXPECT_NE(svg.find("class=\"visible silhouette\""), std::string::npos);
+  options.style = RenderStyle::kShaded;
+  RenderToFile(scene, options, dir + "/scene.png");
+  EXPECT_GT(std::filesystem::file_size(dir + "/scene.png"), 1000u);
+  EXPECT_THROW(RenderToFile(scene, options, dir + "/shaded.svg"), InvalidInput);
+  EXPECT_THROW(RenderToFile(Scene(), options, dir + "/empty.png"), InvalidInput);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
