@@ -15,3 +15,5 @@ target_link_libraries(bench_render_hlr PRIVATE gestalt_kernel gestalt_render ges
 # CSG benchmark: the issue's cases with triangle counts, optionally against openscad (--openscad).
 add_executable(bench_csg csg_bench.cpp)
 target_link_libraries(bench_csg PRIVATE gestalt_kernel)
+add_executable(bench_render_painter render_painter_bench.cpp)
+target_link_libraries(bench_render_painter PRIVATE gestalt_kernel gestalt_render gestalt_io)
