@@ -5,7 +5,7 @@
 // A union the Solid cannot hold (operands touching only along an edge or in a vertex) is
 // refused with GeometryError; the chain then skips that step, and the reference does too.
 // The rotated chain runs one seed: exact coordinates of rotated parts grow with the chain
-// (about 13 s for 100 steps here; see kernel/csg/README.md).
+// (about 5 s CPU for 100 steps here; see kernel/csg/README.md).
 #include <gtest/gtest.h>
 
 #include <numbers>
