@@ -8,6 +8,7 @@ pybind11_add_module(gestalt_python
   bind_analysis.cpp
   bind_io.cpp
   bind_render.cpp
+  bind_scene.cpp
 )
 set_target_properties(gestalt_python PROPERTIES OUTPUT_NAME gestalt)
 target_link_libraries(gestalt_python PRIVATE gestalt_kernel gestalt_io gestalt_render)

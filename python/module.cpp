@@ -83,6 +83,7 @@ py::array_t<double> ToNumpy(const Vec3& v) {
   return a;
 }
 
+void BindScene(py::module_& m);  // python/bind_scene.cpp
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -101,4 +102,5 @@ PYBIND11_MODULE(gestalt, m) {
   BindAnalysis(m);
   BindIo(m);
   BindRender(m);
+  BindScene(m);
 }
