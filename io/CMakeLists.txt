@@ -8,6 +8,7 @@ add_library(gestalt_io STATIC
   svg_writer.cpp
   png_writer.cpp
   render_file.cpp
+  bpt_reader.cpp
   internal/byte_stream.cpp
   internal/text_scanner.cpp
   internal/csg_syntax.cpp

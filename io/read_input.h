@@ -9,12 +9,12 @@
 namespace gestalt {
 
 struct InputOptions {
-  double tolerance = 0.0;  // .csg only: > 0 uses gestalt's tessellation (CsgReadOptions)
+  double tolerance = 0.0;  // .csg: > 0 uses gestalt's tessellation (CsgReadOptions); .bpt: chordal (default 1e-3)
 };
 
 // True when the path names a .csg file (case-insensitive extension).
 bool IsCsgPath(const std::string& path);
-// ReadCsgMesh for .csg, ReadMesh for everything else.
+// ReadCsgMesh for .csg, ReadBptAsMesh for .bpt, ReadMesh for everything else.
 Mesh ReadAnyMesh(const std::string& path, const InputOptions& options = {});
 
 }  // namespace gestalt

@@ -35,6 +35,10 @@ add_library(gestalt_kernel STATIC
   mesh/internal/triangle_bvh.cpp
   mesh/internal/topology.cpp
   csg/csg_tree.cpp
+  surface/bezier_surface.cpp
+  surface/bicubic_patch.cpp
+  surface/nurbs_surface.cpp
+  surface/patch_mesh.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
   scene/shape.cpp

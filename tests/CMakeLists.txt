@@ -115,3 +115,8 @@ gestalt_gtest(test_render_scene
   render/scene_view_test.cpp
   render/wheel_lines_test.cpp
 )
+gestalt_gtest(test_surface
+  surface/patch_test.cpp
+  surface/bpt_reader_test.cpp
+  hard/surface_teapot_test.cpp
+)
