@@ -9,6 +9,7 @@ pybind11_add_module(gestalt_python
   bind_io.cpp
   bind_render.cpp
   bind_scene.cpp
+  bind_csg.cpp
 )
 set_target_properties(gestalt_python PROPERTIES OUTPUT_NAME gestalt)
 target_link_libraries(gestalt_python PRIVATE gestalt_kernel gestalt_io gestalt_render)

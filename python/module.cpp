@@ -84,6 +84,7 @@ py::array_t<double> ToNumpy(const Vec3& v) {
 }
 
 void BindScene(py::module_& m);  // python/bind_scene.cpp
+void BindCsg(py::module_& m);    // python/bind_csg.cpp
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -103,4 +104,5 @@ PYBIND11_MODULE(gestalt, m) {
   BindIo(m);
   BindRender(m);
   BindScene(m);
+  BindCsg(m);
 }

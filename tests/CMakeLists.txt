@@ -120,3 +120,16 @@ gestalt_gtest(test_surface
   surface/bpt_reader_test.cpp
   hard/surface_teapot_test.cpp
 )
+gestalt_gtest(test_shape2d
+  shape2d/shape2d_test.cpp
+  shape2d/extrude_test.cpp
+)
+gestalt_gtest(test_csg_reader io/csg_reader_test.cpp)
+# OpenSCAD conformance (tests/conformance/): openscad's own output against our .csg reader.
+find_program(GESTALT_OPENSCAD openscad)
+if(GESTALT_OPENSCAD)
+  add_test(NAME openscad_conformance
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/conformance/openscad_conformance.py
+            $<TARGET_FILE:gestalt> ${CMAKE_BINARY_DIR}/conformance)
+  set_tests_properties(openscad_conformance PROPERTIES TIMEOUT 900)
+endif()

@@ -193,7 +193,9 @@ Solid LinearExtrude(const Shape2d& shape, const LinearExtrudeOptions& o) {
         const Vec2& b = c[(i + 1) % c.size()];
         const Vec3 prev1 = at(a, j), prev2 = at(a, j + 1), curr1 = at(b, j), curr2 = at(b, j + 1);
         // Outward for a counter-clockwise contour: (prev1, curr1, curr2), (prev1, curr2, prev2).
-        if (splitFirst != !positive) {
+        // (positive twist, outer contour: the diagonal prev1-curr2, the shorter one, as
+        // openscad 2021.01's output shows)
+        if (splitFirst == !positive) {
           soup.Add(prev1, curr1, curr2);
           soup.Add(prev1, curr2, prev2);
         } else {

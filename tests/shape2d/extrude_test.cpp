@@ -40,15 +40,17 @@ TEST(LinearExtrudeTest, PrismAndFrustumVolumesAreExact) {
 
 TEST(LinearExtrudeTest, TwistedSquarePrismVolumeFollowsItsTriangles) {
   // A centred square of side a twisted by theta over n slices. Per slice the top turns by
-  // phi = theta / n; OpenSCAD splits each side quad along prev2-curr1 (positive twist), and
-  // summing the tetrahedra from the axis gives per slice (a^2 dh / 3)(2 + cos phi - sin phi),
-  // so V(n) = (a^2 h / 3)(2 + cos phi - sin phi): the untwisted a^2 h only as n -> infinity.
+  // phi = theta / n; OpenSCAD splits each side quad along its shorter diagonal (bottom vertex
+  // i to top vertex i + 1 for positive twist), and summing the tetrahedra from the axis gives
+  // per slice (a^2 dh / 3)(2 + cos phi + sin phi), so V(n) = (a^2 h / 3)(2 + cos phi + sin phi):
+  // more than the untwisted a^2 h, which it reaches only as n -> infinity (the other diagonal
+  // would give 2 + cos phi - sin phi, less; openscad's STL has the former).
   const double a = 2.0, h = 4.0, theta = 90.0;
   for (int n : {1, 3, 10, 100}) {
     const Solid s = LinearExtrude(Square(Vec2(a, a), true), {.height = h, .twist = theta, .slices = n});
     ExpectValid(s);
     const double phi = theta / n * kPi / 180;
-    EXPECT_NEAR(s.Volume(), a * a * h / 3 * (2 + std::cos(phi) - std::sin(phi)), 1e-9) << n;
+    EXPECT_NEAR(s.Volume(), a * a * h / 3 * (2 + std::cos(phi) + std::sin(phi)), 1e-9) << n;
   }
 }
 
