@@ -39,6 +39,9 @@ add_library(gestalt_kernel STATIC
   surface/bicubic_patch.cpp
   surface/nurbs_surface.cpp
   surface/patch_mesh.cpp
+  surface/interpolate_surface.cpp
+  surface/revolve.cpp
+  surface/internal/caps.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
   scene/shape.cpp

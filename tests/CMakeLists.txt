@@ -118,7 +118,9 @@ gestalt_gtest(test_render_scene
 gestalt_gtest(test_surface
   surface/patch_test.cpp
   surface/bpt_reader_test.cpp
+  surface/revolve_test.cpp
   hard/surface_teapot_test.cpp
+  hard/surface_revolve_test.cpp
 )
 gestalt_gtest(test_shape2d
   shape2d/shape2d_test.cpp

@@ -60,11 +60,13 @@ struct Classes {
 
 double Canon(double x) { return x + 0.0; }  // -0 -> +0
 
-bool Collapsed(const std::vector<Vec4>& e) {
+// An edge whose projected control points all lie within `slack` of the first is one point:
+// rational edges (a pole of a surface of revolution) project equal points to within rounding.
+bool Collapsed(const std::vector<Vec4>& e, double slack) {
   const Vec3 a = Project(e.front());
   for (const Vec4& q : e) {
     const Vec3 p = Project(q);
-    if (!(p.x() == a.x() && p.y() == a.y() && p.z() == a.z())) return false;
+    if ((p - a).norm() > slack) return false;
   }
   return true;
 }
@@ -108,7 +110,7 @@ double Angle(const Vec3& a, const Vec3& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-CellMeasure Measure(const BezierSurface& s, bool wantAngle) {
+CellMeasure Measure(const BezierSurface& s, bool wantAngle, double slack) {
   const int m = s.DegreeU(), n = s.DegreeV();
   const std::vector<Vec4>& h = s.Homogeneous();
   const Vec3 c00 = Project(s.H(0, 0)), c10 = Project(s.H(m, 0)), c01 = Project(s.H(0, n)), c11 = Project(s.H(m, n));
@@ -149,7 +151,11 @@ CellMeasure Measure(const BezierSurface& s, bool wantAngle) {
       for (const Vec4& q : g) maxD = std::max(maxD, q.head<3>().norm());
     }
   }
-  r.bound = maxD / minW + (c00 - c10 - c01 + c11).norm() / 4.0;
+  // A cell with a collapsed side (a pole: two corners equal) maps its bilinear interpolant onto
+  // its one triangle as a set, so the Hausdorff distance needs no twist term there.
+  auto same = [&](const Vec3& a, const Vec3& b) { return (a - b).norm() <= slack; };
+  const bool degenerate = same(c00, c10) || same(c01, c11) || same(c00, c01) || same(c10, c11);
+  r.bound = maxD / minW + (degenerate ? 0.0 : (c00 - c10 - c01 + c11).norm() / 4.0);
   for (int i = 0; i <= m; ++i) {
     for (int j = 0; j <= n; ++j) {
       const Vec3 p = Project(s.H(i, j));
@@ -182,9 +188,9 @@ struct EdgeRef {
   int rev;  // 1 if the key is the edge's control points reversed
 };
 
-Vec3 EvalEdge(const std::vector<Vec4>& e, bool reversed, double t) {
+Vec3 EvalEdge(const std::vector<Vec4>& e, bool reversed, double t, double slack) {
   // A collapsed edge is one point: de Casteljau of equal points is not exact ((1−t)p + tp ≠ p).
-  if (Collapsed(e)) return Project(e.front());
+  if (Collapsed(e, slack)) return Project(e.front());
   std::vector<Vec4> c(e);
   if (reversed) std::reverse(c.begin(), c.end());
   return Project(internal::DeCasteljau(c.data(), static_cast<int>(c.size()), 1, t));
@@ -192,7 +198,7 @@ Vec3 EvalEdge(const std::vector<Vec4>& e, bool reversed, double t) {
 
 }  // namespace
 
-double PatchFlatnessBound(const BezierSurface& patch) { return Measure(patch, false).bound; }
+double PatchFlatnessBound(const BezierSurface& patch) { return Measure(patch, false, 0.0).bound; }
 
 PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, const Tolerance& tol,
                                   const PatchMeshOptions& options) {
@@ -209,6 +215,14 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
   }
   const int np = static_cast<int>(patches.size());
   Classes classes(2 * np);
+  const double slack = 4e-15 * size;  // a few ulps of the model size
+  std::vector<Vec3> poles;        // one exact representative per collapsed point
+  auto snapPole = [&](const Vec3& x) {
+    for (const Vec3& q : poles) {
+      if ((q - x).norm() <= 4.0 * slack) return q;
+    }
+    return x;
+  };
   // ---- shared edges: exact comparison of the boundary control points, either direction ----
   std::map<std::vector<double>, std::vector<EdgeRef>> edges;
   std::vector<std::array<int, 4>> edgeRev(patches.size(), {0, 0, 0, 0});
@@ -217,7 +231,11 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
     for (int e = 0; e < 4; ++e) {
       std::vector<Vec4> c = patches[static_cast<std::size_t>(p)].EdgeHomogeneous(e);
       edgeCtrl[static_cast<std::size_t>(p)][static_cast<std::size_t>(e)] = c;
-      if (Collapsed(c)) continue;
+      if (Collapsed(c, slack)) {
+        const Vec3 x = Project(c.front());
+        if (snapPole(x) == x && std::find(poles.begin(), poles.end(), x) == poles.end()) poles.push_back(x);
+        continue;
+      }
       std::vector<double> fwd, bwd;
       for (const Vec4& q : c) for (int k = 0; k < 4; ++k) fwd.push_back(Canon(q[k]));
       for (auto it = c.rbegin(); it != c.rend(); ++it) for (int k = 0; k < 4; ++k) bwd.push_back(Canon((*it)[k]));
@@ -277,7 +295,7 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
     const CellKey key{p, u0, u1, v0, v1};
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    const CellMeasure c = Measure(patches[static_cast<std::size_t>(p)].SubPatch(u0, u1, v0, v1), wantAngle);
+    const CellMeasure c = Measure(patches[static_cast<std::size_t>(p)].SubPatch(u0, u1, v0, v1), wantAngle, 16.0 * slack);
     cache.emplace(key, c);
     return c;
   };
@@ -464,9 +482,9 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
       if (classes.conflict[static_cast<std::size_t>(alongU ? ru : rv)]) {
         const int rev = edgeRev[static_cast<std::size_t>(p)][static_cast<std::size_t>(e)];
         const std::size_t key = (rev ^ par) ? n - 1 - k : k;
-        return EvalEdge(c, rev != 0, b[key]);
+        return EvalEdge(c, rev != 0, b[key], slack);
       }
-      return EvalEdge(c, par != 0, b[k]);
+      return EvalEdge(c, par != 0, b[k], slack);
     };
     std::vector<std::uint32_t> ids(nu * nv);
     for (std::size_t i = 0; i < nu; ++i) {
@@ -477,6 +495,7 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
         else if (i == 0) x = edgePoint(3, j);
         else if (i == nu - 1) x = edgePoint(1, j);
         else x = s.Evaluate(u[i], v[j]);
+        if (!poles.empty() && (i == 0 || j == 0 || i == nu - 1 || j == nv - 1)) x = snapPole(x);
         x = Vec3(Canon(x.x()), Canon(x.y()), Canon(x.z()));
         const std::uint32_t id = welder.Insert(x);
         if (id == pos.size()) {

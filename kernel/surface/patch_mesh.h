@@ -17,6 +17,10 @@
 //    where D_kl are the Bézier coefficients (degree m+1, n+1) of A − W·L (A = Σ w P B B, W = Σ w B B)
 //    and W_kl those of W elevated to the same degree (all positive): S − L = (A − W L) / W, a
 //    Bernstein sum is within the range of its coefficients, and |L − T| <= |twist| · max uv/4.
+//    (A cell with two equal corners — at a pole — has L's image equal to its one triangle, so
+//    there the set distance needs no twist term: each S(u,v) is within the first term of
+//    L(u,v) ∈ T, and each point of T is some L(u,v).) The quarter-net refinement: max |A − W L|
+//    is bounded by the largest coefficient of the four quarter nets (de Casteljau at 1/2).
 //    For a polynomial patch (w = 1) the first term is the distance of the (elevated) control net
 //    from the bilinear interpolant's net. The inequality is parameter-wise, so it bounds the
 //    Hausdorff distance in both directions (surface to mesh and mesh to surface).
