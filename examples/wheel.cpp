@@ -65,8 +65,10 @@ int Run(int argc, char** argv) {
   const Mesh wheel = BuildWheel(spokes);
   std::filesystem::create_directories(out);
   for (const char* ext : {"stl", "obj", "ply"}) WriteMesh(wheel, out + "/wheel." + ext);
+  RenderToFile({&wheel}, {.style = RenderStyle::kHiddenLine}, out + "/wheel.svg");
+  RenderToFile({&wheel}, {.style = RenderStyle::kShaded}, out + "/wheel.png");
   const MeshInfo info = ComputeInfo(wheel);
-  std::printf("wheel with %d spokes -> %s/wheel.{stl,obj,ply}\n%s", spokes, out.c_str(), ToText(info).c_str());
+  std::printf("wheel with %d spokes -> %s/wheel.{stl,obj,ply,svg,png}\n%s", spokes, out.c_str(), ToText(info).c_str());
   if (!info.closed || !info.manifold) {
     std::fprintf(stderr, "example_wheel: the wheel is not a closed 2-manifold\n");
     return 1;
