@@ -41,6 +41,7 @@ add_library(gestalt_kernel STATIC
   surface/patch_mesh.cpp
   surface/interpolate_surface.cpp
   surface/revolve.cpp
+  surface/sweep.cpp
   surface/internal/caps.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp

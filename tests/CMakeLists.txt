@@ -119,8 +119,10 @@ gestalt_gtest(test_surface
   surface/patch_test.cpp
   surface/bpt_reader_test.cpp
   surface/revolve_test.cpp
+  surface/sweep_test.cpp
   hard/surface_teapot_test.cpp
   hard/surface_revolve_test.cpp
+  hard/surface_sweep_test.cpp
 )
 gestalt_gtest(test_shape2d
   shape2d/shape2d_test.cpp
