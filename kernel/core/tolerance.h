@@ -36,5 +36,14 @@ inline constexpr int kMaxSegments = 1 << 20;
 // and in validations that compare constructed coordinates.
 inline constexpr double kRelative = 1e-12;
 
+// Hausdorff distance: relative rounding allowance subtracted from the lower and added to the
+// upper bound (times the largest absolute coordinate or the bbox diagonal of both meshes,
+// whichever is larger); a requested error below 4x the allowance is raised to it.
+inline constexpr double kHausdorffRoundoff = 1e-13;
+
+// Arc length: the smallest relative tolerance accepted; below it the two-level error estimate
+// is rounding noise (about 20 ulps of each interval's value) and the halving would never stop.
+inline constexpr double kMinArcLengthRelativeTolerance = 1e-14;
+
 }  // namespace eps
 }  // namespace gestalt

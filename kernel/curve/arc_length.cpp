@@ -10,8 +10,8 @@ namespace gestalt {
 namespace {
 
 void CheckOptions(const ArcLengthOptions& o) {
-  if (!(o.relativeTolerance >= kMinArcLengthRelativeTolerance) || o.maxDepth < 0 || o.maxDepth > 40) {
-    throw InvalidInput("ArcLength: relativeTolerance must be >= " + std::to_string(kMinArcLengthRelativeTolerance) +
+  if (!(o.relativeTolerance >= eps::kMinArcLengthRelativeTolerance) || o.maxDepth < 0 || o.maxDepth > 40) {
+    throw InvalidInput("ArcLength: relativeTolerance must be >= " + std::to_string(eps::kMinArcLengthRelativeTolerance) +
                        " and maxDepth in 0..40, got " + std::to_string(o.relativeTolerance) + " and " +
                        std::to_string(o.maxDepth));
   }

@@ -2,6 +2,7 @@
 // smooth inside a span; at knots it may have kinks).
 #pragma once
 
+#include "kernel/core/tolerance.h"
 #include "kernel/curve/bezier.h"
 #include "kernel/curve/bspline.h"
 #include "kernel/curve/nurbs.h"
@@ -9,14 +10,9 @@
 
 namespace gestalt {
 
-// The smallest relativeTolerance accepted: below it the two-level error estimate is rounding
-// noise (about 20 ulps of each interval's value) and the halving would never stop.
-// (A candidate for kernel/core/tolerance.h.)
-inline constexpr double kMinArcLengthRelativeTolerance = 1e-14;
-
 struct ArcLengthOptions {
   // Target error relative to the control polygon's length (an upper bound of a Bézier's length);
-  // at least kMinArcLengthRelativeTolerance.
+  // at least eps::kMinArcLengthRelativeTolerance.
   double relativeTolerance = 1e-12;
   int maxDepth = 20;  // halvings per span, 0..40
 };

@@ -20,7 +20,7 @@
 //   refined below max(L_AB, L_BA) + tol), and the result is the larger of each bound.
 // * Rounding: midpoints and distances are rounded (a computed midpoint is off its edge by
 //   an ulp, a computed distance off by a few). Both bounds get an allowance of
-//   kHausdorffRoundoff times the largest coordinate, far above those errors (and above ~60
+//   eps::kHausdorffRoundoff times the largest coordinate, far above those errors (and above ~60
 //   levels of midpoint rounding), so lower <= exact <= upper holds for the mesh as given.
 #include "kernel/mesh/hausdorff.h"
 
@@ -239,7 +239,7 @@ Accuracy MakeAccuracy(const Mesh& a, const Mesh& b, const HausdorffOptions& o) {
   box.Add(b.Bounds());
   const double magnitude = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
   Accuracy acc;
-  acc.allowance = kHausdorffRoundoff * std::max(magnitude, box.Diagonal());
+  acc.allowance = eps::kHausdorffRoundoff * std::max(magnitude, box.Diagonal());
   const double requested = std::max({o.absoluteError, o.relativeError * box.Diagonal(), 4.0 * acc.allowance});
   acc.tol = requested - 2.0 * acc.allowance;  // the allowance widens both ends
   return acc;

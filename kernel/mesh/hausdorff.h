@@ -9,12 +9,13 @@
 // What is bounded: the exact distance between the triangles as point sets (each triangle the
 // closed convex hull of its corners; a degenerate triangle of the target counts as the segment
 // or point it is; vertices no triangle uses are ignored). Both ends include an allowance for
-// floating-point rounding (kHausdorffRoundoff times the largest coordinate), so the bracket is
+// floating-point rounding (eps::kHausdorffRoundoff times the largest coordinate), so the bracket is
 // never asked to be narrower than a few times that allowance.
 #pragma once
 
 #include <vector>
 
+#include "kernel/core/tolerance.h"
 #include "kernel/mesh/mesh.h"
 
 namespace gestalt {
@@ -28,11 +29,6 @@ struct HausdorffOptions {
   // always examined, so 0 gives the bound from the corners alone.
   std::size_t maxRefinements = 50'000'000;
 };
-
-// Relative rounding allowance subtracted from `lower` and added to `upper` (times the largest
-// absolute coordinate or the bbox diagonal of both meshes, whichever is larger); the requested
-// error is raised to at least 4x the allowance when asked for less.
-inline constexpr double kHausdorffRoundoff = 1e-13;
 
 struct HausdorffResult {
   double lower = 0.0;   // attained: the distance of an actual point, `from`, to the other mesh,

@@ -402,7 +402,7 @@ TEST(Hausdorff, ZeroErrorIsRaisedToTheRoundingAllowance) {
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.lower, 0.5);
   EXPECT_GE(r.upper, 0.5);
-  EXPECT_LE(r.upper - r.lower, 4 * kHausdorffRoundoff * 1.5);  // diagonal 1.5
+  EXPECT_LE(r.upper - r.lower, 4 * eps::kHausdorffRoundoff * 1.5);  // diagonal 1.5
 }
 
 }  // namespace
