@@ -42,6 +42,7 @@ add_library(gestalt_kernel STATIC
   surface/interpolate_surface.cpp
   surface/revolve.cpp
   surface/sweep.cpp
+  surface/subdivision.cpp
   surface/internal/caps.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
@@ -49,6 +50,7 @@ add_library(gestalt_kernel STATIC
   scene/scene.cpp
 )
 target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp only
 target_link_libraries(gestalt_kernel
   PUBLIC Eigen3::Eigen
   PRIVATE TBB::tbb Polyclipping::polyclipping)

@@ -120,6 +120,7 @@ gestalt_gtest(test_surface
   surface/bpt_reader_test.cpp
   surface/revolve_test.cpp
   surface/sweep_test.cpp
+  surface/subdivision_test.cpp
   hard/surface_teapot_test.cpp
   hard/surface_revolve_test.cpp
   hard/surface_sweep_test.cpp
