@@ -182,10 +182,8 @@ Solid LinearExtrude(const Shape2d& shape, const LinearExtrudeOptions& o) {
     soup.Add(at(flat[t[0]], 0), at(flat[t[2]], 0), at(flat[t[1]], 0));
     soup.Add(at(flat[t[0]], n), at(flat[t[1]], n), at(flat[t[2]], n));
   }
-  // Sides: OpenSCAD's add_slice, with its choice of diagonal (which matters once twisted).
+  // Sides: OpenSCAD's add_slice.
   for (int j = 0; j < n; ++j) {
-    const double rot1 = o.twist * j / n, rot2 = o.twist * (j + 1) / n;
-    const bool splitFirst = internal::SinDegrees(rot1 - rot2) >= 0.0;
     for (const Contour2d& c : contours) {
       const bool positive = ContourArea(c) > 0.0;
       for (std::size_t i = 0; i < c.size(); ++i) {
@@ -193,9 +191,12 @@ Solid LinearExtrude(const Shape2d& shape, const LinearExtrudeOptions& o) {
         const Vec2& b = c[(i + 1) % c.size()];
         const Vec3 prev1 = at(a, j), prev2 = at(a, j + 1), curr1 = at(b, j), curr2 = at(b, j + 1);
         // Outward for a counter-clockwise contour: (prev1, curr1, curr2), (prev1, curr2, prev2).
-        // (positive twist, outer contour: the diagonal prev1-curr2, the shorter one, as
-        // openscad 2021.01's output shows)
-        if (splitFirst == !positive) {
+        // Each side quad is split along its shorter diagonal, which is what openscad 2021.01's
+        // output shows for twisted and non-uniformly scaled sides; diagonals equal to 1e-12
+        // (symmetric shapes) split prev1-curr2 on outer contours, prev2-curr1 on holes.
+        const double d1 = (prev1 - curr2).squaredNorm(), d2 = (prev2 - curr1).squaredNorm();
+        const bool tie = std::fabs(d1 - d2) <= 1e-12 * std::max(d1, d2);
+        if (tie ? positive : d1 < d2) {
           soup.Add(prev1, curr1, curr2);
           soup.Add(prev1, curr2, prev2);
         } else {
