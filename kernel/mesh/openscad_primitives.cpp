@@ -44,8 +44,9 @@ double Reduce360(double x) {
   return x;
 }
 
-// sin of an angle in degrees: folded into [0, 90], exact at 0, 30, 45, 60, 90.
-double SinDegrees(double x) {
+}  // namespace
+
+double OpenScadSinDegrees(double x) {
   x = Reduce360(x);
   const bool negative = x >= 180.0;
   if (negative) x -= 180.0;
@@ -63,8 +64,7 @@ double SinDegrees(double x) {
   return negative ? -s : s;
 }
 
-// cos of an angle in degrees: folded into [0, 90], exact at 0, 30, 45, 60, 90.
-double CosDegrees(double x) {
+double OpenScadCosDegrees(double x) {
   x = Reduce360(x);
   bool negative = x >= 180.0;
   if (negative) x -= 180.0;
@@ -85,13 +85,15 @@ double CosDegrees(double x) {
   return negative ? -c : c;
 }
 
+namespace {
+
 // OpenSCAD's generate_circle: n points at 360 i / n degrees.
 std::vector<Vec2> Circle(double r, int n) {
   std::vector<Vec2> points;
   points.reserve(n);
   for (int i = 0; i < n; ++i) {
     const double phi = (360.0 * i) / n;
-    points.emplace_back(r * CosDegrees(phi), r * SinDegrees(phi));
+    points.emplace_back(r * OpenScadCosDegrees(phi), r * OpenScadSinDegrees(phi));
   }
   return points;
 }
@@ -156,8 +158,8 @@ Mesh OpenScadSphere(double r, const OpenScadFragments& f) {
   mesh.positions.reserve(std::size_t(rings) * n);
   for (int i = 0; i < rings; ++i) {
     const double phi = (180.0 * (i + 0.5)) / rings;
-    const double z = r * CosDegrees(phi);
-    for (const Vec2& p : Circle(r * SinDegrees(phi), n)) mesh.positions.emplace_back(p.x(), p.y(), z);
+    const double z = r * OpenScadCosDegrees(phi);
+    for (const Vec2& p : Circle(r * OpenScadSinDegrees(phi), n)) mesh.positions.emplace_back(p.x(), p.y(), z);
   }
   const auto segments = static_cast<std::uint32_t>(n);
   AppendFan(mesh, 0, segments, /*flip=*/false, 0);  // ring 0 is the top one

@@ -19,6 +19,11 @@ struct OpenScadFragments {
   double fs = 2.0;
 };
 
+// OpenSCAD's sin_degrees / cos_degrees: the angle folded into [0, 90], exact at 0, 30, 45,
+// 60 and 90 degrees, so quarter and twelfth points of circles land exactly.
+double OpenScadSinDegrees(double degrees);
+double OpenScadCosDegrees(double degrees);
+
 // The number of segments OpenSCAD uses for a circle of radius r. Throws InvalidInput for
 // non-finite values, fa or fs <= 0 when fn is 0, or a count above eps::kMaxSegments.
 int OpenScadFragmentCount(double r, const OpenScadFragments& f);

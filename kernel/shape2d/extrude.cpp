@@ -4,18 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "kernel/core/error.h"
 #include "kernel/mesh/measures.h"
+#include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/weld.h"
-#include "kernel/shape2d/internal/degrees.h"
 #include "kernel/shape2d/internal/triangulate.h"
 
 namespace gestalt {
 namespace {
 
-constexpr double kPi = internal::kPiScad;
+constexpr double kPi = std::numbers::pi;
 constexpr double kGridFine = 1.0 / double(1 << 20);  // OpenSCAD's GRID_FINE
 
 // A triangle soup welded by exact position; triangles that collapse are dropped.
@@ -252,8 +253,8 @@ Solid RotateExtrude(const Shape2d& shape, const RotateExtrudeOptions& o) {
   };
   std::vector<double> sines(n + 1), cosines(n + 1);
   for (int j = 0; j <= n; ++j) {
-    sines[j] = internal::SinDegrees(angleOf(j));
-    cosines[j] = internal::CosDegrees(angleOf(j));
+    sines[j] = OpenScadSinDegrees(angleOf(j));
+    cosines[j] = OpenScadCosDegrees(angleOf(j));
   }
   if (full) {
     sines[n] = sines[0];
