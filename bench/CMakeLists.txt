@@ -17,3 +17,7 @@ add_executable(bench_csg csg_bench.cpp)
 target_link_libraries(bench_csg PRIVATE gestalt_kernel)
 add_executable(bench_render_painter render_painter_bench.cpp)
 target_link_libraries(bench_render_painter PRIVATE gestalt_kernel gestalt_render gestalt_io)
+# Surfaces: speed against error for the teapot, a torus by revolution and a Catmull-Clark limit.
+add_executable(bench_surface surface_bench.cpp)
+target_link_libraries(bench_surface PRIVATE gestalt_io gestalt_kernel)
+target_compile_definitions(bench_surface PRIVATE GESTALT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
