@@ -5,10 +5,15 @@
 // of them faces the eye (edge-on counts as facing away), else crease when the angle between
 // the normals exceeds the threshold (or the faceIds differ and the triangles are not
 // coplanar); more than two = crease (non-manifold). Priority: boundary, silhouette, crease.
-// Intersection edges come from render/internal/exact_geometry.cpp.
+// Intersection edges come from render/internal/exact_geometry.cpp; one is culled (hidden
+// without a test) when every triangle of either object it lies on faces away, counting both
+// triangles of an object's edge when the piece runs along that edge.
 #include "render/edges.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "render/internal/exact_geometry.h"
 #include "render/internal/mesh_view.h"
@@ -16,6 +21,14 @@
 
 namespace gestalt {
 namespace {
+
+// An undirected segment as a key: its end points, the smaller one first.
+std::array<double, 6> EdgeKey(const Vec3& a, const Vec3& b) {
+  const bool swap = std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3);
+  const Vec3& lo = swap ? b : a;
+  const Vec3& hi = swap ? a : b;
+  return {lo.x() + 0.0, lo.y() + 0.0, lo.z() + 0.0, hi.x() + 0.0, hi.y() + 0.0, hi.z() + 0.0};
+}
 
 // Two neighbouring triangles count as coplanar when the fourth corner lies exactly in the
 // plane of the first triangle.
@@ -27,6 +40,47 @@ bool Coplanar(const Mesh& m, std::uint32_t f, std::uint32_t g) {
   for (std::uint32_t i : m.triangles[g])
     if (internal::Orient3d(a, b, c, m.positions[i]) != 0) return false;
   return true;
+}
+
+// The triangle across each edge of each triangle of a closed view (neighbour[3 f + k] across
+// corners k, k + 1 mod 3 of triangle f; kNoFace where there is none).
+std::vector<std::uint32_t> Neighbours(const internal::MeshView& v) {
+  const Mesh& m = *v.mesh;
+  std::vector<std::uint32_t> out(3 * m.triangles.size(), kNoFace);
+  auto local = [&](std::uint32_t f, const Vec3& a, const Vec3& b) {
+    const Triangle& t = m.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = m.positions[t[k]];
+      const Vec3& q = m.positions[t[(k + 1) % 3]];
+      if ((p == a && q == b) || (p == b && q == a)) return k;
+    }
+    return -1;
+  };
+  for (const internal::ViewEdge& e : v.edges) {
+    if (e.faceCount != 2) continue;
+    const Vec3& a = m.positions[e.a];
+    const Vec3& b = m.positions[e.b];
+    const int kf = local(e.faces[0], a, b), kg = local(e.faces[1], a, b);
+    if (kf >= 0) out[3 * e.faces[0] + kf] = e.faces[1];
+    if (kg >= 0) out[3 * e.faces[1] + kg] = e.faces[0];
+  }
+  return out;
+}
+
+// The edge k of triangle f that both points lie on within rounding (1e-12 of its length), or
+// -1: an intersection piece computed with rounded end points along an edge of f that the
+// exact side tests did not find lying in the other plane (corners that coincide only up to
+// rounding, as the tyre pieces of the wheel do).
+int NearEdge(const Mesh& m, std::uint32_t f, const Vec3& p, const Vec3& q) {
+  constexpr double kRelative = 1e-12;
+  const Triangle& t = m.triangles[f];
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& u = m.positions[t[k]];
+    const Vec3 d = m.positions[t[(k + 1) % 3]] - u;
+    const double limit = kRelative * d.squaredNorm();
+    if ((p - u).cross(d).norm() <= limit && (q - u).cross(d).norm() <= limit) return k;
+  }
+  return -1;
 }
 
 }  // namespace
@@ -86,7 +140,29 @@ std::vector<FeatureEdge> ClassifyEdges(const std::vector<MeshView>& views, const
     }
   }
   if (options.intersections && objects.size() > 1) {
+    // An intersection piece can run along an edge of one object (that edge lies in the other
+    // object's triangle plane), where it lies on both triangles of the edge. It is culled by
+    // that object only when both face away; otherwise it is recorded on the facing one (so it
+    // is exempt from hiding by it, and the other, facing away, occludes nothing).
+    std::map<std::array<double, 6>, std::size_t> drawn;  // own edges of the objects, by end points
+    for (std::size_t i = 0; i < out.size(); ++i) drawn.emplace(EdgeKey(out[i].a, out[i].b), i);
+    std::vector<std::vector<std::uint32_t>> neighbours(views.size());
+    Vec3 p0, p1;  // the current piece
+    auto onFacing = [&](std::uint32_t object, std::uint32_t& face, int edge) {
+      const MeshView& v = views[object];
+      if (!v.cullBackFaces) return true;  // nothing is culled: every triangle occludes
+      if (v.facing[face] > 0) return true;
+      if (edge < 0) edge = NearEdge(*v.mesh, face, p0, p1);
+      if (edge < 0) return false;
+      if (neighbours[object].empty()) neighbours[object] = Neighbours(v);
+      const std::uint32_t g = neighbours[object][3 * face + edge];
+      if (g == kNoFace || v.facing[g] <= 0) return false;
+      face = g;
+      return true;
+    };
     for (const IntersectionPiece& p : IntersectObjects(objects)) {
+      p0 = p.a;
+      p1 = p.b;
       FeatureEdge fe;
       fe.a = p.a;
       fe.b = p.b;
@@ -96,9 +172,17 @@ std::vector<FeatureEdge> ClassifyEdges(const std::vector<MeshView>& views, const
       fe.faces[1] = p.faceB;
       fe.faceObjects[0] = p.objectA;
       fe.faceObjects[1] = p.objectB;
-      const MeshView& va = views[p.objectA];
-      const MeshView& vb = views[p.objectB];
-      fe.culled = (va.cullBackFaces && va.facing[p.faceA] <= 0) || (vb.cullBackFaces && vb.facing[p.faceB] <= 0);
+      const bool facingA = onFacing(p.objectA, fe.faces[0], p.edgeA);
+      const bool facingB = onFacing(p.objectB, fe.faces[1], p.edgeB);
+      fe.culled = !facingA || !facingB;
+      // A piece that is exactly one of the objects' own drawn edges is drawn once, as that
+      // edge (hidden without a test only when both say so).
+      const auto found = drawn.find(EdgeKey(fe.a, fe.b));
+      if (found != drawn.end()) {
+        FeatureEdge& own = out[found->second];
+        own.culled = own.culled && fe.culled;
+        continue;
+      }
       out.push_back(fe);
     }
   }

@@ -4,7 +4,8 @@
 // 6.2.2; for a perspective camera the facing is taken from the eye point, for a parallel one
 // from the view direction), boundary edges (of exactly one triangle), creases (dihedral angle
 // above a threshold, or between different faceIds) and the intersection curves where the
-// surfaces of two objects cross. An edge between coplanar neighbours is never drawn, so a
+// surfaces of two objects cross (a piece that is exactly one of the objects' own drawn edges
+// is drawn once, as that edge). An edge between coplanar neighbours is never drawn, so a
 // flat region made of several triangles shows only its outline.
 #pragma once
 

@@ -65,11 +65,20 @@ bool CrossSection(const Vec3 x[3], const int s[3], const Vec3 y[3], Vec3 out[2])
   return count > 0;
 }
 
+// The edge k (corners k, k + 1 mod 3) whose two corners have side 0 while the third has not,
+// or -1.
+std::int8_t EdgeInPlane(const int s[3]) {
+  for (int k = 0; k < 3; ++k)
+    if (s[k] == 0 && s[(k + 1) % 3] == 0 && s[(k + 2) % 3] != 0) return static_cast<std::int8_t>(k);
+  return -1;
+}
+
 // The segment where two non-coplanar triangles cross (Moeller's interval method, 1997): each
 // triangle's section by the other's plane lies on the planes' common line; the overlap of the
 // two sections is the result. Side tests are exact (orient3d), the points rounded once. False
-// for no contact, a single point, or coplanar triangles.
-bool CrossSegment(const Vec3 a[3], const Vec3 b[3], Vec3& p, Vec3& q) {
+// for no contact, a single point, or coplanar triangles. edgeA / edgeB: the edge of a / b that
+// lies in the other's plane (two corners exactly on it), or -1.
+bool CrossSegment(const Vec3 a[3], const Vec3 b[3], Vec3& p, Vec3& q, std::int8_t& edgeA, std::int8_t& edgeB) {
   int sb[3], sa[3];
   for (int k = 0; k < 3; ++k) sb[k] = Orient3d(a[0], a[1], a[2], b[k]);
   if ((sb[0] > 0 && sb[1] > 0 && sb[2] > 0) || (sb[0] < 0 && sb[1] < 0 && sb[2] < 0)) return false;
@@ -84,6 +93,8 @@ bool CrossSegment(const Vec3 a[3], const Vec3 b[3], Vec3& p, Vec3& q) {
   if (tb0 > tb1) std::swap(tb0, tb1), std::swap(cb[0], cb[1]);
   const double lo = std::max(ta0, tb0), hi = std::min(ta1, tb1);
   if (!(lo < hi)) return false;
+  edgeA = EdgeInPlane(sa);
+  edgeB = EdgeInPlane(sb);
   p = ta0 >= tb0 ? ca[0] : cb[0];
   q = ta1 <= tb1 ? ca[1] : cb[1];
   return p != q;
@@ -119,10 +130,11 @@ std::vector<IntersectionPiece> IntersectObjects(const std::vector<const Mesh*>& 
         const Vec3 tj[3] = {mj.positions[fj[0]], mj.positions[fj[1]], mj.positions[fj[2]]};
         if (Collinear(ti) || Collinear(tj)) return;
         Vec3 p, q;
-        if (!CrossSegment(ti, tj, p, q)) return;
+        std::int8_t edgeI, edgeJ;
+        if (!CrossSegment(ti, tj, p, q, edgeI, edgeJ)) return;
         pieces.push_back({p, q, static_cast<std::uint32_t>(i),
                           static_cast<std::uint32_t>(bi.handle()), static_cast<std::uint32_t>(j),
-                          static_cast<std::uint32_t>(bj.handle())});
+                          static_cast<std::uint32_t>(bj.handle()), edgeI, edgeJ});
       };
       // box_intersection_d reorders its inputs; copies keep ours intact.
       std::vector<Box> a = boxes[i];

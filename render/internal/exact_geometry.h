@@ -20,6 +20,11 @@ struct IntersectionPiece {
   std::uint32_t faceA = 0;
   std::uint32_t objectB = 0;
   std::uint32_t faceB = 0;
+  // The piece lies along edge k (corners k, k + 1 mod 3) of faceA / faceB, or -1: that edge
+  // of one triangle lies exactly in the other's plane (decided by the exact side tests), so
+  // the piece lies on the neighbour across that edge as well.
+  std::int8_t edgeA = -1;
+  std::int8_t edgeB = -1;
 };
 
 // All non-degenerate segments in which a triangle of one object meets a triangle of another

@@ -272,8 +272,10 @@ TEST(WheelLines, SceneWheelWithIntersectionLinesMatchesTheRayCast) {
   for (const FeatureEdge& e : FeatureEdges(objects, cam))
     if (e.edgeClass == EdgeClass::kIntersection) intersections += (e.b - e.a).norm();
   EXPECT_GT(intersections, 1.0);  // spokes through hub and tyre, tyre pieces through each other
-  ExpectAgree(DrawnLengths(objects, cam, false), ReferenceLengths(objects, ObjectOwners(objects), cam, DrawnEdges(objects, cam, false)),
-              "scene wheel, silhouettes and creases");
+  // Some intersection pieces run along a tyre piece's own edge (its top face meets the next
+  // piece's end face there, the top facing the eye, the end away): they are visible.
+  ExpectAgree(DrawnLengths(objects, cam), ReferenceLengths(objects, ObjectOwners(objects), cam, DrawnEdges(objects, cam, true)),
+              "scene wheel with intersection lines");
 }
 
 TEST(WheelLines, InterpenetratingCylindersMatchTheRayCast) {
