@@ -7,9 +7,9 @@ The same wheel as examples/wheel.cpp, built the same way: a hub (cylinder) and, 
 N spoke/tyre units, two unit cubes [-0.5, 0.5]^3 scaled and then moved with a TransformStack
 (the transforms of a part are given in reverse order of their effect, as with OpenGL's matrix
 stack); the wheel turns by 360/N degrees before each unit and keeps turning. Writes
-DIR/wheel.stl, DIR/wheel.obj and DIR/wheel.ply (binary STL and PLY) and prints the summary of
-`gestalt info`. Until CSG lands the wheel is a set of overlapping closed shells: closed, but
-not a single solid.
+DIR/wheel.stl, DIR/wheel.obj and DIR/wheel.ply (binary STL and PLY), draws DIR/wheel.svg
+(hidden-line) and DIR/wheel.png (shaded) and prints the summary of `gestalt info`. The parts
+are united into one Solid and the axle hole subtracted: a valid solid of genus N + 1.
 
 Needs the module on the path: PYTHONPATH=<build>/python. Uses no numpy, so it also runs under
 a Python without numpy.
@@ -24,25 +24,33 @@ import gestalt
 Z_AXIS = (0.0, 0.0, 1.0)
 
 
-def build_wheel(spokes=16):
-    """The wheel with `spokes` spoke/tyre units as one gestalt.Mesh."""
+def wheel_parts(spokes=16):
+    """The hub and, per unit, a spoke and a piece of tyre: each a gestalt.Mesh (lecture 4.3)."""
     if not 3 <= spokes <= 10000:
         raise gestalt.InvalidInput("--spokes must be between 3 and 10000")
     unit_cube = gestalt.box((1.0, 1.0, 1.0), center=True)
-    wheel = gestalt.cylinder(0.15, 0.3, gestalt.Tolerance.chordal_only(1e-3), center=True).mesh  # the hub
-    tyre_length = 2 * 1.075 * math.tan(math.pi / spokes)  # neighbouring pieces meet outside
+    parts = [gestalt.cylinder(0.15, 0.3, gestalt.Tolerance.chordal_only(1e-3), center=True).mesh]  # the hub
+    # Neighbouring tyre pieces overlap by 0.02 outside, so their union is one ring.
+    tyre_length = 2 * 1.075 * math.tan(math.pi / spokes) + 0.02
     stack = gestalt.TransformStack()
     for _ in range(spokes):
         stack.rotate_degrees(360.0 / spokes, Z_AXIS)
         with stack.pushed():  # the spoke: 0.02 thick, from the axis to radius 1
             stack.translate((0.0, 0.5, 0.0))
             stack.scale((0.02, 1.0, 0.02))
-            wheel.append(unit_cube.transformed(stack.top))
+            parts.append(unit_cube.transformed(stack.top))
         with stack.pushed():  # the piece of tyre at radius 1
             stack.translate((0.0, 1.0, 0.0))
             stack.scale((tyre_length, 0.15, 0.1))
-            wheel.append(unit_cube.transformed(stack.top))
-    return wheel
+            parts.append(unit_cube.transformed(stack.top))
+    return parts
+
+
+def build_wheel(spokes=16):
+    """The wheel as one gestalt.Solid: hub + spokes + tyre - axle hole."""
+    parts = [gestalt.Solid(m) for m in wheel_parts(spokes)]
+    axle_hole = gestalt.Solid(gestalt.cylinder(0.05, 0.4, gestalt.Tolerance.chordal_only(1e-3), center=True).mesh)
+    return gestalt.union_all(parts) - axle_hole
 
 
 def main(argv=None):
@@ -51,7 +59,7 @@ def main(argv=None):
     parser.add_argument("--out", default="out", help="output directory (default out)")
     args = parser.parse_args(argv)
     try:
-        wheel = build_wheel(args.spokes)
+        wheel = build_wheel(args.spokes).to_mesh()
         os.makedirs(args.out, exist_ok=True)
         for ext in ("stl", "obj", "ply"):
             gestalt.write_mesh(wheel, os.path.join(args.out, "wheel." + ext))

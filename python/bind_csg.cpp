@@ -46,10 +46,10 @@ void BindCsg(py::module_& m) {
       .def(py::init<>(), "The empty solid.")
       .def(py::init<const Mesh&>(), py::arg("mesh"))
       .def("to_mesh", [](const Solid& s) { return s.ToMesh(); }, "The triangles rounded to double (a new Mesh).")
-      .def_property_readonly("empty", &Solid::Empty)
-      .def_property_readonly("triangle_count", &Solid::TriangleCount)
-      .def_property_readonly("volume", &Solid::Volume)
-      .def_property_readonly("bounds", &Solid::Bounds)
+      .def_property_readonly("empty", &Solid::Empty, "True for the empty solid.")
+      .def_property_readonly("triangle_count", &Solid::TriangleCount, "Triangles of the exact solid.")
+      .def_property_readonly("volume", &Solid::Volume, "Enclosed volume (of the rounded mesh).")
+      .def_property_readonly("bounds", &Solid::Bounds, "Bounding box (a BBox).")
       .def("transformed", &Solid::Transformed, py::arg("transform"), "The solid mapped exactly by a Transform.")
       .def("__add__", [](const Solid& a, const Solid& b) { return Union(a, b); })
       .def("__sub__", [](const Solid& a, const Solid& b) { return Difference(a, b); })
@@ -57,6 +57,8 @@ void BindCsg(py::module_& m) {
       .def("__repr__", [](const Solid& s) {
         return "Solid(triangles=" + std::to_string(s.TriangleCount()) + ", volume=" + Repr(s.Volume()) + ")";
       });
+  m.def("union_all", [](std::vector<Solid> solids) { return UnionAll(std::move(solids)); }, py::arg("solids"),
+        "The union of many solids, reduced as a balanced tree in parallel (the same order as C++'s UnionAll).");
   m.def("hull", [](const std::vector<Solid>& solids) {
         std::vector<Vec3> pts;
         for (const Solid& s : solids) pts.insert(pts.end(), s.ToMesh().positions.begin(), s.ToMesh().positions.end());
@@ -80,7 +82,7 @@ void BindCsg(py::module_& m) {
       .def("transformed", &CsgTree::Transformed, py::arg("transform"))
       .def("evaluate", [](const CsgTree& t, bool parallel) { return t.Evaluate({.parallel = parallel}); },
            py::arg("parallel") = true, "The Solid (memoized).")
-      .def_property_readonly("planned_operations", &CsgTree::PlannedOperations)
+      .def_property_readonly("planned_operations", &CsgTree::PlannedOperations, "Booleans an evaluation would run at most (before culling).")
       .def("__add__", [](const CsgTree& a, const CsgTree& b) { return a + b; })
       .def("__sub__", [](const CsgTree& a, const CsgTree& b) { return a - b; })
       .def("__and__", [](const CsgTree& a, const CsgTree& b) { return a & b; });
@@ -94,8 +96,8 @@ void BindCsg(py::module_& m) {
              return Shape2d(std::move(c));
            }), py::arg("contours"))
       .def_property_readonly("contours", &Contours, "List of contours, each a list of (x, y).")
-      .def_property_readonly("area", &Shape2d::Area)
-      .def_property_readonly("empty", &Shape2d::Empty)
+      .def_property_readonly("area", &Shape2d::Area, "Area (holes subtracted).")
+      .def_property_readonly("empty", &Shape2d::Empty, "True when the shape has no area.")
       .def("__add__", [](const Shape2d& a, const Shape2d& b) { return Union(a, b); })
       .def("__sub__", [](const Shape2d& a, const Shape2d& b) { return Difference(a, b); })
       .def("__and__", [](const Shape2d& a, const Shape2d& b) { return Intersection(a, b); })

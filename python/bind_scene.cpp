@@ -44,13 +44,13 @@ void BindScene(py::module_& m) {
            },
            py::arg("shape"), py::arg("transform") = Transform(), py::arg("name") = "", py::arg("parent") = Scene::kRoot,
            "shape placed by transform (e.g. a TransformStack's top) under parent; returns the geometry node.")
-      .def_property_readonly("node_count", &Scene::NodeCount)
-      .def_property_readonly("geometry_count", &Scene::GeometryCount)
+      .def_property_readonly("node_count", &Scene::NodeCount, "Nodes of the scene (transform and geometry).")
+      .def_property_readonly("geometry_count", &Scene::GeometryCount, "Geometry nodes of the scene.")
       .def_property_readonly("bounds", &Scene::Bounds, "World bounds of all shapes (from their boxes, untessellated).");
 
   py::class_<SceneMeshes>(m, "SceneMeshes", "What a view needed of a scene: world meshes and per-node statistics.")
       .def_readonly("meshes", &SceneMeshes::meshes, "World-space meshes, one per visible node (copies).")
-      .def_readonly("names", &SceneMeshes::names)
+      .def_readonly("names", &SceneMeshes::names, "One name per mesh (the node names).")
       .def_readonly("tessellations", &SceneMeshes::tessellations, "Shape tessellations made.")
       .def_property_readonly("nodes", [](const SceneMeshes& s) {
         py::list out;

@@ -39,7 +39,8 @@ run_main_job() {
   mkdir -p "$ROOT/out"
   "$BUILD_DIR/examples/example_wheel" --out "$ROOT/out"
   PYTHONPATH="$BUILD_DIR/python" "$PYTHON" "$ROOT/examples/wheel.py" --out "$ROOT/out/py"
-  "$BUILD_DIR/tools/gestalt" compare "$ROOT/out/wheel.stl" "$ROOT/out/py/wheel.stl"
+  "$BUILD_DIR/tools/gestalt" check "$ROOT/out/wheel.stl"
+  "$BUILD_DIR/tools/gestalt" compare "$ROOT/out/wheel.ply" "$ROOT/out/py/wheel.ply"
 }
 
 case "${1:-}" in

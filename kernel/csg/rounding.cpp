@@ -22,11 +22,13 @@
 #include <algorithm>
 #include <array>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "kernel/core/error.h"
 #include "kernel/core/tolerance.h"
 #include "kernel/csg/internal/exact_arrays.h"
+
 #include "kernel/csg/internal/exact_mesh.h"
 #include "kernel/mesh/validate.h"
 
@@ -153,6 +155,38 @@ void DropUnusedVertices(Mesh& m) {
     for (std::uint32_t& v : t) v = index[v];
 }
 
+// Puts the mesh in a canonical order that depends on its geometry only: vertices sorted by
+// position, each triangle rotated to start at its smallest index, triangles sorted. CGAL's
+// corefinement visits intersections in an order that depends on memory addresses, so without
+// this the same boolean gives the same triangles in a different order from call to call.
+void Canonicalize(Mesh& m) {
+  const std::size_t n = m.positions.size();
+  std::vector<std::uint32_t> order(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 &p = m.positions[a], &q = m.positions[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  });
+  std::vector<std::uint32_t> index(n);
+  std::vector<Vec3> positions(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    index[order[k]] = k;
+    positions[k] = m.positions[order[k]];
+  }
+  m.positions = std::move(positions);
+  std::vector<std::pair<Triangle, std::uint32_t>> faces(m.triangles.size());
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    Triangle t = {index[m.triangles[f][0]], index[m.triangles[f][1]], index[m.triangles[f][2]]};
+    while (t[0] > t[1] || t[0] > t[2]) t = {t[1], t[2], t[0]};  // same orientation
+    faces[f] = {t, m.faceIds.empty() ? 0u : m.faceIds[f]};
+  }
+  std::sort(faces.begin(), faces.end());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    m.triangles[f] = faces[f].first;
+    if (!m.faceIds.empty()) m.faceIds[f] = faces[f].second;
+  }
+}
+
 }  // namespace
 
 Mesh RoundToMesh(const ExactSurface& surface) {
@@ -174,6 +208,7 @@ Mesh RoundToMesh(const ExactSurface& surface) {
     m.triangles.push_back(t);
     m.faceIds.push_back(hasIds ? ids[f] : 0u);
   }
+  Canonicalize(m);
 
   std::vector<std::uint32_t> bad = BadTriangles(m);
   if (bad.empty()) return m;
