@@ -35,6 +35,8 @@ add_library(gestalt_kernel STATIC
   mesh/internal/triangle_bvh.cpp
   mesh/internal/topology.cpp
   csg/csg_tree.cpp
+  shape2d/shape2d.cpp
+  shape2d/extrude.cpp
   surface/bezier_surface.cpp
   surface/bicubic_patch.cpp
   surface/nurbs_surface.cpp
@@ -44,8 +46,6 @@ add_library(gestalt_kernel STATIC
   surface/sweep.cpp
   surface/subdivision.cpp
   surface/internal/caps.cpp
-  shape2d/shape2d.cpp
-  shape2d/extrude.cpp
   scene/shape.cpp
   scene/scene.cpp
 )

@@ -106,15 +106,15 @@ gestalt_gtest(test_csg
   hard/csg_bad_input_test.cpp
   hard/csg_rounding_test.cpp
 )
+gestalt_gtest(test_render_scene
+  render/scene_view_test.cpp
+  render/wheel_lines_test.cpp
+)
 gestalt_gtest(test_shape2d
   shape2d/shape2d_test.cpp
   shape2d/extrude_test.cpp
 )
 gestalt_gtest(test_csg_reader io/csg_reader_test.cpp)
-gestalt_gtest(test_render_scene
-  render/scene_view_test.cpp
-  render/wheel_lines_test.cpp
-)
 gestalt_gtest(test_surface
   surface/patch_test.cpp
   surface/bpt_reader_test.cpp
@@ -125,11 +125,6 @@ gestalt_gtest(test_surface
   hard/surface_revolve_test.cpp
   hard/surface_sweep_test.cpp
 )
-gestalt_gtest(test_shape2d
-  shape2d/shape2d_test.cpp
-  shape2d/extrude_test.cpp
-)
-gestalt_gtest(test_csg_reader io/csg_reader_test.cpp)
 # OpenSCAD conformance (tests/conformance/): openscad's own output against our .csg reader.
 find_program(GESTALT_OPENSCAD openscad)
 if(GESTALT_OPENSCAD)
