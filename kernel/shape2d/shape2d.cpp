@@ -2,6 +2,7 @@
 #include "kernel/shape2d/shape2d.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -59,16 +60,43 @@ Shape2d FromPaths(const cl::Paths& paths, const Grid2d& grid) {
   return Shape2d(std::move(contours));
 }
 
+// True when some edge of the paths is traversed in both directions: Clipper 6.4 with
+// StrictlySimple occasionally leaves the union of two polygons sharing an edge as two
+// contours along that edge, split at a scanbeam (OpenSCAD's example020 spring: quads sharing
+// an edge came out as two contours, each with a new vertex on the shared edge), which an
+// extrusion turns into an inner wall (non-manifold edges, duplicate triangles).
+bool HasOppositeEdges(const cl::Paths& paths) {
+  std::vector<std::array<cl::cInt, 4>> edges;
+  for (const cl::Path& p : paths)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const cl::IntPoint &a = p[i], &b = p[(i + 1) % p.size()];
+      edges.push_back({a.X, a.Y, b.X, b.Y});
+    }
+  std::sort(edges.begin(), edges.end());
+  for (const auto& e : edges)
+    if (std::binary_search(edges.begin(), edges.end(), std::array<cl::cInt, 4>{e[2], e[3], e[0], e[1]})) return true;
+  return false;
+}
+
 // Runs one Clipper operation; Clipper reports trouble by throwing clipperException.
+// Output whose contours run along each other (above) is united once more, which merges them.
 Shape2d Clip(const cl::Paths& subject, const cl::Paths& clip, cl::ClipType type, cl::PolyFillType fill,
              const Grid2d& grid, const char* where) {
-  cl::Clipper c;
-  c.StrictlySimple(true);
   cl::Paths out;
   try {
+    cl::Clipper c;
+    c.StrictlySimple(true);
     c.AddPaths(subject, cl::ptSubject, true);
     if (!clip.empty()) c.AddPaths(clip, cl::ptClip, true);
     if (!c.Execute(type, out, fill, fill)) throw GeometryError(std::string(where) + ": Clipper failed");
+    for (int pass = 0; pass < 2 && HasOppositeEdges(out); ++pass) {
+      cl::Clipper again;
+      again.StrictlySimple(true);
+      again.AddPaths(out, cl::ptSubject, true);
+      cl::Paths merged;
+      if (!again.Execute(cl::ctUnion, merged, cl::pftNonZero, cl::pftNonZero)) break;
+      out = std::move(merged);
+    }
   } catch (const cl::clipperException& e) {
     throw InvalidInput(std::string(where) + ": " + e.what());
   }

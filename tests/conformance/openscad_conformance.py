@@ -73,7 +73,7 @@ EXPECTED = {
     "Old/example017": "fail",  # known: Hausdorff 1.0e-2 with equal volume, not yet found
     "Old/example018": "pass",
     "Old/example019": "pass",
-    "Old/example020": "linear_extrude(): linear_extrude: the result is not a valid solid",  # known bug: twist 1500
+    "Old/example020": "pass",
     "Old/example021": "unsupported: projection()",
     "Old/example022": "Union: the result would not be a 2-manifold",
     "Old/example023": "pass",

@@ -118,4 +118,18 @@ TEST(RotateExtrudeTest, ToleranceBoundsTheChords) {
 }
 
 }  // namespace
+TEST(LinearExtrudeTest, UnionOfQuadsSharingAnEdgeExtrudesToAValidSolid) {
+  // Given two quads of OpenSCAD's example020 spring that share an edge, united.
+  const Shape2d a = Polygon({{84.5829, 64.9027}, {74.0878, 56.8496}, {51.2201, 76.6563}, {59.8939, 89.6376}});
+  const Shape2d b = Polygon({{59.8939, 89.6376}, {51.2201, 76.6563}, {23.6405, 88.2274}, {28.1233, 104.958}});
+  const Shape2d u = Union(a, b);
+  // (Clipper 6.4 returned two contours running along the shared edge, each with a new vertex
+  // on it; extruded, they made an inner wall.)
+  ASSERT_EQ(u.Contours().size(), 1u);
+  // When extruded, then the result is a valid solid with the union's area times the height.
+  const Solid s = LinearExtrude(u, {.height = 10.0});
+  ExpectValid(s);
+  EXPECT_NEAR(s.Volume(), 10.0 * u.Area(), 1e-9 * s.Volume());
+}
+
 }  // namespace gestalt
