@@ -3,14 +3,18 @@
 // size. Run: build/bench/bench_render_hlr [--max 1000000]
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "io/mesh_io.h"
 #include "io/svg_writer.h"
+#include "kernel/csg/solid.h"
 #include "kernel/mesh/primitives.h"
+#include "render/framing.h"
 #include "render/hidden_line.h"
 
 namespace {
@@ -35,12 +39,93 @@ double Seconds(const std::chrono::steady_clock::time_point& t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Sets the edge threads where the options have them (the same source builds against older
+// renderers, for before/after figures).
+template <typename Options>
+void SetThreads(Options& options, int threads) {
+  if constexpr (requires { options.threads; }) options.threads = threads;
+}
+
+// Best time of `runs` drawings of `objects` as `gestalt render --view 1,1,1 --style
+// hidden-dashed --size 1000x1000` makes them (io/render_file.cpp: FrameBox, hidden-line
+// drawing keeping hidden pieces, the SVG text, not written), with `threads` edge threads.
+// Also returns a hash of the SVG text (FNV-1a), so two builds can be checked to draw exactly
+// the same lines.
+double DrawSeconds(const std::vector<const Mesh*>& objects, int runs, int threads, std::uint64_t& hash) {
+  double best = 1e300;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    BBox box;
+    for (const Mesh* m : objects) box.Add(m->Bounds());
+    const Camera camera = FrameBox(box, Vec3(1, 1, 1), 1000, 1000, {});
+    HiddenLineOptions lines;
+    lines.keepHidden = true;
+    SetThreads(lines, threads);
+    SvgOptions svgOptions;
+    svgOptions.drawHidden = true;
+    const std::string svg = SvgString(HiddenLineDrawing(objects, camera, lines), svgOptions);
+    best = std::min(best, Seconds(t0));
+    hash = 1469598103934665603ull;
+    for (const char c : svg) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  }
+  return best;
+}
+
+void PrintCase(const std::string& name, const Mesh& mesh, int runs, int threads) {
+  std::uint64_t hash = 0;
+  const double seconds = DrawSeconds({&mesh}, runs, threads, hash);
+  std::printf("case %s triangles %zu time_s %.5f svg_hash %016llx\n", name.c_str(), mesh.TriangleCount(), seconds,
+              static_cast<unsigned long long>(hash));
+  std::fflush(stdout);
+}
+
+// FreeCAD's shapes from our primitives, each tessellated to chordal 1e-3 of the result's
+// bounding-box diagonal (as bench/freecad_hlr.py asks of OpenCASCADE).
+void OurShapes(int runs, int threads) {
+  {
+    const double tol = 1e-3 * std::sqrt(12.0);  // the sphere's box, 2 x 2 x 2
+    Solid s(Sphere(1.0, Tolerance::Chordal(tol)).mesh);
+    const Mesh cyl = Cylinder(0.5, 3.0, Tolerance::Chordal(tol), true).mesh;
+    for (const Transform& t : {Transform(), Transform::RotateDegrees(90, {1, 0, 0}), Transform::RotateDegrees(90, {0, 1, 0})})
+      s = Difference(s, Solid(cyl.Transformed(t)));
+    PrintCase("ours:sphere-3-cylinders", s.ToMesh(), runs, threads);
+  }
+  {
+    const double tol = 1e-3 * std::sqrt(3.0) * 5.0;  // 27 spheres: a 5 x 5 x 5 box
+    const Mesh sphere = Sphere(1.0, Tolerance::Chordal(tol)).mesh;
+    Solid u;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) {
+          const Solid si(sphere.Transformed(Transform::Translate({1.5 * i, 1.5 * j, 1.5 * k})));
+          u = u.Empty() ? si : Union(u, si);
+        }
+    PrintCase("ours:27-spheres", u.ToMesh(), runs, threads);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   double maxTriangles = 1e6;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--max") == 0) maxTriangles = std::atof(argv[i + 1]);
+  int runs = 3;
+  int threads = 0;
+  std::vector<std::string> files;
+  bool ours = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--max") == 0 && i + 1 < argc) maxTriangles = std::atof(argv[++i]);
+    else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--ours") == 0) ours = true;
+    else if (std::strcmp(argv[i], "--mesh") == 0) {
+      while (i + 1 < argc && argv[i + 1][0] != '-') files.push_back(argv[++i]);
+    }
+  }
+  if (ours || !files.empty()) {
+    for (const std::string& f : files) PrintCase(f, ReadMesh(f), runs, threads);
+    if (ours) OurShapes(runs, threads);
+    return 0;
+  }
   Camera camera = Camera::LookAt({4, -6, 3.5}, {0, 0, 0}, {0, 0, 1});
   camera.Orthographic(1.8, 1.8, 0.1, 30).Viewport(1920, 1080);
   std::printf("%-7s %10s %10s %10s %10s %12s %8s\n", "shape", "triangles", "segments", "time_s", "growth",

@@ -22,8 +22,17 @@
 //   3. the intersection of both is inserted into s's interval set (6.10).
 // Back-face culling (6.2.2): on a closed mesh only front-facing triangles occlude, and edges
 // with no front-facing triangle are hidden without a test. Candidates come from a cell raster
-// over the image region of the edges (6.1.2, method II: each triangle in the cells of its
-// bounding box), sized to about one triangle per cell.
+// over the image region of the edges (6.1.2, method II: each triangle in the cells it
+// touches, row by row), sized to about one triangle per cell; only cells that some edge
+// passes through are filled, so triangles far from every edge are never stored. A candidate
+// whose nearest corner is deeper than the edge's deepest point is skipped before any exact
+// test (it hides nothing: inside its image its plane is at least that deep).
+//
+// Speed without changing the result: the candidate set only needs to contain every triangle
+// that hides a part, and merging intervals is order-independent, so the raster's resolution,
+// the cells kept and the order of the tests do not change a single piece. Edges are tested
+// in parallel chunks whose pieces are joined in edge order (the result equals the serial one
+// exactly; tests/render/vector_hlr_test.cpp).
 //
 // Clipping: edges are clipped to the view volume in homogeneous coordinates (Liang-Barsky on
 // the six planes, a private helper here; render/clip.h is the general module), occluding
@@ -40,6 +49,7 @@
 #include "render/internal/cell_raster.h"
 #include "render/internal/interval_set.h"
 #include "render/internal/mesh_view.h"
+#include "render/internal/parallel.h"
 #include "render/internal/predicates.h"
 
 namespace gestalt {
@@ -47,6 +57,9 @@ namespace {
 
 using internal::Orient2d;
 using internal::Orient3d;
+
+// Screen-depth margin of the early rejection by depth (normalized depth spans [-1, 1]).
+constexpr double kDepthMargin = 1e-9;
 
 // Maps world points to screen space: clip = clipFromWorld p, then the divide by w and the
 // camera's viewport (pixelFromClip, affine).
@@ -92,6 +105,8 @@ struct Occluder {
   Vec2 p[4];              // convex, counter-clockwise in (x, y) as stored
   Vec3 plane;             // screen depth = plane.x() * x + plane.y() * y + plane.z()
   std::int8_t eyeSide;    // sign of orient3d(corners, eye side): which side is "in front"
+  double zmin;            // smallest screen depth of the corners
+  std::pair<Vec2, Vec2> box;  // image bounding box
 };
 
 // The screen-space depth plane through three screen points (non-degenerate projection).
@@ -107,48 +122,68 @@ struct Scene {
   std::vector<Occluder> occluders;
 };
 
-// Occluders of one object: facing triangles (all non-degenerate ones of an open mesh),
-// clipped to the near plane, projected; edge-on and zero-area projections are dropped.
+// The triangles of a view that may occlude: facing ones (all non-degenerate ones of an open
+// mesh).
+bool MayOcclude(const internal::MeshView& view, std::uint32_t f) {
+  const int facing = view.facing[f];
+  return !view.degenerate[f] && facing != 0 && !(view.cullBackFaces && facing < 0);
+}
+
+// Occluders of one object: the triangles that may occlude, clipped to the near plane,
+// projected; edge-on and zero-area projections are dropped. Each vertex is mapped once.
 void AddOccluders(std::uint32_t object, const internal::MeshView& view, const ScreenMap& map,
                   std::vector<Occluder>& out) {
   const Mesh& mesh = *view.mesh;
+  std::vector<Vec4> clip(mesh.positions.size());
+  std::vector<Vec3> screen(mesh.positions.size());
+  std::vector<std::uint8_t> front(mesh.positions.size());  // w > 0 and in front of the near plane
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    clip[i] = map.Clip(mesh.positions[i]);
+    front[i] = clip[i].w() + clip[i].z() >= 0 && clip[i].w() > 0;
+    if (front[i]) screen[i] = map.Screen(clip[i]);
+  }
   for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    const int facing = view.facing[f];
-    if (view.degenerate[f] || facing == 0 || (view.cullBackFaces && facing < 0)) continue;
+    if (!MayOcclude(view, f)) continue;
     const Triangle& t = mesh.triangles[f];
-    Vec4 h[3];
-    for (int k = 0; k < 3; ++k) h[k] = map.Clip(mesh.positions[t[k]]);
-    // Sutherland-Hodgman against the near plane w + z >= 0.
-    Vec4 poly[4];
-    int n = 0;
-    for (int k = 0; k < 3; ++k) {
-      const Vec4& a = h[k];
-      const Vec4& b = h[(k + 1) % 3];
-      const double da = a.w() + a.z(), db = b.w() + b.z();
-      if (da >= 0) poly[n++] = a;
-      if ((da >= 0) != (db >= 0)) poly[n++] = a + (da / (da - db)) * (b - a);
-    }
-    if (n < 3) continue;
     Occluder o;
     o.object = object;
     o.face = f;
-    o.count = n;
     Vec3 s[4];
-    for (int k = 0; k < n; ++k) {
-      if (!(poly[k].w() > 0)) goto skip;
-      s[k] = map.Screen(poly[k]);
-      o.p[k] = s[k].head<2>();
+    if (front[t[0]] && front[t[1]] && front[t[2]]) {
+      o.count = 3;
+      for (int k = 0; k < 3; ++k) s[k] = screen[t[k]], o.p[k] = s[k].head<2>();
+    } else {
+      // Sutherland-Hodgman against the near plane w + z >= 0.
+      Vec4 poly[4];
+      int n = 0;
+      for (int k = 0; k < 3; ++k) {
+        const Vec4& a = clip[t[k]];
+        const Vec4& b = clip[t[(k + 1) % 3]];
+        const double da = a.w() + a.z(), db = b.w() + b.z();
+        if (da >= 0) poly[n++] = a;
+        if ((da >= 0) != (db >= 0)) poly[n++] = a + (da / (da - db)) * (b - a);
+      }
+      if (n < 3) continue;
+      o.count = n;
+      bool ok = true;
+      for (int k = 0; k < n && ok; ++k) {
+        ok = poly[k].w() > 0;
+        if (ok) s[k] = map.Screen(poly[k]), o.p[k] = s[k].head<2>();
+      }
+      if (!ok) continue;
     }
-    {
-      const int orient = Orient2d(o.p[0], o.p[1], o.p[2]);
-      if (orient == 0) continue;  // edge-on in the image: covers no area
-      if (orient < 0) std::reverse(o.p, o.p + n), std::reverse(s, s + n);
-      o.plane = DepthPlane(s[0], s[1], s[2]);
-      if (!o.plane.allFinite()) continue;
-      o.eyeSide = static_cast<std::int8_t>(facing);
-      out.push_back(o);
-    }
-  skip:;
+    Vec2 mn = o.p[0], mx = o.p[0];
+    for (int k = 1; k < o.count; ++k) mn = mn.cwiseMin(o.p[k]), mx = mx.cwiseMax(o.p[k]);
+    const int orient = Orient2d(o.p[0], o.p[1], o.p[2]);
+    if (orient == 0) continue;  // edge-on in the image: covers no area
+    if (orient < 0) std::reverse(o.p, o.p + o.count), std::reverse(s, s + o.count);
+    o.plane = DepthPlane(s[0], s[1], s[2]);
+    if (!o.plane.allFinite()) continue;
+    o.eyeSide = static_cast<std::int8_t>(view.facing[f]);
+    o.zmin = s[0].z();
+    for (int k = 1; k < o.count; ++k) o.zmin = std::min(o.zmin, s[k].z());
+    o.box = {mn, mx};
+    out.push_back(o);
   }
 }
 
@@ -245,29 +280,36 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
   }
   if (work.empty()) return out;
 
-  for (std::uint32_t o = 0; o < objects.size(); ++o) AddOccluders(o, scene.views[o], map, scene.occluders);
-  const std::vector<Occluder>& occ = scene.occluders;
-  std::vector<std::pair<Vec2, Vec2>> boxes(occ.size());
-  for (std::size_t i = 0; i < occ.size(); ++i) {
-    Vec2 mn = occ[i].p[0], mx = occ[i].p[0];
-    for (int k = 1; k < occ[i].count; ++k) mn = mn.cwiseMin(occ[i].p[k]), mx = mx.cwiseMax(occ[i].p[k]);
-    boxes[i] = {mn, mx};
-  }
+  // The cell raster over the edges' image region, about one candidate occluder per cell;
+  // only the cells the edges pass through are kept (an occluder touching none of them is
+  // never a candidate).
+  std::size_t candidates = 0;
+  for (const internal::MeshView& v : scene.views)
+    for (std::uint32_t f = 0; f < v.facing.size(); ++f) candidates += MayOcclude(v, f);
   int cells = options.cellsPerAxis;
-  if (cells <= 0) cells = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(occ.size()))), 1, 2048);
+  if (cells <= 0) cells = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(candidates))), 1, 2048);
   const Vec2 extent = (hi - lo).cwiseMax(Vec2(1e-9, 1e-9));
   const double aspect = extent.x() / extent.y();
   const int nx = std::clamp(static_cast<int>(std::lround(cells * std::sqrt(aspect))), 1, 4096);
   const int ny = std::clamp(static_cast<int>(std::lround(cells / std::sqrt(aspect))), 1, 4096);
-  const internal::CellRaster raster(lo, hi, nx, ny, boxes);
+  internal::CellRaster raster(lo, hi, nx, ny);
+  for (const Work& w : work) raster.Mark(w.s0.head<2>(), w.s1.head<2>());
+  for (std::uint32_t o = 0; o < objects.size(); ++o) AddOccluders(o, scene.views[o], map, scene.occluders);
+  const std::vector<Occluder>& occ = scene.occluders;
+  raster.Fill(occ.size(), [&](std::size_t i) { return std::span<const Vec2>(occ[i].p, occ[i].count); });
 
-  std::vector<std::uint32_t> stamp(occ.size(), 0xffffffffu);
-  internal::IntervalSet hidden;
-  for (std::uint32_t wi = 0; wi < work.size(); ++wi) {
+  // One edge against its candidates: `stamp` marks the occluders already tried for edge wi,
+  // `hidden` is scratch; the pieces go to `dst`.
+  auto testEdge = [&](std::uint32_t wi, std::vector<std::uint32_t>& stamp, internal::IntervalSet& hidden,
+                      std::vector<ScreenSegment>& dst) {
     const Work& w = work[wi];
     const FeatureEdge& e = edges[w.edge];
     const Vec2 p0 = w.s0.head<2>(), p1 = w.s1.head<2>();
     const Vec2 bmin = p0.cwiseMin(p1), bmax = p0.cwiseMax(p1);
+    // An occluder whose nearest corner is deeper than the edge's deepest point hides none
+    // of it (inside its image its plane is at least that deep); the margin is far above the
+    // rounding of the projection (~1e-15), so the exact tests decide everything closer.
+    const double zmax = std::max(w.s0.z(), w.s1.z()) + kDepthMargin;
     const double minPiece = options.minPiece;
     hidden.Clear();
     bool full = false;
@@ -275,9 +317,10 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
       if (full || stamp[k] == wi) return;
       stamp[k] = wi;
       const Occluder& o = occ[k];
+      if (o.zmin > zmax) return;
+      if ((o.box.second.array() < bmin.array()).any() || (o.box.first.array() > bmax.array()).any()) return;
       if ((o.face == e.faces[0] && o.object == e.faceObjects[0]) || (o.face == e.faces[1] && o.object == e.faceObjects[1]))
         return;  // never hidden by its own triangles
-      if ((boxes[k].second.array() < bmin.array()).any() || (boxes[k].first.array() > bmax.array()).any()) return;
       double a, b;
       if (!Covered(o, *objects[o.object], w.w0, w.w1, w.s0, w.s1, a, b) || b - a <= minPiece) return;
       hidden.Insert(a, b);
@@ -287,7 +330,7 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
     double at = 0.0;
     auto emit = [&](double a, double b, LineKind kind) {
       if (b - a <= minPiece) return;
-      out.push_back({Lerp(w.s0, w.s1, a), Lerp(w.s0, w.s1, b), kind, e.edgeClass, e.object});
+      dst.push_back({Lerp(w.s0, w.s1, a), Lerp(w.s0, w.s1, b), kind, e.edgeClass, e.object});
     };
     for (const auto& [a, b] : hidden.Intervals()) {
       emit(at, a, LineKind::kVisible);
@@ -295,7 +338,29 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
       at = b;
     }
     emit(at, 1.0, LineKind::kVisible);
-  }
+  };
+
+  // The edges in chunks (internal/parallel.h); each chunk's pieces are kept apart and joined
+  // in chunk order, so the result is the serial one whatever the threads.
+  constexpr std::size_t kChunk = 64;
+  const unsigned threads = internal::ThreadsFor(work.size(), kChunk, options.threads);
+  struct Scratch {
+    std::vector<std::uint32_t> stamp;
+    internal::IntervalSet hidden;
+  };
+  std::vector<Scratch> scratch(threads);
+  const bool serial = threads == 1;
+  std::vector<std::vector<ScreenSegment>> pieces(serial ? 0 : (work.size() + kChunk - 1) / kChunk);
+  internal::ParallelChunks(work.size(), kChunk, threads, [&](unsigned t, std::size_t c, std::size_t begin, std::size_t end) {
+    Scratch& s = scratch[t];
+    if (s.stamp.empty()) s.stamp.assign(occ.size(), 0xffffffffu);
+    for (std::size_t wi = begin; wi < end; ++wi)
+      testEdge(static_cast<std::uint32_t>(wi), s.stamp, s.hidden, serial ? out : pieces[c]);
+  });
+  std::size_t total = out.size();
+  for (const auto& p : pieces) total += p.size();
+  out.reserve(total);
+  for (const auto& p : pieces) out.insert(out.end(), p.begin(), p.end());
   return out;
 }
 

@@ -26,6 +26,9 @@ struct HiddenLineOptions {
   double minPiece = 1e-9;
   int cellsPerAxis = 0;     // cell raster resolution; 0 picks about sqrt(#occluders) per axis
   bool chain = true;        // join pieces that meet end to end into one polyline
+  // Threads testing edges (0: one per hardware thread; 1: serial). The result does not
+  // depend on it: edges are split into chunks whose pieces are joined in order.
+  int threads = 0;
 };
 
 // A visible or hidden piece of an edge in screen space: pixel x, pixel y (down) and the

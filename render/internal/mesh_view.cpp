@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
 
+#include "render/internal/parallel.h"
 #include "render/internal/predicates.h"
 
 namespace gestalt::internal {
@@ -63,56 +63,87 @@ MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
   v.normals.resize(nf);
   v.facing.assign(nf, 0);
   v.degenerate.assign(nf, 0);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const Triangle& t = mesh.triangles[f];
-    const Vec3& a = mesh.positions[t[0]];
-    const Vec3& b = mesh.positions[t[1]];
-    const Vec3& c = mesh.positions[t[2]];
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || Collinear(a, b, c)) {
-      v.degenerate[f] = 1;
-      v.normals[f] = Vec3::Zero();
-      continue;
+  // Per triangle, independent: in parallel chunks for large meshes (internal/parallel.h).
+  constexpr std::size_t kChunk = 8192;
+  internal::ParallelChunks(nf, kChunk, ThreadsFor(nf, kChunk, 0), [&](unsigned, std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const Triangle& t = mesh.triangles[f];
+      const Vec3& a = mesh.positions[t[0]];
+      const Vec3& b = mesh.positions[t[1]];
+      const Vec3& c = mesh.positions[t[2]];
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || Collinear(a, b, c)) {
+        v.degenerate[f] = 1;
+        v.normals[f] = Vec3::Zero();
+        continue;
+      }
+      v.normals[f] = (b - a).cross(c - a);
+      v.facing[f] = static_cast<std::int8_t>(Facing(eye, a, b, c, v.normals[f]));
     }
-    v.normals[f] = (b - a).cross(c - a);
-    v.facing[f] = static_cast<std::int8_t>(Facing(eye, a, b, c, v.normals[f]));
-  }
+  });
 
-  // Weld by exact position so meshes with split vertices (STL) still have topology.
-  std::vector<std::uint32_t> canon(mesh.positions.size());
+  // Weld by exact position so meshes with split vertices (STL) still have topology: canon[i]
+  // is the first vertex at i's position (an open-addressing table, linear probing).
+  const std::size_t nv = mesh.positions.size();
+  std::vector<std::uint32_t> canon(nv);
   {
-    std::unordered_map<Vec3, std::uint32_t, PositionHash> first;
-    first.reserve(mesh.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      Vec3 p = mesh.positions[i];
-      for (int k = 0; k < 3; ++k) p[k] = p[k] == 0.0 ? 0.0 : p[k];
-      canon[i] = first.try_emplace(p, static_cast<std::uint32_t>(i)).first->second;
+    std::size_t size = 16;
+    while (size < 2 * nv) size *= 2;
+    constexpr std::uint32_t kEmpty = 0xffffffffu;
+    std::vector<std::uint32_t> table(size, kEmpty);
+    const PositionHash hash;
+    auto same = [&](const Vec3& a, const Vec3& b) { return a.x() == b.x() && a.y() == b.y() && a.z() == b.z(); };
+    for (std::size_t i = 0; i < nv; ++i) {
+      const Vec3& p = mesh.positions[i];
+      std::size_t slot = hash(p) & (size - 1);
+      while (table[slot] != kEmpty && !same(mesh.positions[table[slot]], p)) slot = (slot + 1) & (size - 1);
+      if (table[slot] == kEmpty) table[slot] = static_cast<std::uint32_t>(i);
+      canon[i] = table[slot];
     }
   }
   struct HalfEdge {
-    std::uint64_t key;
+    std::uint32_t lo, hi;  // the canonical ends, smaller first (lo is the bucket)
     std::uint32_t face;
     std::uint32_t a, b;  // original indices, in the triangle's direction
     bool forward;        // canon(a) < canon(b)
   };
-  std::vector<HalfEdge> half;
-  half.reserve(3 * nf);
+  // Grouped by the smaller canonical end (counting sort), then by (larger end, face) inside
+  // each group: the order of sorting by (key, face) with key = (min, max), in linear time.
+  std::vector<std::uint32_t> start(nv + 1, 0);
   for (std::size_t f = 0; f < nf; ++f) {
     if (v.degenerate[f]) continue;
     const Triangle& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      const std::uint32_t ca = canon[a], cb = canon[b];
-      const std::uint64_t key = (std::uint64_t{std::min(ca, cb)} << 32) | std::max(ca, cb);
-      half.push_back({key, static_cast<std::uint32_t>(f), a, b, ca < cb});
+    for (int k = 0; k < 3; ++k) ++start[std::min(canon[t[k]], canon[t[(k + 1) % 3]]) + 1];
+  }
+  for (std::size_t i = 1; i <= nv; ++i) start[i] += start[i - 1];
+  std::vector<HalfEdge> half(start[nv]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (v.degenerate[f]) continue;
+      const Triangle& t = mesh.triangles[f];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        const std::uint32_t ca = canon[a], cb = canon[b];
+        half[fill[std::min(ca, cb)]++] = {std::min(ca, cb), std::max(ca, cb), static_cast<std::uint32_t>(f), a, b, ca < cb};
+      }
     }
   }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
-  });
+  auto less = [](const HalfEdge& x, const HalfEdge& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; };
+  for (std::size_t c = 0; c < nv; ++c) {
+    HalfEdge* first = half.data() + start[c];
+    HalfEdge* last = half.data() + start[c + 1];
+    if (last - first > 16) {
+      std::sort(first, last, less);
+      continue;
+    }
+    for (HalfEdge* i = first + 1; i < last; ++i)  // insertion sort: a vertex has few edges
+      for (HalfEdge* j = i; j > first && less(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
+  }
+  v.edges.reserve(half.size() / 2 + 1);
   v.closed = !half.empty();
   for (std::size_t i = 0; i < half.size();) {
     std::size_t j = i;
-    while (j < half.size() && half[j].key == half[i].key) ++j;
+    while (j < half.size() && half[j].lo == half[i].lo && half[j].hi == half[i].hi) ++j;
     ViewEdge e;
     e.a = half[i].a;
     e.b = half[i].b;

@@ -260,5 +260,33 @@ TEST(VectorHiddenLine, FlatRegionsShowNoInnerEdgesAndChainsJoin) {
   EXPECT_EQ(d.lines[0].points.front(), d.lines[0].points.back());
 }
 
+TEST(VectorHiddenLine, ParallelResultEqualsTheSerialOneExactly) {
+  // Given a scene with thousands of drawn edges (a creased torus through a sphere, so there
+  // are many chunks of edges and intersection lines), from a parallel and a perspective
+  // camera, when the edges are tested by 2 to 8 threads, then the pieces are exactly the
+  // serial ones, in the same order.
+  const Mesh torus = testing::GridTorus(96, 40).Transformed(Transform::RotateDegrees(35, {1, 0.3, 0}));
+  const Mesh sphere = Sphere(0.6, Tolerance::Chordal(1e-3)).mesh.Transformed(Transform::Translate({0.9, 0, 0}));
+  for (const Camera& cam : {ParallelCamera(Vec3::Zero(), {0.2, -1, 0.6}, 800, 150.0),
+                            PerspectiveCamera({1.5, -5, 3}, Vec3::Zero(), 800, 600)}) {
+    HiddenLineOptions opt;
+    opt.edges.creaseAngle = 0.1;  // the rings of the torus are creases
+    opt.threads = 1;
+    const std::vector<ScreenSegment> serial = HiddenLineSegments({&torus, &sphere}, cam, opt);
+    ASSERT_GT(serial.size(), 2000u);
+    for (int threads : {2, 3, 8}) {
+      opt.threads = threads;
+      const std::vector<ScreenSegment> parallel = HiddenLineSegments({&torus, &sphere}, cam, opt);
+      ASSERT_EQ(parallel.size(), serial.size()) << threads;
+      for (std::size_t i = 0; i < serial.size(); ++i) {
+        const ScreenSegment& x = serial[i];
+        const ScreenSegment& y = parallel[i];
+        ASSERT_TRUE(x.a == y.a && x.b == y.b && x.kind == y.kind && x.edgeClass == y.edgeClass && x.object == y.object)
+            << "segment " << i << " with " << threads << " threads";
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gestalt
