@@ -131,60 +131,71 @@ bool MayOcclude(const internal::MeshView& view, std::uint32_t f) {
 
 // Occluders of one object: the triangles that may occlude, clipped to the near plane,
 // projected; edge-on and zero-area projections are dropped. Each vertex is mapped once.
-void AddOccluders(std::uint32_t object, const internal::MeshView& view, const ScreenMap& map,
+// Parallel chunks (`threads`) joined in triangle order.
+void AddOccluders(std::uint32_t object, const internal::MeshView& view, const ScreenMap& map, int threads,
                   std::vector<Occluder>& out) {
+  constexpr std::size_t kChunk = 8192;
   const Mesh& mesh = *view.mesh;
   std::vector<Vec4> clip(mesh.positions.size());
   std::vector<Vec3> screen(mesh.positions.size());
   std::vector<std::uint8_t> front(mesh.positions.size());  // w > 0 and in front of the near plane
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    clip[i] = map.Clip(mesh.positions[i]);
-    front[i] = clip[i].w() + clip[i].z() >= 0 && clip[i].w() > 0;
-    if (front[i]) screen[i] = map.Screen(clip[i]);
-  }
-  for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    if (!MayOcclude(view, f)) continue;
-    const Triangle& t = mesh.triangles[f];
-    Occluder o;
-    o.object = object;
-    o.face = f;
-    Vec3 s[4];
-    if (front[t[0]] && front[t[1]] && front[t[2]]) {
-      o.count = 3;
-      for (int k = 0; k < 3; ++k) s[k] = screen[t[k]], o.p[k] = s[k].head<2>();
-    } else {
-      // Sutherland-Hodgman against the near plane w + z >= 0.
-      Vec4 poly[4];
-      int n = 0;
-      for (int k = 0; k < 3; ++k) {
-        const Vec4& a = clip[t[k]];
-        const Vec4& b = clip[t[(k + 1) % 3]];
-        const double da = a.w() + a.z(), db = b.w() + b.z();
-        if (da >= 0) poly[n++] = a;
-        if ((da >= 0) != (db >= 0)) poly[n++] = a + (da / (da - db)) * (b - a);
-      }
-      if (n < 3) continue;
-      o.count = n;
-      bool ok = true;
-      for (int k = 0; k < n && ok; ++k) {
-        ok = poly[k].w() > 0;
-        if (ok) s[k] = map.Screen(poly[k]), o.p[k] = s[k].head<2>();
-      }
-      if (!ok) continue;
+  const std::size_t nv = mesh.positions.size(), nf = mesh.triangles.size();
+  internal::ParallelChunks(nv, kChunk, internal::ThreadsFor(nv, kChunk, threads),
+                           [&](unsigned, std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      clip[i] = map.Clip(mesh.positions[i]);
+      front[i] = clip[i].w() + clip[i].z() >= 0 && clip[i].w() > 0;
+      if (front[i]) screen[i] = map.Screen(clip[i]);
     }
-    Vec2 mn = o.p[0], mx = o.p[0];
-    for (int k = 1; k < o.count; ++k) mn = mn.cwiseMin(o.p[k]), mx = mx.cwiseMax(o.p[k]);
-    const int orient = Orient2d(o.p[0], o.p[1], o.p[2]);
-    if (orient == 0) continue;  // edge-on in the image: covers no area
-    if (orient < 0) std::reverse(o.p, o.p + o.count), std::reverse(s, s + o.count);
-    o.plane = DepthPlane(s[0], s[1], s[2]);
-    if (!o.plane.allFinite()) continue;
-    o.eyeSide = static_cast<std::int8_t>(view.facing[f]);
-    o.zmin = s[0].z();
-    for (int k = 1; k < o.count; ++k) o.zmin = std::min(o.zmin, s[k].z());
-    o.box = {mn, mx};
-    out.push_back(o);
-  }
+  });
+  std::vector<std::vector<Occluder>> pieces((nf + kChunk - 1) / kChunk);
+  internal::ParallelChunks(nf, kChunk, internal::ThreadsFor(nf, kChunk, threads),
+                           [&](unsigned, std::size_t chunk, std::size_t begin, std::size_t end) {
+    for (std::uint32_t f = static_cast<std::uint32_t>(begin); f < end; ++f) {
+      if (!MayOcclude(view, f)) continue;
+      const Triangle& t = mesh.triangles[f];
+      Occluder o;
+      o.object = object;
+      o.face = f;
+      Vec3 s[4];
+      if (front[t[0]] && front[t[1]] && front[t[2]]) {
+        o.count = 3;
+        for (int k = 0; k < 3; ++k) s[k] = screen[t[k]], o.p[k] = s[k].head<2>();
+      } else {
+        // Sutherland-Hodgman against the near plane w + z >= 0.
+        Vec4 poly[4];
+        int n = 0;
+        for (int k = 0; k < 3; ++k) {
+          const Vec4& a = clip[t[k]];
+          const Vec4& b = clip[t[(k + 1) % 3]];
+          const double da = a.w() + a.z(), db = b.w() + b.z();
+          if (da >= 0) poly[n++] = a;
+          if ((da >= 0) != (db >= 0)) poly[n++] = a + (da / (da - db)) * (b - a);
+        }
+        if (n < 3) continue;
+        o.count = n;
+        bool ok = true;
+        for (int k = 0; k < n && ok; ++k) {
+          ok = poly[k].w() > 0;
+          if (ok) s[k] = map.Screen(poly[k]), o.p[k] = s[k].head<2>();
+        }
+        if (!ok) continue;
+      }
+      Vec2 mn = o.p[0], mx = o.p[0];
+      for (int k = 1; k < o.count; ++k) mn = mn.cwiseMin(o.p[k]), mx = mx.cwiseMax(o.p[k]);
+      const int orient = Orient2d(o.p[0], o.p[1], o.p[2]);
+      if (orient == 0) continue;  // edge-on in the image: covers no area
+      if (orient < 0) std::reverse(o.p, o.p + o.count), std::reverse(s, s + o.count);
+      o.plane = DepthPlane(s[0], s[1], s[2]);
+      if (!o.plane.allFinite()) continue;
+      o.eyeSide = static_cast<std::int8_t>(view.facing[f]);
+      o.zmin = s[0].z();
+      for (int k = 1; k < o.count; ++k) o.zmin = std::min(o.zmin, s[k].z());
+      o.box = {mn, mx};
+      pieces[chunk].push_back(o);
+    }
+  });
+  for (const auto& p : pieces) out.insert(out.end(), p.begin(), p.end());
 }
 
 // The parameter range of the screen segment s0 -> s1 that `o` hides, or false.
@@ -294,7 +305,7 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
   const int ny = std::clamp(static_cast<int>(std::lround(cells / std::sqrt(aspect))), 1, 4096);
   internal::CellRaster raster(lo, hi, nx, ny);
   for (const Work& w : work) raster.Mark(w.s0.head<2>(), w.s1.head<2>());
-  for (std::uint32_t o = 0; o < objects.size(); ++o) AddOccluders(o, scene.views[o], map, scene.occluders);
+  for (std::uint32_t o = 0; o < objects.size(); ++o) AddOccluders(o, scene.views[o], map, options.threads, scene.occluders);
   const std::vector<Occluder>& occ = scene.occluders;
   raster.Fill(occ.size(), [&](std::size_t i) { return std::span<const Vec2>(occ[i].p, occ[i].count); });
 
