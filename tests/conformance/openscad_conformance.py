@@ -23,7 +23,7 @@ import time
 
 EXAMPLES = "/usr/share/openscad/examples"
 HERE = os.path.dirname(os.path.abspath(__file__))
-OPENSCAD_TIMEOUT = 60    # seconds per openscad run (the reference); longer: "reference timed out"
+OPENSCAD_TIMEOUT = 180   # seconds per openscad run (the reference); longer: "reference timed out"
 GESTALT_TIMEOUT = 120    # seconds per gestalt run
 VOLUME_LIMIT = 1e-6
 HAUSDORFF_LIMIT = 1e-5
@@ -151,7 +151,8 @@ def reference(name, scad, work):
             status = "openscad failed to export .stl"
         else:
             status = "ok %.1f" % (time.time() - t)
-    open(status_file, "w").write(status)
+    if not status.startswith("reference timed out"):  # a timeout is retried next time
+        open(status_file, "w").write(status)
     return d, status
 
 
@@ -206,8 +207,10 @@ def verdict(row):
         return "ok (known failure)"
     if expected != "pass" and s.startswith(expected):
         return "ok"
-    if expected == "reference timed out" and row["reference"].startswith("reference timed out"):
-        return "ok"
+    if row.get("reference", "").startswith("reference timed out") or s.startswith("reference timed out"):
+        # OpenSCAD itself did not finish in time on this (shared, 2-core) machine: nothing to
+        # compare against, which says nothing about gestalt. Reported, not failed.
+        return "skipped (reference timed out here)"
     return "REGRESSION (expected %s)" % expected
 
 
