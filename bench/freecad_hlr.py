@@ -5,8 +5,9 @@ Ours is timed by bench_render_hlr (the drawing `gestalt render --view 1,1,1 --st
 --size 1000x1000` makes: framing, edges, hidden-line removal, SVG text) on
   - OpenCASCADE's tessellation of the same shape to 1e-3 of its bounding-box diagonal (written
     to an OFF file), and
-  - our own tessellation (`bench_render_hlr --ours`: kernel/mesh primitives at chordal 1e-3 of
-    the size, combined by kernel/csg; the booleans are built once and not timed).
+  - our own tessellation (`bench_render_hlr --ours --save DIR`: kernel/mesh primitives at
+    chordal 1e-3 of the size, combined by kernel/csg, built once, saved and then timed from
+    the file like the others, so an older build draws exactly the same mesh).
 FreeCAD's time is only the projection (no SVG).
 
 Run with FreeCAD's interpreter:
@@ -106,9 +107,13 @@ def main():
             py_s, _ = best(lambda: gestalt.render(mesh, svg, view="1,1,1", style="hidden-dashed", size=(1000, 1000)))
         rows.append((name, "OpenCASCADE", path, fc_s, py_s))
         if ours_case:
-            rows.append((name, "ours", ours_case, fc_s, None))
-    after = run_bench(BENCH, ["--mesh"] + files + ["--ours"])
-    before = run_bench(BEFORE, ["--mesh"] + files + ["--ours"]) if BEFORE else {}
+            rows.append((name, "ours", os.path.join(out_dir, ours_case[len("ours:"):] + ".off"), fc_s, None))
+    # Our shapes are built once (by the first build's CSG) and saved, so both builds draw the
+    # same meshes.
+    run_bench(BENCH, ["--ours", "--save", out_dir])
+    files += [r[2] for r in rows if r[1] == "ours"]
+    after = run_bench(BENCH, ["--mesh"] + files)
+    before = run_bench(BEFORE, ["--mesh"] + files) if BEFORE else {}
     print("| %-22s | %-12s | %9s | %10s | %10s | %10s | %7s | %10s | %10s |" % (
         "shape", "tessellation", "triangles", "freecad_s", "before_s", "after_s", "speedup", "fc/after", "same lines"))
     print("|%s|" % "|".join("-" * w for w in (24, 14, 11, 12, 12, 12, 9, 12, 12)))
@@ -117,7 +122,7 @@ def main():
         b = before.get(key)
         before_s = "%10.4f" % b[1] if b else "%10s" % "-"
         speedup = "%7.2f" % (b[1] / after_s) if b else "%7s" % "-"
-        same = ("yes" if b[2] == after_hash else "NO") if b and b[0] == tri else ("-" if not b else "n/a (mesh)")
+        same = ("yes" if b[2] == after_hash else "NO") if b else "-"
         print("| %-22s | %-12s | %9d | %10.4f | %s | %10.4f | %s | %10.2f | %10s |" % (
             name, tess, tri, fc_s, before_s, after_s, speedup, fc_s / after_s, same))
         if py_s is not None:

@@ -71,7 +71,10 @@ double DrawSeconds(const std::vector<const Mesh*>& objects, int runs, int thread
   return best;
 }
 
+std::string gSaveDir;  // --save DIR: our shapes are also written there as OFF files
+
 void PrintCase(const std::string& name, const Mesh& mesh, int runs, int threads) {
+  if (!gSaveDir.empty() && name.starts_with("ours:")) WriteMesh(mesh, gSaveDir + "/" + name.substr(5) + ".off");
   std::uint64_t hash = 0;
   const double seconds = DrawSeconds({&mesh}, runs, threads, hash);
   std::printf("case %s triangles %zu time_s %.5f svg_hash %016llx\n", name.c_str(), mesh.TriangleCount(), seconds,
@@ -117,6 +120,7 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--ours") == 0) ours = true;
+    else if (std::strcmp(argv[i], "--save") == 0 && i + 1 < argc) gSaveDir = argv[++i];
     else if (std::strcmp(argv[i], "--mesh") == 0) {
       while (i + 1 < argc && argv[i + 1][0] != '-') files.push_back(argv[++i]);
     }
