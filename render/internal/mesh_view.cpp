@@ -128,32 +128,46 @@ MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
       }
     }
   }
+  // Each bucket sorted and grouped into edges; buckets in parallel chunks whose edges are
+  // joined in bucket order (the serial order).
   auto less = [](const HalfEdge& x, const HalfEdge& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; };
-  for (std::size_t c = 0; c < nv; ++c) {
-    HalfEdge* first = half.data() + start[c];
-    HalfEdge* last = half.data() + start[c + 1];
-    if (last - first > 16) {
-      std::sort(first, last, less);
-      continue;
+  constexpr std::size_t kBuckets = 16384;
+  const std::size_t chunks = (nv + kBuckets - 1) / kBuckets;
+  std::vector<std::vector<ViewEdge>> edges(chunks);
+  std::vector<std::uint8_t> closed(chunks, 1);
+  ParallelChunks(nv, kBuckets, ThreadsFor(nv, kBuckets, 0), [&](unsigned, std::size_t chunk, std::size_t begin, std::size_t end) {
+    std::vector<ViewEdge>& out = edges[chunk];
+    out.reserve((start[end] - start[begin]) / 2 + 1);
+    for (std::size_t c = begin; c < end; ++c) {
+      HalfEdge* first = half.data() + start[c];
+      HalfEdge* last = half.data() + start[c + 1];
+      if (last - first > 16) {
+        std::sort(first, last, less);
+      } else {
+        for (HalfEdge* i = first + 1; i < last; ++i)  // insertion sort: a vertex has few edges
+          for (HalfEdge* j = i; j > first && less(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
+      }
+      for (const HalfEdge* i = first; i < last;) {
+        const HalfEdge* j = i;
+        while (j < last && j->hi == i->hi) ++j;
+        ViewEdge e;
+        e.a = i->a;
+        e.b = i->b;
+        e.faceCount = static_cast<std::uint32_t>(j - i);
+        e.faces[0] = i->face;
+        e.faces[1] = j - i > 1 ? (i + 1)->face : i->face;
+        e.consistent = j - i == 2 && i->forward != (i + 1)->forward;
+        if (!(e.faceCount == 2 && e.consistent)) closed[chunk] = 0;
+        out.push_back(e);
+        i = j;
+      }
     }
-    for (HalfEdge* i = first + 1; i < last; ++i)  // insertion sort: a vertex has few edges
-      for (HalfEdge* j = i; j > first && less(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
-  }
+  });
   v.edges.reserve(half.size() / 2 + 1);
   v.closed = !half.empty();
-  for (std::size_t i = 0; i < half.size();) {
-    std::size_t j = i;
-    while (j < half.size() && half[j].lo == half[i].lo && half[j].hi == half[i].hi) ++j;
-    ViewEdge e;
-    e.a = half[i].a;
-    e.b = half[i].b;
-    e.faceCount = static_cast<std::uint32_t>(j - i);
-    e.faces[0] = half[i].face;
-    e.faces[1] = j - i > 1 ? half[i + 1].face : half[i].face;
-    e.consistent = j - i == 2 && half[i].forward != half[i + 1].forward;
-    if (!(e.faceCount == 2 && e.consistent)) v.closed = false;
-    v.edges.push_back(e);
-    i = j;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    v.edges.insert(v.edges.end(), edges[c].begin(), edges[c].end());
+    v.closed = v.closed && closed[c];
   }
   if (v.closed) {
     const Mat4 clipFromWorld = camera.ClipFromWorld().Matrix();
