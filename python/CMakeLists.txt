@@ -10,6 +10,8 @@ pybind11_add_module(gestalt_python
   bind_render.cpp
   bind_scene.cpp
   bind_csg.cpp
+  bind_curve.cpp
+  bind_surface.cpp
 )
 set_target_properties(gestalt_python PROPERTIES OUTPUT_NAME gestalt)
 target_link_libraries(gestalt_python PRIVATE gestalt_kernel gestalt_io gestalt_render)

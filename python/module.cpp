@@ -85,6 +85,8 @@ py::array_t<double> ToNumpy(const Vec3& v) {
 
 void BindScene(py::module_& m);  // python/bind_scene.cpp
 void BindCsg(py::module_& m);    // python/bind_csg.cpp
+void BindCurve(py::module_& m);    // python/bind_curve.cpp
+void BindSurface(py::module_& m);  // python/bind_surface.cpp (after BindCurve: uses its classes)
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -105,4 +107,6 @@ PYBIND11_MODULE(gestalt, m) {
   BindRender(m);
   BindScene(m);
   BindCsg(m);
+  BindCurve(m);
+  BindSurface(m);
 }

@@ -81,6 +81,24 @@ if(GESTALT_BUILD_PYTHON)
     COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/wheel.py --spokes 16 --out ${CMAKE_BINARY_DIR}/out/python)
   set_tests_properties(python_example_wheel PROPERTIES
     ENVIRONMENT "${_gestalt_python_env}" PASS_REGULAR_EXPRESSION "closed      yes")
+  # Curves and surfaces examples (need numpy: the pytest interpreter). The teapot comes from
+  # GESTALT_SHARED_DATA_DIR: ../shared/data beside the source tree, else /work/shared/data.
+  set(_gestalt_shared_default "${PROJECT_SOURCE_DIR}/../shared/data")
+  if(NOT EXISTS "${_gestalt_shared_default}")
+    set(_gestalt_shared_default "/work/shared/data")
+  endif()
+  set(GESTALT_SHARED_DATA_DIR "${_gestalt_shared_default}" CACHE PATH "Shared data directory (teapot.bpt)")
+  if(GESTALT_PYTEST_PYTHON)
+    foreach(example IN ITEMS vase spring subdivision_cage terrain_patch)
+      add_test(NAME python_example_${example}
+        COMMAND ${GESTALT_PYTEST_PYTHON} ${PROJECT_SOURCE_DIR}/examples/${example}.py --out ${CMAKE_BINARY_DIR}/out/python)
+      set_tests_properties(python_example_${example} PROPERTIES ENVIRONMENT "${_gestalt_python_env}")
+    endforeach()
+    add_test(NAME python_example_teapot
+      COMMAND ${GESTALT_PYTEST_PYTHON} ${PROJECT_SOURCE_DIR}/examples/teapot.py ${GESTALT_SHARED_DATA_DIR}/teapot.bpt
+              --out ${CMAKE_BINARY_DIR}/out/python)
+    set_tests_properties(python_example_teapot PROPERTIES ENVIRONMENT "${_gestalt_python_env}")
+  endif()
 endif()
 gestalt_gtest(test_primitives mesh/primitives_test.cpp mesh/openscad_primitives_test.cpp)
 gestalt_gtest(test_render_vector
