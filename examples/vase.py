@@ -36,7 +36,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     profile = piecewise_to_nurbs(gestalt.interpolate_cubic_spline(np.array(PROFILE)))
-    # Chordal only: with an angle limit the cap-to-side crease is refined without end (a kernel issue).
+    # Chordal only: an angle limit would refine along the base-to-side crease (inside one patch)
+    # for several rounds before giving up there; the chordal bound alone is what a vase needs.
     vase = gestalt.revolve(profile, tolerance=gestalt.Tolerance.chordal_only(args.tolerance))
     report = gestalt.validate(vase.mesh)
     gestalt.write_mesh(vase.mesh, os.path.join(args.out, "vase.stl"))

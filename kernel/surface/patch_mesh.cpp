@@ -299,13 +299,19 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
     cache.emplace(key, c);
     return c;
   };
+  // Rounds in which only the angle limit asked for splits. A normal that jumps inside a cell
+  // (a crease or an apex where a patch is not smooth) never meets the angle limit however
+  // finely it is cut, so after kMaxAngleOnlyRounds such rounds the angle is left as measured
+  // (the reported angleError says what was met) instead of refining without end.
+  constexpr int kMaxAngleOnlyRounds = 3;
+  int angleOnlyRounds = 0;
   auto refine = [&]() -> double {
   for (;;) {
     std::vector<std::vector<char>> split(breaks.size());
     for (std::size_t r = 0; r < breaks.size(); ++r) {
       if (!breaks[r].empty()) split[r].assign(breaks[r].size() - 1, 0);
     }
-    bool any = false;
+    bool any = false, anyChord = false;
     double worst = 0.0;
     std::size_t cells = 0;
     for (int p = 0; p < np; ++p) {
@@ -320,7 +326,8 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
           worst = std::max(worst, c.bound);
           const bool chordBad = c.bound > tol.chordal;
           const bool angleBad = wantAngle && std::max(c.angleU, c.angleV) > tol.angle;
-          if (!chordBad && !angleBad) continue;
+          if (!chordBad && (!angleBad || angleOnlyRounds >= kMaxAngleOnlyRounds)) continue;
+          anyChord |= chordBad;
           // Parts per direction predicted from the error's share of each direction: the chordal
           // error shrinks like h² and the normal change like h when a direction is cut into k.
           int ku = 1, kv = 1;
@@ -366,6 +373,7 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
                           std::to_string(options.maxTriangles) + " triangles");
     }
     if (!any) return worst;
+    angleOnlyRounds = anyChord ? 0 : angleOnlyRounds + 1;
     for (std::size_t r = 0; r < breaks.size(); ++r) {
       std::vector<double>& b = breaks[r];
       if (b.empty()) continue;
