@@ -21,3 +21,6 @@ target_link_libraries(bench_render_painter PRIVATE gestalt_kernel gestalt_render
 add_executable(bench_surface surface_bench.cpp)
 target_link_libraries(bench_surface PRIVATE gestalt_io gestalt_kernel)
 target_compile_definitions(bench_surface PRIVATE GESTALT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+# Curve evaluators per second; the sphere by revolution beside the sphere primitive.
+add_executable(bench_curve_eval curve_eval_bench.cpp)
+target_link_libraries(bench_curve_eval PRIVATE gestalt_kernel)
