@@ -18,8 +18,17 @@ Environment:
                       before/after figures; its SVG is compared with the first one's by hash
   GESTALT_HLR_RUNS    best of (default 3); GESTALT_HLR_125=1 adds the 125-sphere union
   With the gestalt module on PYTHONPATH, gestalt.render (the whole path, file written) is timed too.
+  With the gestalt module, the lines are compared too ("same lines" table): the length in model
+  units of each class of line projectEx returns (visible and hidden: hard = sharp B-rep edges,
+  smooth = tangent-continuous edges, seam, outline = silhouette; iso lines are not asked for)
+  beside the length of each class of our hidden-line drawing of our own tessellation (the SVG
+  of gestalt.render, view 1,1,1, 1000x1000), pixels divided by the framing camera's pixel scale.
+  Our silhouette corresponds to its outline, our creases to its hard edges; we draw no line
+  for its smooth or seam edges (they lie inside smooth regions of the mesh).
 """
+import math
 import os
+import re
 import subprocess
 import tempfile
 import time
@@ -83,6 +92,105 @@ def run_bench(binary, args):
     return cases
 
 
+# TechDraw.projectEx returns ten compounds in this order (FreeCAD's TechDraw/App/AppTechDrawPy.cpp).
+PROJECT_EX = [("visible", "hard"), ("visible", "smooth"), ("visible", "seam"), ("visible", "outline"),
+              ("visible", "iso"), ("hidden", "hard"), ("hidden", "smooth"), ("hidden", "seam"),
+              ("hidden", "outline"), ("hidden", "iso")]
+# Our class beside FreeCAD's: our silhouette ~ its outline, our crease ~ its hard edges.
+OURS_FOR = {"outline": "silhouette", "hard": "crease"}
+SIZE = (1000, 1000)
+VIEW = (1.0, 1.0, 1.0)
+
+
+def freecad_lengths(proj):
+    """{(kind, class): length in model units} of projectEx's edges (in the projection plane)."""
+    out = {}
+    for (kind, cls), comp in zip(PROJECT_EX, proj):
+        out[(kind, cls)] = sum(e.Length for e in comp.Edges) if comp is not None and not comp.isNull() else 0.0
+    return out
+
+
+def pixel_scale(mesh, width, height):
+    """Pixels per model unit of the parallel framing camera render/framing.cc FrameBox builds for
+    `mesh`: the same look-at and window half sizes, then measured from two projected points."""
+    b = mesh.bounds()
+    lo, hi = [float(x) for x in b.min], [float(x) for x in b.max]
+    centre = [0.5 * (l + h) for l, h in zip(lo, hi)]
+    radius = 0.5 * math.dist(lo, hi)
+    n = math.sqrt(sum(v * v for v in VIEW))
+    d = [v / n for v in VIEW]
+    up = (0.0, 0.0, 1.0) if abs(d[2]) < 0.999 else (0.0, 1.0, 0.0)  # UpForViewDirection (nearly along z: +y)
+    eye = [c + 2.0 * radius * x for c, x in zip(centre, d)]
+    cam = gestalt.Camera.look_at(eye, centre, up)
+    t = cam.camera_from_world
+    corners = [t.point([hi[0] if i & 1 else lo[0], hi[1] if i & 2 else lo[1], hi[2] if i & 4 else lo[2]]) for i in range(8)]
+    grow = 1.0 / (1.0 - 2.0 * 0.05)
+    hu = 0.5 * (max(c[0] for c in corners) - min(c[0] for c in corners)) * grow
+    hv = 0.5 * (max(c[1] for c in corners) - min(c[1] for c in corners)) * grow
+    cam.orthographic(hu, hv, 0.5 * radius, 3.5 * radius).viewport(width, height)
+    # Two points one model unit apart across the view (perpendicular to it).
+    side = [d[1] * up[2] - d[2] * up[1], d[2] * up[0] - d[0] * up[2], d[0] * up[1] - d[1] * up[0]]
+    sn = math.sqrt(sum(v * v for v in side))
+    p0 = cam.to_pixel(centre)
+    p1 = cam.to_pixel([c + v / sn for c, v in zip(centre, side)])
+    return math.hypot(p1[0] - p0[0], p1[1] - p0[1])
+
+
+def svg_lengths(path):
+    """{(kind, class): length in pixels} of the paths of a gestalt SVG (class="<kind> <class>")."""
+    out = {}
+    text = open(path).read()
+    for kind, cls, d in re.findall(r'<path class="(\w+) (\w+)"[^>]*? d="([^"]*)"', text):
+        total = 0.0
+        for poly in d.split("M")[1:]:
+            nums = [float(x) for x in poly.replace("L", " ").split()]
+            pts = list(zip(nums[0::2], nums[1::2]))
+            total += sum(math.dist(a, b) for a, b in zip(pts, pts[1:]))
+        out[(kind, cls)] = out.get((kind, cls), 0.0) + total
+    return out
+
+
+def ours_lengths(off_path, out_dir):
+    mesh = gestalt.read_mesh(off_path)
+    svg = os.path.join(out_dir, os.path.basename(off_path)[:-4] + "-lines.svg")
+    gestalt.render(mesh, svg, view=",".join("%g" % v for v in VIEW), style="hidden-dashed", size=SIZE)
+    scale = pixel_scale(mesh, *SIZE)
+    return {k: v / scale for k, v in svg_lengths(svg).items()}, scale
+
+
+def print_lines_table(line_rows):
+    print()
+    print("Same lines? Length in model units, view (1,1,1); FreeCAD: projectEx on the exact B-rep; "
+          "ours: hidden-line drawing of our tessellation (chordal 1e-3 of the size)")
+    print("| %-22s | %-7s | %-10s | %-12s | %10s | %10s | %9s |" % (
+        "shape", "kind", "freecad", "ours", "freecad", "ours", "rel diff"))
+    print("|%s|" % "|".join("-" * w for w in (24, 9, 12, 14, 12, 12, 11)))
+    for name, fc, ours, scale in line_rows:
+        for kind in ("visible", "hidden"):
+            used = set()
+            for cls in ("outline", "hard", "smooth", "seam"):
+                f = fc[(kind, cls)]
+                o_cls = OURS_FOR.get(cls)
+                o = ours.get((kind, o_cls)) if o_cls else None
+                if o_cls:
+                    used.add(o_cls)
+                if f == 0.0 and not o:
+                    continue
+                rel = "%9.4f" % ((o - f) / f) if (o is not None and f > 0) else "%9s" % "-"
+                print("| %-22s | %-7s | %-10s | %-12s | %10.4f | %10s | %s |" % (
+                    name, kind, cls, o_cls or "(none)", f, "%10.4f" % o if o is not None else "-", rel))
+            for (k, c), o in sorted(ours.items()):
+                if k == kind and c not in used:
+                    print("| %-22s | %-7s | %-10s | %-12s | %10s | %10.4f | %9s |" % (name, kind, "(none)", c, "-", o, "-"))
+            f_all = sum(v for (k, _), v in fc.items() if k == kind and _ != "iso")
+            f_drawn = fc[(kind, "outline")] + fc[(kind, "hard")]
+            o_all = sum(v for (k, _), v in ours.items() if k == kind)
+            print("| %-22s | %-7s | %-10s | %-12s | %10.4f | %10.4f | %9.4f |" % (
+                name, kind, "outl+hard", "all ours", f_drawn, o_all, (o_all - f_drawn) / f_drawn if f_drawn else float("nan")))
+            print("| %-22s | %-7s | %-10s | %-12s | %10.4f | %10s | %9s |" % (name, kind, "all (no iso)", "", f_all, "", ""))
+        print("|   (our pixel scale %.4f px per model unit)" % scale)
+
+
 def main():
     cases = [("sphere - 3 cylinders", "ours:sphere-3-cylinders", sphere_minus_cylinders),
              ("27 fused spheres", "ours:27-spheres", lambda: fused_spheres(3))]
@@ -93,6 +201,7 @@ def main():
         ".".join(FreeCAD.Version()[:3]), RUNS, BENCH, (" (before: %s)" % BEFORE) if BEFORE else ""))
     rows = []
     files = []
+    line_cases = []
     for name, ours_case, build in cases:
         shape = build()
         fc_s, proj = best(lambda: TechDraw.projectEx(shape, V(1, 1, 1)))
@@ -107,6 +216,7 @@ def main():
             py_s, _ = best(lambda: gestalt.render(mesh, svg, view="1,1,1", style="hidden-dashed", size=(1000, 1000)))
         rows.append((name, "OpenCASCADE", path, fc_s, py_s))
         if ours_case:
+            line_cases.append((name, freecad_lengths(proj), os.path.join(out_dir, ours_case[len("ours:"):] + ".off"), path))
             rows.append((name, "ours", os.path.join(out_dir, ours_case[len("ours:"):] + ".off"), fc_s, None))
     # Our shapes are built once (by the first build's CSG) and saved, so both builds draw the
     # same meshes.
@@ -127,6 +237,16 @@ def main():
             name, tess, tri, fc_s, before_s, after_s, speedup, fc_s / after_s, same))
         if py_s is not None:
             print("|   (gestalt.render from Python, SVG file written: %.4f s)" % py_s)
+    if gestalt is not None:
+        line_rows = []
+        for name, fc, off, occ_off in line_cases:
+            ours, scale = ours_lengths(off, out_dir)
+            occ, _ = ours_lengths(occ_off, out_dir)
+            line_rows.append((name, fc, ours, scale))
+            # Cross-check: our hidden-line drawing of OpenCASCADE's tessellation, to tell the
+            # tessellation's share of a difference from the hidden-line algorithm's.
+            line_rows.append((name + " [occ mesh]", fc, occ, _))
+        print_lines_table(line_rows)
     print("Files in", out_dir)
 
 
