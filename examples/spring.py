@@ -17,22 +17,11 @@ import numpy as np
 import gestalt
 
 
-def piecewise_to_nurbs(curve):
-    """A cubic PiecewiseBezier3 as the equal Nurbs3: knots of multiplicity 3 at the breaks."""
-    points = [curve.segments[0].control_points[0]]
-    knots = [curve.breaks[0]] * 4
-    for seg, b in zip(curve.segments, curve.breaks[1:]):
-        points.extend(seg.control_points[1:])
-        knots.extend([b] * 3)
-    knots.append(curve.breaks[-1])
-    return gestalt.Nurbs3(3, np.array(points), [1.0] * len(points), knots)
-
-
 def helix(turns, radius=1.0, pitch=0.5, per_turn=16):
     """The spline through per_turn points per turn of the helix, as a Nurbs3."""
     t = np.linspace(0.0, 2 * math.pi * turns, per_turn * turns + 1)
     pts = np.stack([radius * np.cos(t), radius * np.sin(t), pitch * t / (2 * math.pi)], axis=1)
-    return piecewise_to_nurbs(gestalt.interpolate_cubic_spline(pts))
+    return gestalt.Nurbs3.from_bspline(gestalt.interpolate_cubic_spline(pts).to_bspline())
 
 
 def main(argv=None):

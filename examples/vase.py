@@ -18,24 +18,13 @@ import gestalt
 PROFILE = [(0.0, 0.0), (0.6, 0.0), (1.0, 0.3), (1.2, 1.0), (0.7, 2.0), (0.45, 2.6), (0.65, 3.0)]
 
 
-def piecewise_to_nurbs(curve):
-    """A cubic PiecewiseBezier2 as the equal Nurbs2: knots of multiplicity 3 at the breaks."""
-    points = [curve.segments[0].control_points[0]]
-    knots = [curve.breaks[0]] * 4
-    for seg, b in zip(curve.segments, curve.breaks[1:]):
-        points.extend(seg.control_points[1:])
-        knots.extend([b] * 3)
-    knots.append(curve.breaks[-1])
-    return gestalt.Nurbs2(3, np.array(points), [1.0] * len(points), knots)
-
-
 def main(argv=None):
     parser = argparse.ArgumentParser(description="A vase by revolution of a spline profile (STL + SVG).")
     parser.add_argument("--out", default="out", help="output directory (default out)")
     parser.add_argument("--tolerance", type=float, default=1e-3, help="chordal tolerance (default 1e-3)")
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
-    profile = piecewise_to_nurbs(gestalt.interpolate_cubic_spline(np.array(PROFILE)))
+    profile = gestalt.Nurbs2.from_bspline(gestalt.interpolate_cubic_spline(np.array(PROFILE)).to_bspline())
     # Chordal only: an angle limit would refine along the base-to-side crease (inside one patch)
     # for several rounds before giving up there; the chordal bound alone is what a vase needs.
     vase = gestalt.revolve(profile, tolerance=gestalt.Tolerance.chordal_only(args.tolerance))

@@ -173,6 +173,8 @@ void BindCurvesOfDimension(py::module_& m) {
       .def_property_readonly("segments", &PiecewiseBezier<D>::Segments, "The Bézier segments (copies).")
       .def_property_readonly("breaks", &PiecewiseBezier<D>::Breaks, "The parameter breaks (a list).")
       .def_property_readonly("segment_count", &PiecewiseBezier<D>::SegmentCount, "Number of segments.")
+      .def("to_bspline", &PiecewiseBezier<D>::ToBSpline,
+           "The same curve as a B-spline (breaks as knots of multiplicity p); segments must share one degree.")
       .def_property_readonly("start", &PiecewiseBezier<D>::Start, "First parameter.")
       .def_property_readonly("end", &PiecewiseBezier<D>::End, "Last parameter.")
       .def("evaluate", [](const PiecewiseBezier<D>& c, py::handle t) {

@@ -53,6 +53,27 @@ typename PiecewiseBezier<D>::P PiecewiseBezier<D>::DerivativeAtBreak(std::size_t
   return segments_[s].Derivative(left ? 1.0 : 0.0, k) / std::pow(h, k);
 }
 
+template <int D>
+BSpline<D> PiecewiseBezier<D>::ToBSpline() const {
+  const int p = segments_.front().Degree();
+  std::vector<P> points = {segments_.front().ControlPoints().front()};
+  std::vector<double> knots(p + 1, breaks_.front());
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const std::vector<P>& cp = segments_[i].ControlPoints();
+    if (segments_[i].Degree() != p) {
+      throw InvalidInput("PiecewiseBezier::ToBSpline: segment " + std::to_string(i) + " has degree " +
+                         std::to_string(segments_[i].Degree()) + ", the first has " + std::to_string(p));
+    }
+    if (cp.front() != points.back()) {
+      throw InvalidInput("PiecewiseBezier::ToBSpline: segment " + std::to_string(i) +
+                         " does not start where the previous one ends");
+    }
+    points.insert(points.end(), cp.begin() + 1, cp.end());
+    knots.insert(knots.end(), i + 1 < segments_.size() ? p : p + 1, breaks_[i + 1]);
+  }
+  return BSpline<D>(p, std::move(points), std::move(knots));
+}
+
 template class PiecewiseBezier<2>;
 template class PiecewiseBezier<3>;
 

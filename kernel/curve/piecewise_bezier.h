@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernel/curve/bezier.h"
+#include "kernel/curve/bspline.h"
 #include "kernel/curve/point.h"
 
 namespace gestalt {
@@ -33,6 +34,10 @@ class PiecewiseBezier {
   // The k-th derivative at the end (side = −1, limit from the left) or start (side = +1) of the
   // segments meeting at break i; for continuity checks.
   P DerivativeAtBreak(std::size_t i, int side, int k) const;
+  // The same curve as a B-spline: the segments' control points chained, each break a knot of
+  // multiplicity p (p + 1 at the ends). Throws InvalidInput if the segments' degrees differ or
+  // consecutive segments do not meet exactly.
+  BSpline<D> ToBSpline() const;
 
  private:
   std::size_t SegmentOf(double u) const;

@@ -59,6 +59,22 @@ TEST(InterpolateCubicSpline, ClampedSplineReproducesACubic) {
   EXPECT_LT((c.Derivative(5.0) - df(5)).norm(), 1e-13);
 }
 
+TEST(PiecewiseBezier, ToBSplineIsTheSameCurve) {
+  // Given a natural spline through the points, its B-spline form (breaks as knots of
+  // multiplicity 3) evaluates to the same points everywhere.
+  const PiecewiseBezier<2> c = InterpolateCubicSpline<2>(kPoints);
+  const BSpline<2> b = c.ToBSpline();
+  EXPECT_EQ(b.Degree(), 3);
+  EXPECT_EQ(b.ControlPoints().size(), 3 * c.SegmentCount() + 1);
+  for (int i = 0; i <= 1000; ++i) {
+    const double u = c.Start() + (c.End() - c.Start()) * i / 1000.0;
+    EXPECT_LT((b.Evaluate(u) - c.Evaluate(u)).norm(), 1e-13) << u;
+  }
+  // Mixed degrees cannot be one B-spline.
+  const PiecewiseBezier<2> mixed({Bezier<2>({{0, 0}, {1, 1}}), Bezier<2>({{1, 1}, {2, 0}, {3, 1}})}, {0, 1, 2});
+  EXPECT_THROW(mixed.ToBSpline(), InvalidInput);
+}
+
 TEST(Interpolate, BadInputIsRefused) {
   EXPECT_THROW(InterpolateC1Bezier<2>({{0, 0}}), InvalidInput);
   EXPECT_THROW(InterpolateCubicSpline<2>({}), InvalidInput);

@@ -170,14 +170,7 @@ def test_revolve_with_an_angle_limit_terminates_at_a_crease():
     # when revolved with an angle limit, then the refinement stops (the angle there is left as
     # measured, at least the crease) and the result is a valid solid within the chordal bound.
     profile = [(0.0, 0.0), (0.6, 0.0), (1.0, 0.3), (1.2, 1.0), (0.7, 2.0), (0.45, 2.6), (0.65, 3.0)]
-    spline = gestalt.interpolate_cubic_spline(np.array(profile))
-    points = [spline.segments[0].control_points[0]]
-    knots = [spline.breaks[0]] * 4
-    for seg, b in zip(spline.segments, spline.breaks[1:]):
-        points.extend(seg.control_points[1:])
-        knots.extend([b] * 3)
-    knots.append(spline.breaks[-1])
-    curve = gestalt.Nurbs2(3, np.array(points), [1.0] * len(points), knots)
+    curve = gestalt.Nurbs2.from_bspline(gestalt.interpolate_cubic_spline(np.array(profile)).to_bspline())
     v = gestalt.revolve(curve, tolerance=gestalt.Tolerance(chordal=1e-2))
     assert gestalt.validate(v.mesh).valid_solid
     assert v.chordal_error <= 1e-2
