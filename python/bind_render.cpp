@@ -1,5 +1,6 @@
 // Bindings of render/camera.h.
 #include "python/common.h"
+#include "python/render_options.h"
 #include "io/render_file.h"
 #include "render/camera.h"
 #include "render/framing.h"
@@ -44,12 +45,7 @@ void BindRender(py::module_& m) {
         } else {
           for (py::handle h : meshes) objects.push_back(&h.cast<const Mesh&>());
         }
-        RenderOptions options;
-        options.towardEye = ParseViewDirection(view);
-        options.style = ParseRenderStyle(style);
-        options.width = size.first;
-        options.height = size.second;
-        options.perspective = perspective;
+        const RenderOptions options = MakeRenderOptions(view, style, size, perspective);
         py::gil_scoped_release release;
         RenderToFile(objects, options, path);
       },

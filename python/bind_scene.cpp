@@ -1,5 +1,6 @@
 // Bindings of kernel/scene (Scene, Shape adapters) and render/scene_render.h (a scene for a view).
 #include "python/common.h"
+#include "python/render_options.h"
 #include "io/render_file.h"
 #include "kernel/scene/scene.h"
 #include "render/framing.h"
@@ -84,12 +85,7 @@ void BindScene(py::module_& m) {
       "render_scene",
       [](const Scene& scene, const std::string& path, const std::string& view, const std::string& style,
          std::pair<int, int> size, bool perspective) {
-        RenderOptions options;
-        options.towardEye = ParseViewDirection(view);
-        options.style = ParseRenderStyle(style);
-        options.width = size.first;
-        options.height = size.second;
-        options.perspective = perspective;
+        const RenderOptions options = MakeRenderOptions(view, style, size, perspective);
         py::gil_scoped_release release;
         RenderToFile(scene, options, path);
       },
