@@ -24,7 +24,12 @@ Environment:
   beside the length of each class of our hidden-line drawing of our own tessellation (the SVG
   of gestalt.render, view 1,1,1, 1000x1000), pixels divided by the framing camera's pixel scale.
   Our silhouette corresponds to its outline, our creases to its hard edges; we draw no line
-  for its smooth or seam edges (they lie inside smooth regions of the mesh).
+  for its smooth or seam edges (they lie inside smooth regions of the mesh). Our class split
+  differs from FreeCAD's by definition: an edge between a front- and a back-facing triangle is
+  a silhouette for us even where it is a crease (so a cube's contour is drawn as outline).
+  For the fused spheres the exact lengths are computed too (the "exact" table: outline and
+  intersection circles of the exact spheres, sampled and ray-cast analytically; the same
+  reference as tests/render/fused_spheres_lines_test.cpp).
 """
 import math
 import os
@@ -158,6 +163,75 @@ def ours_lengths(off_path, out_dir):
     return {k: v / scale for k, v in svg_lengths(svg).items()}, scale
 
 
+def exact_fused_sphere_lengths(n, view, samples=20000):
+    """(visible, hidden) length, projected along `view`, of the lines of the union of unit
+    spheres on an n^3 grid of spacing 1.5: outline circles and the circles where neighbours
+    meet, each cut into `samples` arcs classified at their midpoints against the exact spheres."""
+    import numpy as np
+    d = np.array(view, float) / np.linalg.norm(view)
+    centres = np.array([(1.5 * i, 1.5 * j, 1.5 * k) for i in range(n) for j in range(n) for k in range(n)], float)
+    t = np.linspace(0.0, 2.0 * math.pi, samples + 1)
+
+    def basis(axis):
+        a = np.cross(axis, [0.3, 0.5, 0.7])
+        a /= np.linalg.norm(a)
+        return a, np.cross(axis, a)
+
+    def add(centre, r, axis, own):
+        a, b = basis(axis)
+        p = centre + r * (np.outer(np.cos(t), a) + np.outer(np.sin(t), b))
+        m = 0.5 * (p[1:] + p[:-1])
+        on_surface = np.ones(len(m), bool)
+        hidden = np.zeros(len(m), bool)
+        for k, c in enumerate(centres):
+            w = m - c
+            bk = w @ d
+            ck = (w * w).sum(1) - 1.0
+            if k in own:
+                hidden |= bk < -1e-12  # the ray leaves the sphere's surface inward
+                continue
+            on_surface &= ck > 0
+            disc = bk * bk - ck
+            hidden |= (disc > 0) & (-bk + np.sqrt(np.maximum(disc, 0.0)) > 1e-12)
+        q = p - np.outer(p @ d, d)
+        seg = np.linalg.norm(q[1:] - q[:-1], axis=1)
+        return seg[on_surface & ~hidden].sum(), seg[on_surface & hidden].sum()
+
+    vis = hid = 0.0
+    for i, c in enumerate(centres):
+        v, h = add(c, 1.0, d, {i})
+        vis, hid = vis + v, hid + h
+    r = math.sqrt(1.0 - 0.75 ** 2)
+    for i in range(len(centres)):
+        for j in range(i + 1, len(centres)):
+            e = centres[j] - centres[i]
+            if abs(np.linalg.norm(e) - 1.5) > 1e-9:
+                continue
+            v, h = add(0.5 * (centres[i] + centres[j]), r, e / 1.5, {i, j})
+            vis, hid = vis + v, hid + h
+    return vis, hid
+
+
+def print_exact_table(line_rows):
+    exact = exact_fused_sphere_lengths(3, VIEW)
+    print()
+    print("27 fused spheres against the exact spheres (model units, view (1,1,1)):")
+    print("| %-30s | %10s | %10s | %10s | %10s |" % ("lines", "visible", "rel diff", "hidden", "rel diff"))
+    print("|%s|" % "|".join("-" * w for w in (32, 12, 12, 12, 12)))
+    print("| %-30s | %10.4f | %10s | %10.4f | %10s |" % ("exact", exact[0], "", exact[1], ""))
+    for name, fc, ours, _ in line_rows:
+        if not name.startswith("27 fused spheres"):
+            continue
+        if "[occ mesh]" not in name:
+            f = [fc[(k, "outline")] + fc[(k, "hard")] for k in ("visible", "hidden")]
+            print("| %-30s | %10.4f | %+10.4f | %10.4f | %+10.4f |" % (
+                "FreeCAD projectEx outline+hard", f[0], f[0] / exact[0] - 1, f[1], f[1] / exact[1] - 1))
+        o = [sum(v for (k, _), v in ours.items() if k == kind) for kind in ("visible", "hidden")]
+        label = "ours, " + ("OCC's mesh" if "[occ mesh]" in name else "our mesh")
+        print("| %-30s | %10.4f | %+10.4f | %10.4f | %+10.4f |" % (
+            label, o[0], o[0] / exact[0] - 1, o[1], o[1] / exact[1] - 1))
+
+
 def print_lines_table(line_rows):
     print()
     print("Same lines? Length in model units, view (1,1,1); FreeCAD: projectEx on the exact B-rep; "
@@ -247,6 +321,7 @@ def main():
             # tessellation's share of a difference from the hidden-line algorithm's.
             line_rows.append((name + " [occ mesh]", fc, occ, _))
         print_lines_table(line_rows)
+        print_exact_table(line_rows)
     print("Files in", out_dir)
 
 

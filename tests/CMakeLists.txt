@@ -127,6 +127,7 @@ gestalt_gtest(test_csg
 gestalt_gtest(test_render_scene
   render/scene_view_test.cpp
   render/wheel_lines_test.cpp
+  render/fused_spheres_lines_test.cpp
 )
 gestalt_gtest(test_shape2d
   shape2d/shape2d_test.cpp
