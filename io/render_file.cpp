@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <sstream>
 
 #include "io/png_writer.h"
 #include "io/svg_writer.h"
@@ -35,18 +36,39 @@ Camera FrameAll(const std::vector<const Mesh*>& objects, const RenderOptions& o)
   return FrameBox(box, o.towardEye, o.width, o.height, {.perspective = o.perspective});
 }
 
-void Rasterise(const Drawing& d, Image& image) {
+// "#rrggbb" as the Image's colour (byte / 255 per channel, as WritePng stores it).
+Color HexColor(const std::string& hex) {
+  unsigned v = 0;
+  const bool ok = hex.size() == 7 && hex[0] == '#' &&
+                  std::all_of(hex.begin() + 1, hex.end(), [](unsigned char c) { return std::isxdigit(c); });
+  if (!ok) throw InvalidInput("render: stroke colour '" + hex + "' is not #rrggbb");
+  v = static_cast<unsigned>(std::stoul(hex.substr(1), nullptr, 16));
+  return {((v >> 16) & 255) / 255.0f, ((v >> 8) & 255) / 255.0f, (v & 255) / 255.0f, 1.0f};
+}
+
+std::vector<double> DashArray(const std::string& text) {
+  std::vector<double> dashes;
+  std::istringstream in(text);
+  for (double v; in >> v;) dashes.push_back(v);
+  return dashes;
+}
+
+// The drawing as the SVG writer strokes it (io/svg_writer.h LineStroke, PaintOrder, round caps
+// and joins), so the PNG and a browser's picture of the SVG agree.
+void Rasterise(const Drawing& d, Image& image, const SvgOptions& svg) {
   for (const FilledPolygon& p : d.polygons) FillPolygon(image, {p.points}, p.fill);
-  for (const Polyline& line : d.lines) {
+  std::vector<const Polyline*> lines;
+  for (const Polyline& line : d.lines)
+    if (line.points.size() >= 2 && (line.kind == LineKind::kVisible || svg.drawHidden)) lines.push_back(&line);
+  std::stable_sort(lines.begin(), lines.end(), [](const Polyline* a, const Polyline* b) { return PaintOrder(*a) < PaintOrder(*b); });
+  for (const Polyline* line : lines) {
+    const Stroke stroke = LineStroke(svg, line->kind, line->edgeClass);
     LineStyle style;
-    if (line.kind == LineKind::kHidden) {
-      style.color = Color::Gray(0.35f);
-      style.width = 0.8;
-      style.dashes = {4, 3};
-    } else {
-      style.width = line.edgeClass == EdgeClass::kCrease ? 1.0 : 1.4;
-    }
-    DrawPolyline(image, line.points, style);
+    style.color = HexColor(stroke.color);
+    style.width = stroke.width;
+    style.dashes = DashArray(stroke.dash);
+    style.roundCaps = true;
+    DrawPolyline(image, line->points, style);
   }
 }
 
@@ -72,6 +94,12 @@ const char* Name(RenderStyle style) {
 
 namespace {
 
+SvgOptions SvgFor(const RenderOptions& options) {
+  SvgOptions svg;
+  svg.drawHidden = options.style != RenderStyle::kHiddenLine;
+  return svg;
+}
+
 Drawing DrawingFor(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
   HiddenLineOptions lines;
   switch (options.style) {
@@ -91,7 +119,7 @@ Image ImageFor(const std::vector<const Mesh*>& objects, const Camera& camera, co
   if (options.style != RenderStyle::kShaded) {
     const Drawing d = DrawingFor(objects, camera, options);
     Image image(options.width, options.height, Color{1, 1, 1, 1});
-    Rasterise(d, image);
+    Rasterise(d, image, SvgFor(options));
     return image;
   }
   ZBuffer z(camera);
@@ -111,9 +139,7 @@ template <typename MakeDrawing, typename MakeImage>
 void WriteByExtension(const std::string& path, const RenderOptions& options, MakeDrawing&& drawing, MakeImage&& image) {
   const std::string ext = Extension(path);
   if (ext == "svg") {
-    SvgOptions svg;
-    svg.drawHidden = options.style != RenderStyle::kHiddenLine;
-    WriteSvg(path, drawing(), svg);
+    WriteSvg(path, drawing(), SvgFor(options));
   } else if (ext == "png") {
     WritePng(path, image());
   } else {

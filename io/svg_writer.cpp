@@ -57,6 +57,11 @@ bool IsOutline(EdgeClass c) { return c == EdgeClass::kSilhouette || c == EdgeCla
 
 }  // namespace
 
+Stroke LineStroke(const SvgOptions& opt, LineKind kind, EdgeClass edgeClass) {
+  if (kind == LineKind::kHidden) return {opt.hiddenWidth, opt.hiddenStroke, opt.hiddenDash};
+  return {IsOutline(edgeClass) ? opt.outlineWidth : opt.visibleWidth, opt.stroke, ""};
+}
+
 std::string SvgString(const Drawing& d, const SvgOptions& opt) {
   if (d.width <= 0 || d.height <= 0) throw InvalidInput("SvgString: the drawing has no positive width and height");
   const int dec = std::clamp(opt.decimals, 0, 12);
@@ -98,11 +103,11 @@ std::string SvgString(const Drawing& d, const SvgOptions& opt) {
     out += "</g>\n";
   }
 
-  // Lines by object, then kind (hidden below visible), then class.
+  // Lines by object, then kind (hidden below visible), then class: PaintOrder.
   std::map<std::tuple<std::uint32_t, int, int>, std::vector<const Polyline*>> groups;
   for (const Polyline& l : d.lines) {
     if (l.points.size() < 2 || (l.kind == LineKind::kHidden && !opt.drawHidden)) continue;
-    groups[{l.object, l.kind == LineKind::kHidden ? 0 : 1, static_cast<int>(l.edgeClass)}].push_back(&l);
+    groups[PaintOrder(l)].push_back(&l);
   }
   std::uint32_t openObject = 0xffffffffu;
   int openKind = -1;
@@ -124,19 +129,21 @@ std::string SvgString(const Drawing& d, const SvgOptions& opt) {
     const LineKind kind = kindIndex == 0 ? LineKind::kHidden : LineKind::kVisible;
     if (kindIndex != openKind) {
       closeKind();
-      out += std::string("<g class=\"") + Name(kind) + "\" stroke=\"" +
-             Xml(kind == LineKind::kHidden ? opt.hiddenStroke : opt.stroke) + "\" stroke-width=\"";
-      num(kind == LineKind::kHidden ? opt.hiddenWidth : opt.visibleWidth);
+      // The group carries the stroke of its kind's plain lines (creases for visible ones).
+      const Stroke group = LineStroke(opt, kind, EdgeClass::kCrease);
+      out += std::string("<g class=\"") + Name(kind) + "\" stroke=\"" + Xml(group.color) + "\" stroke-width=\"";
+      num(group.width);
       out += "\"";
-      if (kind == LineKind::kHidden && !opt.hiddenDash.empty()) out += " stroke-dasharray=\"" + Xml(opt.hiddenDash) + "\"";
+      if (!group.dash.empty()) out += " stroke-dasharray=\"" + Xml(group.dash) + "\"";
       out += ">\n";
       openKind = kindIndex;
     }
     const EdgeClass edgeClass = static_cast<EdgeClass>(classIndex);
     out += std::string("<path class=\"") + Name(kind) + " " + Name(edgeClass) + "\"";
-    if (kind == LineKind::kVisible && IsOutline(edgeClass) && opt.outlineWidth != opt.visibleWidth) {
+    const double width = LineStroke(opt, kind, edgeClass).width;
+    if (width != LineStroke(opt, kind, EdgeClass::kCrease).width) {
       out += " stroke-width=\"";
-      num(opt.outlineWidth);
+      num(width);
       out += "\"";
     }
     out += " d=\"";

@@ -1,4 +1,5 @@
-// SVG output of a Drawing (render/drawing.h), coordinates in the viewport's pixels.
+// SVG output of a Drawing (render/drawing.h), coordinates in the viewport's pixels, and the
+// strokes lines get (shared with the PNG of a drawing, io/render_file.cpp, so both look alike).
 //
 // Structure, so users can restyle with CSS and tools can read the classes:
 //   <svg width height viewBox="0 0 W H">
@@ -30,6 +31,16 @@ struct SvgOptions {
   double polygonSeamWidth = 0.5;
   int decimals = 2;                // digits after the point; trailing zeros dropped
 };
+
+// The stroke a line of `kind` and `edgeClass` gets: width in pixels, colour as written
+// ("#rrggbb"), dash array ("" for solid). Visible silhouettes, boundaries and intersections are
+// outlines (outlineWidth), other visible lines visibleWidth, hidden ones hiddenWidth, dashed.
+struct Stroke {
+  double width = 1.0;
+  std::string color;
+  std::string dash;
+};
+Stroke LineStroke(const SvgOptions& options, LineKind kind, EdgeClass edgeClass);
 
 // The SVG document as text. Throws InvalidInput for a drawing without a positive size.
 std::string SvgString(const Drawing& drawing, const SvgOptions& options = {});

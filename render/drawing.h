@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "kernel/core/vec.h"
@@ -67,6 +68,12 @@ struct Drawing {
   std::vector<Polyline> lines;          // any order
   std::vector<FilledPolygon> polygons;  // back to front
 };
+
+// The order lines are drawn in (SVG groups, PNG strokes): by object, hidden below visible,
+// then by class. Lines with the same key keep their drawing order.
+inline std::tuple<std::uint32_t, int, int> PaintOrder(const Polyline& line) {
+  return {line.object, line.kind == LineKind::kHidden ? 0 : 1, static_cast<int>(line.edgeClass)};
+}
 
 // Sum of the lengths (pixels) of the lines of one kind.
 inline double TotalLength(const Drawing& d, LineKind kind) {

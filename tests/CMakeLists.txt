@@ -134,6 +134,7 @@ gestalt_gtest(test_shape2d
   shape2d/extrude_test.cpp
 )
 gestalt_gtest(test_csg_reader io/csg_reader_test.cpp)
+gestalt_gtest(test_svg_chromium io/svg_chromium_test.cpp)
 gestalt_gtest(test_surface
   surface/patch_test.cpp
   surface/bpt_reader_test.cpp
