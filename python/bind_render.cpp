@@ -1,6 +1,11 @@
 // Bindings of render/camera.h.
 #include "python/common.h"
 #include "python/render_options.h"
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+
+#include "io/png_writer.h"
 #include "io/render_file.h"
 #include "render/camera.h"
 #include "render/framing.h"
@@ -54,6 +59,19 @@ void BindRender(py::module_& m) {
       "Draws a Mesh or a list of Meshes (one object each) to path (.svg or .png), as `gestalt render` does.\n"
       "view: iso, front, back, top, bottom, right, left or 'x,y,z' (direction from the model toward the eye).\n"
       "style: hidden-line, hidden-dashed, painter or shaded (shaded needs .png). size: (width, height).");
+
+  m.def(
+      "read_png",
+      [](const std::filesystem::path& path) {
+        const Image image = ReadPng(path.string());
+        std::vector<std::uint8_t> rgba = image.ToRgba8();
+        py::array_t<std::uint8_t> out({image.Height(), image.Width(), 4});
+        std::copy(rgba.begin(), rgba.end(), out.mutable_data());
+        return out;
+      },
+      py::arg("path"),
+      "Reads a PNG file (any kind libpng reads) as a uint8 numpy array of shape (height, width, 4), RGBA,\n"
+      "row 0 at the top. A missing or broken file raises ParseError naming it.");
 }
 
 }  // namespace gestalt::python

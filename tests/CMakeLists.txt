@@ -98,6 +98,16 @@ if(GESTALT_BUILD_PYTHON)
       COMMAND ${GESTALT_PYTEST_PYTHON} ${PROJECT_SOURCE_DIR}/examples/teapot.py ${GESTALT_SHARED_DATA_DIR}/teapot.bpt
               --out ${CMAKE_BINARY_DIR}/out/python)
     set_tests_properties(python_example_teapot PROPERTIES ENVIRONMENT "${_gestalt_python_env}")
+    # Every example's mesh drawn by `gestalt render` in every style, after the examples ran.
+    set(_gestalt_examples example_wheel python_example_wheel python_example_teapot)
+    foreach(example IN ITEMS vase spring subdivision_cage terrain_patch)
+      list(APPEND _gestalt_examples python_example_${example})
+    endforeach()
+    set_tests_properties(${_gestalt_examples} PROPERTIES FIXTURES_SETUP examples_out)
+    add_test(NAME render_examples
+      COMMAND ${GESTALT_PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_examples.py)
+    set_tests_properties(render_examples PROPERTIES FIXTURES_REQUIRED examples_out
+      ENVIRONMENT "${_gestalt_python_env};GESTALT_EXE=$<TARGET_FILE:gestalt>;GESTALT_EXAMPLES_OUT=${CMAKE_BINARY_DIR}/out")
   endif()
 endif()
 gestalt_gtest(test_primitives mesh/primitives_test.cpp mesh/openscad_primitives_test.cpp)

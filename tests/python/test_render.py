@@ -25,3 +25,16 @@ def test_perspective_camera_and_bad_up_vector():
     assert near[2] < far[2]
     with pytest.raises(gestalt.InvalidInput):
         gestalt.Camera.look_at((0, 0, 5), (0, 0, 0), (0, 0, 1))
+
+
+def test_read_png_gives_what_render_wrote(tmp_path):
+    # A unit cube drawn by painter at 64 x 48 from the front: white corners, grey middle.
+    cube = gestalt.box((1, 1, 1), center=True)
+    path = tmp_path / "cube.png"
+    gestalt.render(cube, str(path), view="front", style="painter", size=(64, 48))
+    img = gestalt.read_png(path)
+    assert img.shape == (48, 64, 4) and img.dtype == np.uint8
+    assert tuple(img[0, 0]) == (255, 255, 255, 255)
+    assert img[24, 32, :3].max() < 255 and img[24, 32, 3] == 255
+    with pytest.raises(gestalt.ParseError, match="nothing.png"):
+        gestalt.read_png(tmp_path / "nothing.png")
