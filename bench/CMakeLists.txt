@@ -12,6 +12,7 @@ add_executable(bench_render_raster render_raster_bench.cpp)
 target_link_libraries(bench_render_raster PRIVATE gestalt_render gestalt_kernel)
 add_executable(bench_render_hlr render_hlr_bench.cpp)
 target_link_libraries(bench_render_hlr PRIVATE gestalt_kernel gestalt_render gestalt_io)
+target_compile_definitions(bench_render_hlr PRIVATE GESTALT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 # CSG benchmark: the issue's cases with triangle counts, optionally against openscad (--openscad).
 add_executable(bench_csg csg_bench.cpp)
 target_link_libraries(bench_csg PRIVATE gestalt_kernel)

@@ -1,19 +1,23 @@
-// Hidden-line removal time against triangle count (sphere and torus at ~10k, 100k, 1M
-// triangles), with the growth exponent between sizes (1 = linear, 2 = quadratic) and the SVG
-// size. Run: build/bench/bench_render_hlr [--max 1000000]
+// Hidden-line removal time against triangle count (sphere, torus, the Utah teapot and a CSG
+// part, sphere - 3 cylinders, at ~10k, 100k, 1M triangles), with the growth exponent between
+// sizes (1 = linear, 2 = quadratic) and the SVG size.
+// Run: build/bench/bench_render_hlr [--max 1000000] [--teapot teapot.bpt]
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "io/bpt_reader.h"
 #include "io/mesh_io.h"
 #include "io/svg_writer.h"
 #include "kernel/csg/solid.h"
 #include "kernel/mesh/primitives.h"
+#include "kernel/surface/patch_mesh.h"
 #include "render/framing.h"
 #include "render/hidden_line.h"
 
@@ -21,11 +25,10 @@ namespace {
 
 using namespace gestalt;
 
-// A tessellation with about `target` triangles (the count scales as 1 / chordal tolerance).
-Mesh WithTriangles(bool torus, double target) {
-  auto make = [&](double tol) {
-    return torus ? Torus(1.0, 0.4, Tolerance::Chordal(tol)).mesh : Sphere(1.0, Tolerance::Chordal(tol)).mesh;
-  };
+// A tessellation with about `target` triangles of the shape `make` tessellates to a chordal
+// tolerance (the count scales as 1 / tolerance).
+template <typename Make>
+Mesh WithTriangles(Make&& make, double target) {
   double tol = 1e-3;
   Mesh m = make(tol);
   for (int i = 0; i < 3; ++i) {
@@ -33,6 +36,14 @@ Mesh WithTriangles(bool torus, double target) {
     m = make(tol);
   }
   return m;
+}
+
+Mesh SphereMinusCylinders(double tol) {
+  Solid s(Sphere(1.0, Tolerance::Chordal(tol)).mesh);
+  const Mesh cyl = Cylinder(0.5, 3.0, Tolerance::Chordal(tol), true).mesh;
+  for (const Transform& t : {Transform(), Transform::RotateDegrees(90, {1, 0, 0}), Transform::RotateDegrees(90, {0, 1, 0})})
+    s = Difference(s, Solid(cyl.Transformed(t)));
+  return s.ToMesh();
 }
 
 double Seconds(const std::chrono::steady_clock::time_point& t0) {
@@ -85,14 +96,7 @@ void PrintCase(const std::string& name, const Mesh& mesh, int runs, int threads)
 // FreeCAD's shapes from our primitives, each tessellated to chordal 1e-3 of the result's
 // bounding-box diagonal (as bench/freecad_hlr.py asks of OpenCASCADE).
 void OurShapes(int runs, int threads) {
-  {
-    const double tol = 1e-3 * std::sqrt(12.0);  // the sphere's box, 2 x 2 x 2
-    Solid s(Sphere(1.0, Tolerance::Chordal(tol)).mesh);
-    const Mesh cyl = Cylinder(0.5, 3.0, Tolerance::Chordal(tol), true).mesh;
-    for (const Transform& t : {Transform(), Transform::RotateDegrees(90, {1, 0, 0}), Transform::RotateDegrees(90, {0, 1, 0})})
-      s = Difference(s, Solid(cyl.Transformed(t)));
-    PrintCase("ours:sphere-3-cylinders", s.ToMesh(), runs, threads);
-  }
+  PrintCase("ours:sphere-3-cylinders", SphereMinusCylinders(1e-3 * std::sqrt(12.0)), runs, threads);  // box 2 x 2 x 2
   {
     const double tol = 1e-3 * std::sqrt(3.0) * 5.0;  // 27 spheres: a 5 x 5 x 5 box
     const Mesh sphere = Sphere(1.0, Tolerance::Chordal(tol)).mesh;
@@ -115,12 +119,14 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::vector<std::string> files;
   bool ours = false;
+  std::string teapotPath = std::string(GESTALT_SHARED_DATA) + "/teapot.bpt";
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--max") == 0 && i + 1 < argc) maxTriangles = std::atof(argv[++i]);
     else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--ours") == 0) ours = true;
     else if (std::strcmp(argv[i], "--save") == 0 && i + 1 < argc) gSaveDir = argv[++i];
+    else if (std::strcmp(argv[i], "--teapot") == 0 && i + 1 < argc) teapotPath = argv[++i];
     else if (std::strcmp(argv[i], "--mesh") == 0) {
       while (i + 1 < argc && argv[i + 1][0] != '-') files.push_back(argv[++i]);
     }
@@ -130,15 +136,27 @@ int main(int argc, char** argv) {
     if (ours) OurShapes(runs, threads);
     return 0;
   }
-  Camera camera = Camera::LookAt({4, -6, 3.5}, {0, 0, 0}, {0, 0, 1});
-  camera.Orthographic(1.8, 1.8, 0.1, 30).Viewport(1920, 1080);
+  const std::vector<BezierSurface> teapot = ReadBpt(teapotPath);
+  struct Shape {
+    const char* name;
+    std::function<Mesh(double)> make;
+  };
+  const std::vector<Shape> shapes = {
+      {"sphere", [](double tol) { return Sphere(1.0, Tolerance::Chordal(tol)).mesh; }},
+      {"torus", [](double tol) { return Torus(1.0, 0.4, Tolerance::Chordal(tol)).mesh; }},
+      // The teapot is 6.4 units wide: scaled by 0.4 to the sphere's size for the same camera.
+      {"teapot", [&](double tol) { return TessellatePatches(teapot, Tolerance::Chordal(tol / 0.4)).tessellated.mesh.Transformed(Transform::Scale(Vec3::Constant(0.4))); }},
+      {"csg", SphereMinusCylinders},
+  };
   std::printf("%-7s %10s %10s %10s %10s %12s %8s\n", "shape", "triangles", "segments", "time_s", "growth",
               "svg_bytes", "runs");
-  for (bool torus : {false, true}) {
+  for (const Shape& shape : shapes) {
     double prevN = 0, prevT = 0;
     for (double target : {1e4, 1e5, 1e6}) {
       if (target > maxTriangles) break;
-      const Mesh mesh = WithTriangles(torus, target);
+      const Mesh mesh = WithTriangles(shape.make, target);
+      // Framed as `gestalt render` frames it, at 1920 x 1080, from the iso direction.
+      const Camera camera = FrameBox(mesh.Bounds(), Vec3(1, -1, 1), 1920, 1080, {});
       const int runs = target < 5e5 ? 3 : 1;
       double best = 1e300;
       std::vector<ScreenSegment> segs;
@@ -153,8 +171,9 @@ int main(int argc, char** argv) {
       const double n = static_cast<double>(mesh.TriangleCount());
       char growth[32] = "-";
       if (prevN > 0) std::snprintf(growth, sizeof growth, "%.2f", std::log(best / prevT) / std::log(n / prevN));
-      std::printf("%-7s %10zu %10zu %10.4f %10s %12zu %8d\n", torus ? "torus" : "sphere", mesh.TriangleCount(),
-                  segs.size(), best, growth, svgBytes, runs);
+      std::printf("%-7s %10zu %10zu %10.4f %10s %12zu %8d\n", shape.name, mesh.TriangleCount(), segs.size(), best,
+                  growth, svgBytes, runs);
+      std::fflush(stdout);
       prevN = n;
       prevT = best;
     }
