@@ -3,8 +3,10 @@
 #include <png.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
+#include "io/internal/byte_stream.h"
 #include "kernel/core/error.h"
 
 namespace gestalt {
@@ -19,11 +21,22 @@ void WritePng(const std::string& path, const Image& image) {
   png.width = static_cast<png_uint_32>(image.Width());
   png.height = static_cast<png_uint_32>(image.Height());
   png.format = PNG_FORMAT_RGBA;
-  if (!png_image_write_to_file(&png, path.c_str(), 0, rgba.data(), 0, nullptr)) {
+  // Encoded in memory (size asked first), then written whole: the file is replaced only by a
+  // complete PNG (internal::ByteSink).
+  png_alloc_size_t bytes = 0;
+  std::string encoded;
+  bool ok = png_image_write_to_memory(&png, nullptr, &bytes, 0, rgba.data(), 0, nullptr);
+  if (ok) {
+    encoded.resize(bytes);
+    ok = png_image_write_to_memory(&png, encoded.data(), &bytes, 0, rgba.data(), 0, nullptr);
+    encoded.resize(bytes);
+  }
+  if (!ok) {
     const std::string why = png.message;
     png_image_free(&png);
     throw Error("cannot write PNG file '" + path + "': " + why);
   }
+  internal::ByteSink::WriteFile(path, encoded);
 }
 
 Image ReadPng(const std::string& path) {

@@ -1,7 +1,8 @@
 #include "io/svg_writer.h"
 
+#include "io/internal/byte_stream.h"
+
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -164,12 +165,7 @@ std::string SvgString(const Drawing& d, const SvgOptions& opt) {
 }
 
 void WriteSvg(const std::string& path, const Drawing& drawing, const SvgOptions& options) {
-  const std::string text = SvgString(drawing, options);
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) throw Error("cannot write SVG file '" + path + "': " + std::strerror(errno));
-  file.write(text.data(), static_cast<std::streamsize>(text.size()));
-  file.close();
-  if (!file) throw Error("cannot write SVG file '" + path + "': write failed");
+  internal::ByteSink::WriteFile(path, SvgString(drawing, options));
 }
 
 }  // namespace gestalt

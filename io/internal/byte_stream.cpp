@@ -1,5 +1,7 @@
 #include "io/internal/byte_stream.h"
 
+#include <atomic>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,6 +10,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "kernel/core/error.h"
 
@@ -164,7 +167,21 @@ void ByteStream::FailTruncated(std::size_t n, const char* what) const {
 ByteSink::ByteSink(std::string* out) : buffer_(out), used_(out->size()) {}
 
 ByteSink::ByteSink(const std::string& path) : buffer_(&own_), path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  // A symbolic link is followed (the file it names is replaced, the link stays); a device or
+  // a pipe (/dev/stdout, /dev/full) is written in place, since nothing can be renamed over it.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path target(path);
+  if (fs::is_symlink(target, ec)) target = fs::weakly_canonical(target, ec);
+  const fs::file_status status = fs::status(target, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    fd_ = ::open(target.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  } else {
+    static std::atomic<unsigned> counter{0};
+    target_ = target.string();
+    temp_ = target_ + ".gestalt-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  }
   if (fd_ < 0) throw Error(SystemMessage("open", path, errno) + " for writing");
   own_.resize(kChunkBytes);
 }
@@ -172,8 +189,14 @@ ByteSink::ByteSink(const std::string& path) : buffer_(&own_), path_(path) {
 ByteSink::~ByteSink() {
   if (fd_ >= 0) {
     ::close(fd_);
-    if (!finished_) ::unlink(path_.c_str());
+    if (!temp_.empty()) ::unlink(temp_.c_str());
   }
+}
+
+void ByteSink::WriteFile(const std::string& path, std::string_view bytes) {
+  ByteSink out(path);
+  out.Append(bytes);
+  out.Finish();
 }
 
 void ByteSink::SizeHint(std::size_t bytes) {
@@ -211,18 +234,16 @@ void ByteSink::Append(std::string_view s) {
 void ByteSink::Finish() {
   if (fd_ < 0) {
     buffer_->resize(used_);
-    finished_ = true;
     return;
   }
   Flush();
   const int fd = fd_;
   fd_ = -1;
-  if (::close(fd) != 0) {
+  if (::close(fd) != 0 || (!temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0)) {
     const int err = errno;
-    ::unlink(path_.c_str());
+    if (!temp_.empty()) ::unlink(temp_.c_str());
     throw Error(SystemMessage("write", path_, err));
   }
-  finished_ = true;
 }
 
 }  // namespace gestalt::internal

@@ -74,9 +74,13 @@ class ByteSink {
  public:
   // Appends to `*out`.
   explicit ByteSink(std::string* out);
-  // Creates or truncates `path`; throws Error (with strerror) when it cannot be opened.
+  // Writes a new file beside `path` (`path`.gestalt-<pid>-<n>) that Finish() renames to `path`,
+  // so an existing file is replaced only by a complete one and a failed write loses nothing.
+  // A symbolic link is followed; a device or pipe (/dev/stdout) is written in place.
+  // Throws Error (with strerror) when the file cannot be created.
   explicit ByteSink(const std::string& path);
-  // Closes the file; a file whose Finish() did not run is removed (no half-written files).
+  // Closes the file; a file whose Finish() did not run is removed (no half-written files, and
+  // `path` keeps what it held).
   ~ByteSink();
   ByteSink(const ByteSink&) = delete;
   ByteSink& operator=(const ByteSink&) = delete;
@@ -92,7 +96,10 @@ class ByteSink {
   void Commit(char* end) { used_ = static_cast<std::size_t>(end - buffer_->data()); }
   // Writes `s`.
   void Append(std::string_view s);
-  // Flushes and closes; throws Error naming the file when writing fails.
+  // Writes the bytes of a whole file to `path` through a ByteSink (replaced only when complete).
+  static void WriteFile(const std::string& path, std::string_view bytes);
+  // Flushes, closes and renames the new file to the path; throws Error naming the file when
+  // writing fails (the new file is removed, the old one stays).
   void Finish();
 
  private:
@@ -103,8 +110,9 @@ class ByteSink {
   std::string own_;
   std::size_t used_ = 0;
   int fd_ = -1;
-  std::string path_;
-  bool finished_ = false;
+  std::string path_;    // as given, for messages
+  std::string target_;  // the file to replace (path_ with symbolic links followed)
+  std::string temp_;    // the new file beside it until Finish() renames it; empty: in place
 };
 
 }  // namespace gestalt::internal
