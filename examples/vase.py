@@ -25,9 +25,9 @@ def main(argv=None):
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     profile = gestalt.Nurbs2.from_bspline(gestalt.interpolate_cubic_spline(np.array(PROFILE)).to_bspline())
-    # Chordal only: an angle limit would refine along the base-to-side crease (inside one patch)
-    # for several rounds before giving up there; the chordal bound alone is what a vase needs.
-    vase = gestalt.revolve(profile, tolerance=gestalt.Tolerance.chordal_only(args.tolerance))
+    # The default 30° angle limit beside the chordal one: the rim, where the cap meets the wall,
+    # is a crease between patches (a feature edge), so it costs no refinement.
+    vase = gestalt.revolve(profile, tolerance=gestalt.Tolerance(chordal=args.tolerance))
     report = gestalt.validate(vase.mesh)
     gestalt.write_mesh(vase.mesh, os.path.join(args.out, "vase.stl"))
     gestalt.render(vase.mesh, os.path.join(args.out, "vase.svg"), view="front", style="hidden-line")

@@ -46,6 +46,7 @@ add_library(gestalt_kernel STATIC
   surface/sweep.cpp
   surface/subdivision.cpp
   surface/internal/caps.cpp
+  surface/internal/cell_measure.cpp
   scene/shape.cpp
   scene/scene.cpp
 )

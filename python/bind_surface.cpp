@@ -147,7 +147,11 @@ void BindPatches(py::module_& m) {
       .def_property_readonly("chordal_error", [](const PatchMeshResult& r) { return r.tessellated.chordalError; },
                              "Proven upper bound of the distance between mesh and surface, both ways.")
       .def_property_readonly("angle_error", [](const PatchMeshResult& r) { return r.tessellated.angleError; },
-                             "Measured largest angle (radians) between neighbouring facet normals.")
+                             "Measured largest angle (radians) between neighbouring facet normals, creases between\n"
+                             "patches excepted (see crease_edges).")
+      .def_property_readonly("crease_edges", [](const PatchMeshResult& r) { return r.creaseEdges; },
+                             "Mesh edges on creases between patches (the exact normals of the two sides differ):\n"
+                             "feature edges, not counted in angle_error.")
       .def_property_readonly("shared_edges", [](const PatchMeshResult& r) { return r.sharedEdges; },
                              "Patch edges found shared with another patch (tessellated with the same samples).")
       .def_property_readonly("grids",

@@ -150,6 +150,7 @@ gestalt_gtest(test_surface
   surface/patch_test.cpp
   surface/bpt_reader_test.cpp
   surface/revolve_test.cpp
+  surface/revolve_crease_test.cpp
   surface/sweep_test.cpp
   surface/subdivision_test.cpp
   hard/surface_teapot_test.cpp

@@ -32,6 +32,19 @@ inline constexpr double kMinRelativeChordal = 1e-12;
 // refused rather than allocating without bound.
 inline constexpr int kMaxSegments = 1 << 20;
 
+// Patch meshes pursue the angle limit in a cell only while the cell's proven chordal bound is
+// above this fraction of the chordal tolerance. A smooth region of radius r reaches the angle
+// limit a in cells whose bound is about a² r / 8, so every region with r >= 8 · kAngleRefineFloor
+// · chordal / a² (about chordal / 2 at 30°) meets it; a normal that still turns by more than a
+// across a cell that close to its triangles is a singular point of the surface (a fold, a
+// corner with parallel tangents), where no refinement meets the limit (angleError reports it).
+inline constexpr double kAngleRefineFloor = 1.0 / 64.0;
+
+// Two patches meet in a crease (a feature edge, not a tessellation error) where their exact
+// normals at a common point differ by more than this angle (radians). Smooth (G1) seams agree to
+// rounding: the teapot's 60 shared edges to below 1e-12.
+inline constexpr double kCreaseAngle = 1e-4;
+
 // Relative tolerance (to the bbox diagonal) used when asserting floating-point geometry in tests
 // and in validations that compare constructed coordinates.
 inline constexpr double kRelative = 1e-12;

@@ -11,10 +11,13 @@
 #include "kernel/core/error.h"
 #include "kernel/mesh/weld.h"
 #include "kernel/surface/internal/bernstein.h"
+#include "kernel/surface/internal/cell_measure.h"
 
 namespace gestalt {
 namespace {
 
+using internal::AngleBetween;
+using internal::CellMeasure;
 using internal::Project;
 
 // Union-find over patch directions (node 2p: u of patch p, 2p+1: v) with the parity of the
@@ -71,117 +74,6 @@ bool Collapsed(const std::vector<Vec4>& e, double slack) {
   return true;
 }
 
-// Elevates a homogeneous grid (m+1) x (n+1) to (m+2) x (n+2).
-std::vector<Vec4> Elevate(const std::vector<Vec4>& g, int m, int n) {
-  std::vector<Vec4> a(static_cast<std::size_t>((m + 2) * (n + 1)));
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= m + 1; ++i) {
-      const double t = static_cast<double>(i) / (m + 1);
-      Vec4 q = Vec4::Zero();
-      if (i > 0) q += t * g[static_cast<std::size_t>((i - 1) * (n + 1) + j)];
-      if (i <= m) q += (1.0 - t) * g[static_cast<std::size_t>(i * (n + 1) + j)];
-      a[static_cast<std::size_t>(i * (n + 1) + j)] = q;
-    }
-  }
-  std::vector<Vec4> b(static_cast<std::size_t>((m + 2) * (n + 2)));
-  for (int i = 0; i <= m + 1; ++i) {
-    for (int j = 0; j <= n + 1; ++j) {
-      const double t = static_cast<double>(j) / (n + 1);
-      Vec4 q = Vec4::Zero();
-      if (j > 0) q += t * a[static_cast<std::size_t>(i * (n + 1) + j - 1)];
-      if (j <= n) q += (1.0 - t) * a[static_cast<std::size_t>(i * (n + 1) + j)];
-      b[static_cast<std::size_t>(i * (n + 2) + j)] = q;
-    }
-  }
-  return b;
-}
-
-struct CellMeasure {
-  double bound = 0.0;
-  double flatU = 0.0;   // deviation of the control net from chords along u
-  double flatV = 0.0;
-  double angleU = 0.0;  // corner-normal change along u / v
-  double angleV = 0.0;
-};
-
-double Angle(const Vec3& a, const Vec3& b) {
-  const double na = a.norm(), nb = b.norm();
-  if (!(na > 0.0) || !(nb > 0.0)) return 0.0;
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
-
-CellMeasure Measure(const BezierSurface& s, bool wantAngle, double slack) {
-  const int m = s.DegreeU(), n = s.DegreeV();
-  const std::vector<Vec4>& h = s.Homogeneous();
-  const Vec3 c00 = Project(s.H(0, 0)), c10 = Project(s.H(m, 0)), c01 = Project(s.H(0, n)), c11 = Project(s.H(m, n));
-  CellMeasure r;
-  // A − W·L in degree (m+1, n+1).
-  const std::vector<Vec4> a = Elevate(h, m, n);
-  const Vec3 corner[2][2] = {{c00, c01}, {c10, c11}};
-  double minW = 1e300;
-  std::vector<Vec4> dnet(a.size());
-  for (int k = 0; k <= m + 1; ++k) {
-    for (int l = 0; l <= n + 1; ++l) {
-      Vec3 wl = Vec3::Zero();
-      for (int ia = 0; ia <= 1; ++ia) {
-        const int i = k - ia;
-        if (i < 0 || i > m) continue;
-        const double fu = internal::Binomial(m, i) / internal::Binomial(m + 1, k);
-        for (int ib = 0; ib <= 1; ++ib) {
-          const int j = l - ib;
-          if (j < 0 || j > n) continue;
-          const double fv = internal::Binomial(n, j) / internal::Binomial(n + 1, l);
-          wl += fu * fv * h[static_cast<std::size_t>(i * (n + 1) + j)].w() * corner[ia][ib];
-        }
-      }
-      const Vec4& q = a[static_cast<std::size_t>(k * (n + 2) + l)];
-      dnet[static_cast<std::size_t>(k * (n + 2) + l)] = Vec4(q.x() - wl.x(), q.y() - wl.y(), q.z() - wl.z(), 0.0);
-      minW = std::min(minW, q.w());
-    }
-  }
-  // max |A − W L| <= the largest coefficient of the four quarter nets (de Casteljau at 1/2 in
-  // both directions): the same convex-hull argument on each quarter, tighter than the whole net.
-  double maxD = 0.0;
-  const int cu = m + 2, cv = n + 2;
-  for (int qu = 0; qu < 2; ++qu) {
-    for (int qv = 0; qv < 2; ++qv) {
-      std::vector<Vec4> g(dnet);
-      for (int i = 0; i < cu; ++i) internal::SegmentInPlace(&g[static_cast<std::size_t>(i * cv)], cv, 1, 0.5 * qv, 0.5 * qv + 0.5);
-      for (int j = 0; j < cv; ++j) internal::SegmentInPlace(&g[static_cast<std::size_t>(j)], cu, cv, 0.5 * qu, 0.5 * qu + 0.5);
-      for (const Vec4& q : g) maxD = std::max(maxD, q.head<3>().norm());
-    }
-  }
-  // A cell with a collapsed side (a pole: two corners equal) maps its bilinear interpolant onto
-  // its one triangle as a set, so the Hausdorff distance needs no twist term there.
-  auto same = [&](const Vec3& a, const Vec3& b) { return (a - b).norm() <= slack; };
-  const bool degenerate = same(c00, c10) || same(c01, c11) || same(c00, c01) || same(c10, c11);
-  r.bound = maxD / minW + (degenerate ? 0.0 : (c00 - c10 - c01 + c11).norm() / 4.0);
-  for (int i = 0; i <= m; ++i) {
-    for (int j = 0; j <= n; ++j) {
-      const Vec3 p = Project(s.H(i, j));
-      if (m > 0) {
-        const double t = static_cast<double>(i) / m;
-        r.flatU = std::max(r.flatU, (p - ((1 - t) * Project(s.H(0, j)) + t * Project(s.H(m, j)))).norm());
-      }
-      if (n > 0) {
-        const double t = static_cast<double>(j) / n;
-        r.flatV = std::max(r.flatV, (p - ((1 - t) * Project(s.H(i, 0)) + t * Project(s.H(i, n)))).norm());
-      }
-    }
-  }
-  if (wantAngle && m > 0 && n > 0) {
-    // Corner normals from the corner legs of the net (exact normal directions at the corners).
-    auto leg = [&](int i, int j, int di, int dj) { return Vec3(Project(s.H(i + di, j + dj)) - Project(s.H(i, j))); };
-    const Vec3 n00 = leg(0, 0, 1, 0).cross(leg(0, 0, 0, 1));
-    const Vec3 n10 = leg(m, 0, 0, 1).cross(leg(m, 0, -1, 0));
-    const Vec3 n11 = leg(m, n, -1, 0).cross(leg(m, n, 0, -1));
-    const Vec3 n01 = leg(0, n, 0, -1).cross(leg(0, n, 1, 0));
-    r.angleU = std::max(Angle(n00, n10), Angle(n01, n11));
-    r.angleV = std::max(Angle(n00, n01), Angle(n10, n11));
-  }
-  return r;
-}
-
 struct EdgeRef {
   int patch;
   int edge;
@@ -198,7 +90,7 @@ Vec3 EvalEdge(const std::vector<Vec4>& e, bool reversed, double t, double slack)
 
 }  // namespace
 
-double PatchFlatnessBound(const BezierSurface& patch) { return Measure(patch, false, 0.0).bound; }
+double PatchFlatnessBound(const BezierSurface& patch) { return internal::MeasureCell(patch, false, 0.0).bound; }
 
 PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, const Tolerance& tol,
                                   const PatchMeshOptions& options) {
@@ -295,23 +187,17 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
     const CellKey key{p, u0, u1, v0, v1};
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    const CellMeasure c = Measure(patches[static_cast<std::size_t>(p)].SubPatch(u0, u1, v0, v1), wantAngle, 16.0 * slack);
+    const CellMeasure c = internal::MeasureCell(patches[static_cast<std::size_t>(p)].SubPatch(u0, u1, v0, v1), wantAngle, 16.0 * slack);
     cache.emplace(key, c);
     return c;
   };
-  // Rounds in which only the angle limit asked for splits. A normal that jumps inside a cell
-  // (a crease or an apex where a patch is not smooth) never meets the angle limit however
-  // finely it is cut, so after kMaxAngleOnlyRounds such rounds the angle is left as measured
-  // (the reported angleError says what was met) instead of refining without end.
-  constexpr int kMaxAngleOnlyRounds = 3;
-  int angleOnlyRounds = 0;
   auto refine = [&]() -> double {
   for (;;) {
     std::vector<std::vector<char>> split(breaks.size());
     for (std::size_t r = 0; r < breaks.size(); ++r) {
       if (!breaks[r].empty()) split[r].assign(breaks[r].size() - 1, 0);
     }
-    bool any = false, anyChord = false;
+    bool any = false;
     double worst = 0.0;
     std::size_t cells = 0;
     for (int p = 0; p < np; ++p) {
@@ -325,9 +211,11 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
           const CellMeasure c = measureCell(p, u[i], u[i + 1], v[j], v[j + 1]);
           worst = std::max(worst, c.bound);
           const bool chordBad = c.bound > tol.chordal;
-          const bool angleBad = wantAngle && std::max(c.angleU, c.angleV) > tol.angle;
-          if (!chordBad && (!angleBad || angleOnlyRounds >= kMaxAngleOnlyRounds)) continue;
-          anyChord |= chordBad;
+          // The angle limit: down to cells within eps::kAngleRefineFloor of the tolerance (a
+          // normal that still turns more there is a singular point; see tolerance.h).
+          const bool angleBad = wantAngle && std::max(c.angleU, c.angleV) > tol.angle &&
+                                c.bound > eps::kAngleRefineFloor * tol.chordal;
+          if (!chordBad && !angleBad) continue;
           // Parts per direction predicted from the error's share of each direction: the chordal
           // error shrinks like h² and the normal change like h when a direction is cut into k.
           int ku = 1, kv = 1;
@@ -373,7 +261,6 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
                           std::to_string(options.maxTriangles) + " triangles");
     }
     if (!any) return worst;
-    angleOnlyRounds = anyChord ? 0 : angleOnlyRounds + 1;
     for (std::size_t r = 0; r < breaks.size(); ++r) {
       std::vector<double>& b = breaks[r];
       if (b.empty()) continue;
@@ -420,7 +307,7 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
         for (std::size_t j = 0; j + 1 < v.size(); ++j) {
           const CellMeasure c = measureCell(p, u[i], u[i + 1], v[j], v[j + 1]);
           double f = c.bound > 0.0 ? std::sqrt(tol.chordal / c.bound) : 64.0;
-          if (wantAngle) {
+          if (wantAngle && c.bound > eps::kAngleRefineFloor * tol.chordal) {
             const double a = std::max(c.angleU, c.angleV);
             if (a > 0.0) f = std::min(f, tol.angle / a);
           }
@@ -471,6 +358,9 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
   Mesh& mesh = out.tessellated.mesh;
   PositionWelder welder;
   std::vector<Vec3> normals, pos;
+  // Per boundary vertex, each patch's exact normal there (to tell creases from smooth seams).
+  std::unordered_map<std::uint32_t, std::vector<std::pair<int, Vec3>>> seamNormals;
+  std::vector<int> trianglePatch;
   for (int p = 0; p < np; ++p) {
     const BezierSurface& s = patches[static_cast<std::size_t>(p)];
     const std::vector<double> u = params(2 * p), v = params(2 * p + 1);
@@ -506,10 +396,12 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
         if (!poles.empty() && (i == 0 || j == 0 || i == nu - 1 || j == nv - 1)) x = snapPole(x);
         x = Vec3(Canon(x.x()), Canon(x.y()), Canon(x.z()));
         const std::uint32_t id = welder.Insert(x);
+        const bool boundary = i == 0 || j == 0 || i == nu - 1 || j == nv - 1;
         if (id == pos.size()) {
           pos.push_back(x);
           if (options.normals) normals.push_back(s.Normal(u[i], v[j]));
         }
+        if (boundary) seamNormals[id].push_back({p, s.Normal(u[i], v[j])});
         ids[i * nv + j] = id;
       }
     }
@@ -532,6 +424,7 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
           if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
           mesh.triangles.push_back(t);
           mesh.faceIds.push_back(faceId);
+          trianglePatch.push_back(p);
         }
       }
     }
@@ -539,7 +432,21 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
   mesh.positions = std::move(pos);
   if (options.normals) mesh.normals = std::move(normals);
   out.tessellated.chordalError = achieved;
-  // ---- measured angle between neighbouring facets ----
+  // ---- measured angle between neighbouring facets, creases between patches excepted ----
+  // An edge between two patches whose exact normals differ at one of its ends by more than
+  // eps::kCreaseAngle lies on a crease (a feature of the shape, as where a cap meets a wall):
+  // no refinement brings its facets closer than the crease itself, so it is not measured.
+  auto patchNormal = [&](std::uint32_t vertex, int patch) {
+    for (const auto& [q, n] : seamNormals[vertex]) {
+      if (q == patch) return n;
+    }
+    return Vec3(Vec3::Zero());
+  };
+  auto onCrease = [&](std::uint32_t a, std::uint32_t b, int p, int q) {
+    if (p == q) return false;
+    return std::max(AngleBetween(patchNormal(a, p), patchNormal(a, q)), AngleBetween(patchNormal(b, p), patchNormal(b, q))) >
+           eps::kCreaseAngle;
+  };
   std::unordered_map<std::uint64_t, std::uint32_t> firstFace;
   double maxAngle = 0.0;
   auto facetNormal = [&](std::uint32_t f) {
@@ -553,8 +460,13 @@ PatchMeshResult TessellatePatches(const std::vector<BezierSurface>& patches, con
       const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
       auto [it, inserted] = firstFace.emplace(key, f);
       if (inserted) continue;
-      if (!options.faceIds.empty() && mesh.faceIds[it->second] != mesh.faceIds[f]) continue;
-      maxAngle = std::max(maxAngle, Angle(facetNormal(it->second), facetNormal(f)));
+      const std::uint32_t g = it->second;
+      if (!options.faceIds.empty() && mesh.faceIds[g] != mesh.faceIds[f]) continue;
+      if (onCrease(a, b, trianglePatch[g], trianglePatch[f])) {
+        ++out.creaseEdges;
+        continue;
+      }
+      maxAngle = std::max(maxAngle, AngleBetween(facetNormal(g), facetNormal(f)));
     }
   }
   out.tessellated.angleError = maxAngle;

@@ -24,9 +24,16 @@
 //    For a polynomial patch (w = 1) the first term is the distance of the (elevated) control net
 //    from the bilinear interpolant's net. The inequality is parameter-wise, so it bounds the
 //    Hausdorff distance in both directions (surface to mesh and mesh to surface).
-//  * Angle: where tol.angle > 0 a cell is also split while its corner normals (from the control
-//    net's corner legs) differ by more than tol.angle; the reported angleError is MEASURED on the
-//    result (largest angle between the normals of two triangles sharing an edge, same faceId).
+//  * Angle: where tol.angle > 0 a cell is also split while its exact corner normals (from the
+//    control net's corner legs; at a pole, where a leg is zero up to rounding, the limit normal)
+//    differ by more than tol.angle, down to cells within eps::kAngleRefineFloor of the chordal
+//    tolerance (below that a normal that still turns is a singular point of the patch). The
+//    reported angleError is MEASURED on the result: the largest angle between the normals of two
+//    triangles sharing an edge (same faceId), except edges on a crease between patches (the two
+//    patches' exact normals at an end of the edge differ by more than eps::kCreaseAngle): a
+//    crease is a feature edge, counted in creaseEdges. A patch itself never holds a knot, so the
+//    creases of a piecewise surface (a C0 knot of a revolved profile, a cap on a wall) all lie
+//    between patches and cost no refinement.
 // Collapsed edges (all control points of an edge equal) produce triangle fans: the degenerate
 // triangles are dropped after welding. Not handled: T-junctions in the input (an edge of one
 // patch equal to part of another's) — such seams are tessellated independently and may crack.
@@ -59,6 +66,7 @@ struct PatchMeshResult {
   // Per patch, the mesh vertex of grid point (i, j) at [i * v.size() + j] (i along u).
   std::vector<std::vector<std::uint32_t>> gridVertices;
   std::size_t sharedEdges = 0;      // patch edges found shared with another patch
+  std::size_t creaseEdges = 0;      // mesh edges on creases between patches (not in angleError)
 };
 
 // Throws InvalidInput on an empty list or a bad tolerance (or one below eps::kMinRelativeChordal

@@ -165,13 +165,17 @@ def test_cube_refined_to_level_3_has_386_vertices():
         gestalt.refine(cube, 1, scheme="loop")  # quads under Loop
 
 
-def test_revolve_with_an_angle_limit_terminates_at_a_crease():
-    # Given a profile whose revolution has a crease inside a patch (the base meets the side),
-    # when revolved with an angle limit, then the refinement stops (the angle there is left as
-    # measured, at least the crease) and the result is a valid solid within the chordal bound.
+def test_revolve_with_an_angle_limit_costs_nothing_at_the_rim_crease():
+    # Given the vase's profile (a pole at the bottom, a disk cap at the rim: a crease between
+    # patches), when revolved with the default 30 degree angle limit and with the chordal limit
+    # alone, then both need the same triangles (the cap's pole normals are exact; before, their
+    # rounding noise read as a 90 degree turn: 5.6x here, 11.5x at 1e-3), the result is a valid
+    # solid within the chordal bound, and the angle limit is met away from the rim.
     profile = [(0.0, 0.0), (0.6, 0.0), (1.0, 0.3), (1.2, 1.0), (0.7, 2.0), (0.45, 2.6), (0.65, 3.0)]
     curve = gestalt.Nurbs2.from_bspline(gestalt.interpolate_cubic_spline(np.array(profile)).to_bspline())
-    v = gestalt.revolve(curve, tolerance=gestalt.Tolerance(chordal=1e-2))
-    assert gestalt.validate(v.mesh).valid_solid
-    assert v.chordal_error <= 1e-2
-    assert v.angle_error > 1.0  # the crease is reported, not hidden
+    angled = gestalt.revolve(curve, tolerance=gestalt.Tolerance(chordal=1e-2, angle=math.pi / 6))
+    chordal = gestalt.revolve(curve, tolerance=gestalt.Tolerance.chordal_only(1e-2))
+    assert angled.mesh.triangle_count <= 1.5 * chordal.mesh.triangle_count
+    assert gestalt.validate(angled.mesh).valid_solid
+    assert angled.chordal_error <= 1e-2
+    assert angled.angle_error <= math.pi / 6

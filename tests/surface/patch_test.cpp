@@ -151,5 +151,19 @@ TEST(PatchMesh, WithinBoundBothWaysMeasuredDensely) {
   EXPECT_THROW(TessellatePatches({z}, Tolerance::Chordal(-1.0)), InvalidInput);
 }
 
+TEST(PatchMesh, AngleLimitAtASingularPointTerminates) {
+  // Given a bilinear patch whose corner legs are parallel (P10 - P00 = (1,0,0), P01 - P00 =
+  // (2,0,0)): Su x Sv = (u - 2v)(0,-1,1) + O(uv), so the normal flips along the line u = 2v,
+  // and no refinement brings the corner normals of the cells there within an angle limit,
+  const BezierSurface fold(1, 1, {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 1)});
+  // when tessellated with one,
+  const PatchMeshResult r = TessellatePatches({fold}, {.chordal = 1e-2, .angle = 0.5});
+  // then the refinement stops (cells within eps::kAngleRefineFloor of the tolerance are not cut
+  // for the angle), the chordal bound holds, and the angle reported is the flip, not hidden.
+  EXPECT_LE(r.tessellated.chordalError, 1e-2);
+  EXPECT_GT(r.tessellated.angleError, 3.0);
+  EXPECT_LT(r.tessellated.mesh.TriangleCount(), 200000u);
+}
+
 }  // namespace
 }  // namespace gestalt
