@@ -87,6 +87,7 @@ void BindScene(py::module_& m);  // python/bind_scene.cpp
 void BindCsg(py::module_& m);    // python/bind_csg.cpp
 void BindCurve(py::module_& m);    // python/bind_curve.cpp
 void BindSurface(py::module_& m);  // python/bind_surface.cpp (after BindCurve: uses its classes)
+void BindCubic(py::module_& m);    // python/bind_cubic.cpp (after BindSurface: returns BezierSurface)
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -109,4 +110,5 @@ PYBIND11_MODULE(gestalt, m) {
   BindCsg(m);
   BindCurve(m);
   BindSurface(m);
+  BindCubic(m);
 }
