@@ -68,6 +68,10 @@ py::dict InfoDict(const MeshInfo& info) {
   d["genus"] = info.topology.genus < 0 ? py::object(py::none()) : py::object(py::int_(info.topology.genus));
   d["components"] = info.topology.components;
   d["euler"] = info.topology.euler;
+  d["open_edges"] = info.openEdges;
+  d["boundary_loops"] = info.boundaryLoops;
+  d["non_manifold_edges"] = info.nonManifoldEdges;
+  d["non_manifold_vertices"] = info.nonManifoldVertices;
   return d;
 }
 

@@ -74,8 +74,11 @@ bool WantsHelp(const Args& args, const char* text) {
 int Info(const Args& args) {
   if (WantsHelp(args, "usage: gestalt info FILE [--json]\n"
                       "Prints vertex and triangle counts, bounding box, area, volume, whether the mesh is closed\n"
-                      "and 2-manifold, and its genus. --json prints one JSON object with the keys vertices,\n"
-                      "triangles, bbox, area, volume, closed, manifold, genus (null unless a closed 2-manifold).\n"))
+                      "and 2-manifold (if not, why: open edges and the loops they form, edges used three or more\n"
+                      "times, vertices where sheets touch), and its genus. --json prints one JSON object with the\n"
+                      "keys vertices, triangles, bbox, area, volume, closed, manifold, genus (null unless a closed\n"
+                      "2-manifold), components, euler, open_edges, boundary_loops, non_manifold_edges,\n"
+                      "non_manifold_vertices.\n"))
     return 0;
   const Parsed p = Parse(args, {"--json"}, {});
   ExpectPositional(p, 1, "one mesh file");

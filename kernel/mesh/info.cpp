@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <unordered_map>
 
 #include "kernel/mesh/validate.h"
 
@@ -37,11 +39,41 @@ double RelDiff(double a, double b) {
   return m > 0.0 ? std::abs(a - b) / m : 0.0;
 }
 
+// The number of connected chains the open edges (used by one triangle) form.
+std::size_t BoundaryLoops(const Mesh& mesh) {
+  std::unordered_map<std::uint64_t, int> uses;
+  for (const Triangle& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      ++uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
+    }
+  }
+  std::unordered_map<std::uint32_t, std::uint32_t> parent;
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::size_t loops = 0;
+  for (const auto& [key, n] : uses) {
+    if (n != 1) continue;
+    const std::uint32_t a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
+    for (std::uint32_t v : {a, b}) {
+      if (parent.emplace(v, v).second) ++loops;
+    }
+    const std::uint32_t ra = find(a), rb = find(b);
+    if (ra != rb) {
+      parent[ra] = rb;
+      --loops;
+    }
+  }
+  return loops;
+}
+
 }  // namespace
 
 MeshInfo ComputeInfo(const Mesh& mesh) {
   MeshInfo info;
-  const ValidationReport report = Validate(mesh, {.selfIntersections = false, .maxDefectsPerKind = 0});
+  const ValidationReport report = Validate(mesh, {.selfIntersections = false, .maxDefectsPerKind = 1});
   info.vertices = mesh.VertexCount();
   info.triangles = mesh.TriangleCount();
   info.bbox = mesh.Bounds();
@@ -50,6 +82,13 @@ MeshInfo ComputeInfo(const Mesh& mesh) {
   info.closed = report.closed;
   info.manifold = report.manifold;
   info.topology = ComputeTopology(mesh);
+  info.openEdges = report.Count(DefectKind::kOpenEdge);
+  info.boundaryLoops = info.openEdges > 0 ? BoundaryLoops(mesh) : 0;
+  info.nonManifoldEdges = report.Count(DefectKind::kNonManifoldEdge);
+  info.nonManifoldVertices = report.Count(DefectKind::kNonManifoldVertex);
+  for (const Defect& d : report.defects) {
+    if (d.kind == DefectKind::kNonManifoldVertex && !d.vertices.empty()) info.firstNonManifoldVertex = mesh.positions[d.vertices.front()];
+  }
   return info;
 }
 
@@ -60,7 +99,9 @@ std::string ToJson(const MeshInfo& i) {
          ", \"closed\": " + (i.closed ? "true" : "false") + ", \"manifold\": " + (i.manifold ? "true" : "false") +
          ", \"genus\": " + (i.topology.genus >= 0 ? std::to_string(i.topology.genus) : "null") +
          ", \"components\": " + std::to_string(i.topology.components) + ", \"euler\": " + std::to_string(i.topology.euler) +
-         "}";
+         ", \"open_edges\": " + std::to_string(i.openEdges) + ", \"boundary_loops\": " + std::to_string(i.boundaryLoops) +
+         ", \"non_manifold_edges\": " + std::to_string(i.nonManifoldEdges) +
+         ", \"non_manifold_vertices\": " + std::to_string(i.nonManifoldVertices) + "}";
 }
 
 std::string ToText(const MeshInfo& i) {
@@ -75,8 +116,22 @@ std::string ToText(const MeshInfo& i) {
   }
   s += "area        " + Text(i.area) + "\n";
   s += "volume      " + Text(i.volume) + (i.closed ? "" : "  (not closed: not a volume)") + "\n";
-  s += std::string("closed      ") + (i.closed ? "yes" : "no") + "\n";
-  s += std::string("manifold    ") + (i.manifold ? "yes" : "no") + "\n";
+  s += std::string("closed      ") + (i.closed ? "yes" : "no");
+  auto count = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+  if (!i.closed) s += "  (" + count(i.openEdges, "open edge", "open edges") + " in " + count(i.boundaryLoops, "boundary loop", "boundary loops") + ")";
+  s += std::string("\nmanifold    ") + (i.manifold ? "yes" : "no");
+  if (!i.manifold) {
+    std::string why;
+    if (i.nonManifoldEdges > 0) why += count(i.nonManifoldEdges, "edge", "edges") + " used by 3 or more triangles";
+    if (i.nonManifoldVertices > 0) {
+      if (!why.empty()) why += "; ";
+      why += count(i.nonManifoldVertices, "vertex", "vertices") + " where sheets touch in one point, first at (" +
+             Text(i.firstNonManifoldVertex.x()) + ", " + Text(i.firstNonManifoldVertex.y()) + ", " +
+             Text(i.firstNonManifoldVertex.z()) + ")";
+    }
+    s += "  (" + why + ")";
+  }
+  s += "\n";
   s += "components  " + std::to_string(i.topology.components) + "\n";
   s += "genus       " + (i.topology.genus >= 0 ? std::to_string(i.topology.genus) : std::string("undefined")) + "\n";
   return s;

@@ -18,10 +18,19 @@ struct MeshInfo {
   bool closed = false;
   bool manifold = false;
   Topology topology;       // genus -1 unless a closed 2-manifold
+  // Why not closed / not manifold: the open edges and the loops (connected chains) they form,
+  // edges used three or more times, vertices whose triangles form several fans (sheets that
+  // touch in one vertex), with the first such vertex's position.
+  std::size_t openEdges = 0;
+  std::size_t boundaryLoops = 0;
+  std::size_t nonManifoldEdges = 0;
+  std::size_t nonManifoldVertices = 0;
+  Vec3 firstNonManifoldVertex = Vec3::Zero();
 };
 MeshInfo ComputeInfo(const Mesh& mesh);
 // One JSON object with keys vertices, triangles, bbox {min, max}, area, volume, closed,
-// manifold, genus (null when not defined), components, euler.
+// manifold, genus (null when not defined), components, euler, open_edges, boundary_loops,
+// non_manifold_edges, non_manifold_vertices.
 std::string ToJson(const MeshInfo& info);
 std::string ToText(const MeshInfo& info);
 

@@ -6,7 +6,8 @@ import pytest
 
 import gestalt
 
-INFO_KEYS = {"vertices", "triangles", "bbox", "area", "volume", "closed", "manifold", "genus", "components", "euler"}
+INFO_KEYS = {"vertices", "triangles", "bbox", "area", "volume", "closed", "manifold", "genus", "components", "euler",
+             "open_edges", "boundary_loops", "non_manifold_edges", "non_manifold_vertices"}
 COMPARE_KEYS = {"volume_a", "volume_b", "rel_volume_diff", "area_a", "area_b", "rel_area_diff", "hausdorff",
                 "hausdorff_bound", "hausdorff_rel", "diagonal"}
 
@@ -82,6 +83,14 @@ def test_info_has_the_keys_and_values_of_info_json():
     assert d["volume"] == pytest.approx(6.0) and d["area"] == pytest.approx(22.0)
     opened = gestalt.info(open_box())
     assert opened["closed"] is False and opened["genus"] is None
+    # Why: one triangle missing leaves its 3 edges open, in one loop.
+    assert (opened["open_edges"], opened["boundary_loops"], opened["non_manifold_vertices"]) == (3, 1, 0)
+    assert "closed      no  (3 open edges in 1 boundary loop)" in gestalt.info_text(open_box())
+    # Two triangles touching in one vertex: 6 open edges in one chain through it, a non-manifold vertex.
+    bowtie = gestalt.Mesh(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]], float), [[0, 1, 2], [0, 3, 4]])
+    d = gestalt.info(bowtie)
+    assert (d["open_edges"], d["boundary_loops"], d["non_manifold_vertices"], d["non_manifold_edges"]) == (6, 1, 1, 0)
+    assert "1 vertex where sheets touch in one point, first at (0, 0, 0)" in gestalt.info_text(bowtie)
     assert gestalt.info(gestalt.Mesh())["bbox"] is None
     assert "vertices    8" in gestalt.info_text(m)
 
