@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "kernel/core/error.h"
@@ -47,6 +48,17 @@ Refined Build(const PolygonMesh& cage, int level, const SubdivisionOptions& o) {
   for (const Vec3& p : cage.positions) {
     if (!p.allFinite()) throw InvalidInput("Subdivision: a cage position is not finite");
   }
+  // Creases must be edges of the cage: checked here, before OpenSubdiv, whose factory would
+  // only print a warning to stderr for a crease that is not an edge and go on without it.
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const auto& face : cage.faces) {
+    for (std::size_t k = 0; k < face.size(); ++k) edges.insert(std::minmax(face[k], face[(k + 1) % face.size()]));
+  }
+  for (const Crease& c : o.creases) {
+    if (!edges.count(std::minmax(c.a, c.b))) {
+      throw InvalidInput("Subdivision: crease " + std::to_string(c.a) + "-" + std::to_string(c.b) + " is not an edge of the cage");
+    }
+  }
   std::vector<Far::Index> creasePairs;
   std::vector<float> creaseWeights;
   for (const Crease& c : o.creases) {
@@ -69,14 +81,6 @@ Refined Build(const PolygonMesh& cage, int level, const SubdivisionOptions& o) {
   Refined r;
   r.refiner.reset(Factory::Create(desc, Factory::Options(type, sdc)));
   if (!r.refiner) throw InvalidInput("Subdivision: OpenSubdiv refused the cage (non-manifold or inconsistent topology)");
-  // Creases must be edges of the cage.
-  const Far::TopologyLevel& base = r.refiner->GetLevel(0);
-  for (const Crease& c : o.creases) {
-    if (c.a >= cage.positions.size() || c.b >= cage.positions.size() ||
-        base.FindEdge(static_cast<Far::Index>(c.a), static_cast<Far::Index>(c.b)) < 0) {
-      throw InvalidInput("Subdivision: crease " + std::to_string(c.a) + "-" + std::to_string(c.b) + " is not an edge of the cage");
-    }
-  }
   Far::TopologyRefiner::UniformOptions uo(level);
   uo.fullTopologyInLastLevel = true;  // needed for limit evaluation
   r.refiner->RefineUniform(uo);

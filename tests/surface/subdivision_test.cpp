@@ -75,7 +75,11 @@ TEST(Subdivision, LoopCreasesAndTolerance) {
   }
   EXPECT_LT(maxDist, 1e-6);
   EXPECT_THROW(Refine(Cube(), 1, {.scheme = SubdivisionScheme::kLoop}), InvalidInput);
+  // A crease that is not an edge (0-7 is the cube's diagonal) is refused before OpenSubdiv sees
+  // it: its factory would print "Warning: Edge 0 specified to be sharp does not exist" on stderr.
+  testing::internal::CaptureStderr();
   EXPECT_THROW(Refine(Cube(), 1, {.creases = {{0, 7, 1.0}}}), InvalidInput);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
 
 }  // namespace
