@@ -1,8 +1,17 @@
 // CSG benchmark: the cases, time and triangles out, optionally side by side with
 // OpenSCAD 2021.01 on the same parts (its CGAL Nef backend; wall time of `openscad -o x.stl`).
-// Run: build/bench/bench_csg [--openscad] [--level4] [--1000]
+// Run: build/bench/bench_csg [--openscad] [--level4] [--1000] [--only SUBSTRING] [--repeat N]
+// (--only: the cases whose name contains SUBSTRING; --repeat: best of N runs of each case,
+// for noisy machines; --in-process: no child process per case, for callgrind; peak memory is
+// then that of the whole run)
 // Times are for the booleans and the exit to a double Mesh (Solid::ToMesh: rounding, checked
 // and repaired to a valid solid); the operands are made and checked as Solids beforehand.
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,14 +38,35 @@ double Seconds(const std::function<void()>& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Runs argv, waits for it; returns the exit status and sets the peak resident set (MB) of the
+// process and the descendants it waited for.
+int RunAndWait(const std::vector<std::string>& args, double& peakMb) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  peakMb = usage.ru_maxrss / 1024.0;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
 // Wall time of openscad on `scad`, or a negative value when it failed or timed out.
-double OpenScadSeconds(const std::string& name, const std::string& scad, int timeoutSeconds) {
+double OpenScadSeconds(const std::string& name, const std::string& scad, int timeoutSeconds, double& peakMb) {
   const std::string path = "/tmp/gestalt_csg_bench_" + name;
   std::ofstream(path + ".scad") << scad;
-  const std::string cmd = "timeout " + std::to_string(timeoutSeconds) + " openscad -q -o " + path + ".stl " + path +
-                          ".scad > /dev/null 2>&1";
   int rc = 0;
-  const double t = Seconds([&] { rc = std::system(cmd.c_str()); });
+  const double t = Seconds([&] {
+    rc = RunAndWait({"timeout", std::to_string(timeoutSeconds), "openscad", "-q", "-o", path + ".stl", path + ".scad"}, peakMb);
+  });
   return rc == 0 ? t : -t;
 }
 
@@ -45,26 +75,66 @@ struct Row {
   double seconds = 0;
   std::size_t triangles = 0;
   bool valid = false;
+  double peakMb = 0;
   double openscad = 0;  // 0: not run; negative: failed or timed out after -openscad s
+  double openscadPeakMb = 0;
 };
 
 void Print(const Row& r) {
-  char os[64] = "-";
-  if (r.openscad > 0) std::snprintf(os, sizeof os, "%9.2f s  %7.0fx", r.openscad, r.openscad / r.seconds);
-  if (r.openscad < 0) std::snprintf(os, sizeof os, "  > %.0f s (timeout)", -r.openscad);
-  std::printf("| %-34s | %9.3f s | %9zu | %-5s | %s\n", r.name.c_str(), r.seconds, r.triangles, r.valid ? "yes" : "NO", os);
+  char os[96] = "-";
+  if (r.openscad > 0)
+    std::snprintf(os, sizeof os, "%9.2f s  %7.0f MB  %7.0fx", r.openscad, r.openscadPeakMb, r.openscad / r.seconds);
+  if (r.openscad < 0) std::snprintf(os, sizeof os, "  > %.0f s (timeout), > %.0fx", -r.openscad, -r.openscad / r.seconds);
+  std::printf("| %-34s | %9.3f s | %9zu | %8.0f | %-5s | %s\n", r.name.c_str(), r.seconds, r.triangles, r.peakMb,
+              r.valid ? "yes" : "NO", os);
   std::fflush(stdout);
 }
 
-Row Measure(const std::string& name, const CsgTree& tree) {
+int gRepeat = 1;
+
+// `make` builds the tree (cheap); a fresh one for each run, as Evaluate memoizes in the nodes.
+Row Measure(const std::string& name, const std::function<CsgTree()>& make) {
   Row r{name};
   Solid s;
-  r.seconds = Seconds([&] {
-    s = tree.Evaluate();
-    (void)s.ToMesh();
-  });
+  for (int i = 0; i < gRepeat; ++i) {
+    const CsgTree t = make();
+    const double sec = Seconds([&] {
+      s = t.Evaluate();
+      (void)s.ToMesh();
+    });
+    r.seconds = i == 0 ? sec : std::min(r.seconds, sec);
+  }
   r.triangles = s.TriangleCount();
   r.valid = Validate(s.ToMesh()).ValidSolid();
+  return r;
+}
+
+// Measure in a child process, so that the peak resident set is this case's alone.
+Row MeasureInChild(const std::string& name, const std::function<CsgTree()>& make) {
+  int fd[2];
+  if (pipe(fd) != 0) return Measure(name, make);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    const Row r = Measure(name, make);
+    const double out[3] = {r.seconds, double(r.triangles), r.valid ? 1.0 : 0.0};
+    const ssize_t n = write(fd[1], out, sizeof out);
+    _exit(n == ssize_t(sizeof out) ? 0 : 1);
+  }
+  close(fd[1]);
+  double in[3] = {0, 0, 0};
+  const ssize_t n = read(fd[0], in, sizeof in);
+  close(fd[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  Row r{name};
+  if (n == ssize_t(sizeof in)) {
+    r.seconds = in[0];
+    r.triangles = std::size_t(in[1]);
+    r.valid = in[2] != 0;
+  }
+  r.peakMb = usage.ru_maxrss / 1024.0;
   return r;
 }
 
@@ -89,55 +159,124 @@ CsgTree Sponge(int level) {
   return CsgTree::Difference(CsgTree::Leaf(Solid(Box(Vec3::Constant(side)))), std::move(bars));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  bool withOpenScad = false, level4 = false, thousand = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--openscad")) withOpenScad = true;
-    if (!std::strcmp(argv[i], "--level4")) level4 = true;
-    if (!std::strcmp(argv[i], "--1000")) thousand = true;
+// The same bars in OpenSCAD.
+std::string SpongeScadBars(int level) {
+  const double side = std::pow(3.0, level);
+  std::string out;
+  char buf[256];
+  for (int k = 1; k <= level; ++k) {
+    const double cell = side / std::pow(3.0, k);
+    const int n = static_cast<int>(std::pow(3.0, k - 1));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        bool inHole = false;
+        for (int a = i, b = j; a > 0 || b > 0; a /= 3, b /= 3)
+          if (a % 3 == 1 && b % 3 == 1) inHole = true;
+        if (inHole) continue;
+        std::snprintf(buf, sizeof buf, "translate([%.17g,%.17g,-1])cube([%.17g,%.17g,%.17g]);", (3 * i + 1) * cell,
+                      (3 * j + 1) * cell, cell, cell, side + 2);
+        const std::string bar = buf;
+        out += bar;
+        std::snprintf(buf, sizeof buf, "rotate([90,0,0])translate([0,0,%.17g])", -side);
+        out += buf + bar;
+        std::snprintf(buf, sizeof buf, "rotate([0,-90,0])translate([0,0,%.17g])", -side);
+        out += buf + bar;
+      }
   }
-  std::printf("| %-34s | %11s | %9s | %-5s | %s\n", "case", "gestalt", "triangles", "valid", "openscad 2021.01, ratio");
-  std::printf("|%s|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(13, '-').c_str(), std::string(11, '-').c_str(),
-              std::string(7, '-').c_str(), std::string(24, '-').c_str());
+  return out;
+}
 
+// The cases: name, the tree (built fresh per run), and the same part as OpenSCAD source.
+struct Case {
+  std::string name;
+  std::function<CsgTree()> make;
+  std::string scad;  // empty: not run with OpenSCAD (it would not finish in the time limit)
+};
+
+std::vector<Case> Cases(bool level4, bool thousand) {
+  std::vector<Case> cases;
   for (int fn : {32, 64, 128}) {
     const Solid sphere(OpenScadSphere(1.0, {.fn = double(fn)}));
     const Solid cyl(OpenScadCylinder(3.0, 0.5, 0.5, true, {.fn = double(fn)}));
-    const CsgTree t = CsgTree::Difference(CsgTree::Leaf(sphere), {CsgTree::Leaf(cyl),
-                                                                 CsgTree::Leaf(cyl, Transform::RotateDegrees(90, {1, 0, 0})),
-                                                                 CsgTree::Leaf(cyl, Transform::RotateDegrees(90, {0, 1, 0}))});
-    Row r = Measure("sphere - 3 cylinders, $fn=" + std::to_string(fn), t);
-    if (withOpenScad) {
-      const std::string scad = "$fn=" + std::to_string(fn) +
-                               ";\ndifference(){sphere(1);cylinder(h=3,r=0.5,center=true);rotate([90,0,0])cylinder(h=3,r=0.5,center=true);"
-                               "rotate([0,90,0])cylinder(h=3,r=0.5,center=true);}\n";
-      r.openscad = OpenScadSeconds("cyl" + std::to_string(fn), scad, 120);
-    }
-    Print(r);
+    cases.push_back({"sphere - 3 cylinders, $fn=" + std::to_string(fn),
+                     [=] {
+                       return CsgTree::Difference(CsgTree::Leaf(sphere),
+                                                  {CsgTree::Leaf(cyl), CsgTree::Leaf(cyl, Transform::RotateDegrees(90, {1, 0, 0})),
+                                                   CsgTree::Leaf(cyl, Transform::RotateDegrees(90, {0, 1, 0}))});
+                     },
+                     "$fn=" + std::to_string(fn) +
+                         ";\ndifference(){sphere(1);cylinder(h=3,r=0.5,center=true);rotate([90,0,0])cylinder(h=3,r=0.5,center=true);"
+                         "rotate([0,90,0])cylinder(h=3,r=0.5,center=true);}\n"});
   }
-
   std::vector<std::pair<int, int>> grids = {{3, 16}, {3, 32}, {5, 16}, {5, 32}};
   if (thousand) grids.push_back({10, 16});
   for (auto [n, fn] : grids) {
     const Solid sphere(OpenScadSphere(1.0, {.fn = double(fn)}));
-    std::vector<CsgTree> leaves;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) leaves.push_back(CsgTree::Leaf(sphere, Transform::Translate({1.5 * i, 1.5 * j, 1.5 * k})));
-    Row r = Measure("union of " + std::to_string(n * n * n) + " spheres, $fn=" + std::to_string(fn), CsgTree::Union(leaves));
-    if (withOpenScad && n * n * n * fn <= 27 * 32) {
-      const std::string scad = "$fn=" + std::to_string(fn) + ";\nfor(i=[0:" + std::to_string(n - 1) + "],j=[0:" +
-                               std::to_string(n - 1) + "],k=[0:" + std::to_string(n - 1) +
-                               "]) translate(1.5*[i,j,k]) sphere(1);\n";
-      r.openscad = OpenScadSeconds("spheres" + std::to_string(n) + "_" + std::to_string(fn), scad, 120);
-    }
-    Print(r);
+    cases.push_back({"union of " + std::to_string(n * n * n) + " spheres, $fn=" + std::to_string(fn),
+                     [=] {
+                       std::vector<CsgTree> leaves;
+                       for (int i = 0; i < n; ++i)
+                         for (int j = 0; j < n; ++j)
+                           for (int k = 0; k < n; ++k)
+                             leaves.push_back(CsgTree::Leaf(sphere, Transform::Translate({1.5 * i, 1.5 * j, 1.5 * k})));
+                       return CsgTree::Union(leaves);
+                     },
+                     "$fn=" + std::to_string(fn) + ";\nfor(i=[0:" + std::to_string(n - 1) + "],j=[0:" + std::to_string(n - 1) +
+                         "],k=[0:" + std::to_string(n - 1) + "]) translate(1.5*[i,j,k]) sphere(1);\n"});
   }
+  {
+    // A 48-tooth gear: a disk with teeth (boxes around the rim), minus an axle hole and six
+    // lightening holes.
+    const Solid disk(OpenScadCylinder(2.0, 10.0, 10.0, false, {.fn = 96}));
+    const Solid tooth(Box({1.5, 0.8, 2.0}).Transformed(Transform::Translate({9.5, -0.4, 0})));
+    const Solid axle(OpenScadCylinder(6.0, 2.0, 2.0, true, {.fn = 32}));
+    const Solid hole(OpenScadCylinder(6.0, 1.0, 1.0, true, {.fn = 32}));
+    cases.push_back({"gear, 48 teeth, 7 holes",
+                     [=] {
+                       std::vector<CsgTree> body = {CsgTree::Leaf(disk)};
+                       for (int i = 0; i < 48; ++i) body.push_back(CsgTree::Leaf(tooth, Transform::RotateDegrees(7.5 * i, {0, 0, 1})));
+                       std::vector<CsgTree> holes = {CsgTree::Leaf(axle)};
+                       for (int i = 0; i < 6; ++i)
+                         holes.push_back(CsgTree::Leaf(hole, Transform::RotateDegrees(60.0 * i, {0, 0, 1}) * Transform::Translate({6, 0, 0})));
+                       return CsgTree::Difference(CsgTree::Union(body), holes);
+                     },
+                     "difference(){union(){cylinder(h=2,r=10,$fn=96);for(i=[0:47])rotate([0,0,7.5*i])translate([9.5,-0.4,0])"
+                     "cube([1.5,0.8,2]);}cylinder(h=6,r=2,center=true,$fn=32);for(i=[0:5])rotate([0,0,60*i])translate([6,0,0])"
+                     "cylinder(h=6,r=1,center=true,$fn=32);}\n"});
+  }
+  for (int level = 3; level <= (level4 ? 4 : 3); ++level)
+    cases.push_back({"Menger sponge, level " + std::to_string(level), [=] { return Sponge(level); },
+                     "difference(){cube(" + std::to_string(int(std::pow(3, level))) + ");" + SpongeScadBars(level) + "}\n"});
+  return cases;
+}
 
-  for (int level = 3; level <= (level4 ? 4 : 3); ++level) {
-    Row r = Measure("Menger sponge, level " + std::to_string(level), Sponge(level));
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool withOpenScad = false, level4 = false, thousand = false;
+  std::string only;
+  int openscadTimeout = 120;
+  bool inProcess = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--openscad")) withOpenScad = true;
+    if (!std::strcmp(argv[i], "--level4")) level4 = true;
+    if (!std::strcmp(argv[i], "--1000")) thousand = true;
+    if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--in-process")) inProcess = true;
+    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) gRepeat = std::max(1, std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--openscad-timeout") && i + 1 < argc) openscadTimeout = std::atoi(argv[++i]);
+  }
+  std::printf("| %-34s | %11s | %9s | %8s | %-5s | %s\n", "case", "gestalt", "triangles", "peak MB", "valid",
+              "openscad 2021.01: time, peak MB, ratio");
+  std::printf("|%s|%s|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(13, '-').c_str(), std::string(11, '-').c_str(),
+              std::string(10, '-').c_str(), std::string(7, '-').c_str(), std::string(38, '-').c_str());
+  for (const Case& c : Cases(level4, thousand)) {
+    if (!only.empty() && c.name.find(only) == std::string::npos) continue;
+    Row r = inProcess ? Measure(c.name, c.make) : MeasureInChild(c.name, c.make);
+    if (withOpenScad && !c.scad.empty()) {
+      const std::string key = std::to_string(std::hash<std::string>{}(c.name));
+      r.openscad = OpenScadSeconds(key, c.scad, openscadTimeout, r.openscadPeakMb);
+    }
     Print(r);
   }
   return 0;

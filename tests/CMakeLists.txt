@@ -129,6 +129,7 @@ gestalt_gtest(test_render_raster
 gestalt_gtest(test_csg
   csg/solid_test.cpp
   csg/csg_tree_test.cpp
+  csg/determinism_test.cpp
   hard/csg_touching_test.cpp
   hard/csg_menger_test.cpp
   hard/csg_fuzz_test.cpp

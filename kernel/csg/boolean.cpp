@@ -86,43 +86,58 @@ const char* Name(Op op) {
   return "";
 }
 
-// Replaces every constructed coordinate by a leaf holding its exact value, so the lazy
-// evaluation graph does not grow along a chain of booleans (input coordinates, whose interval
-// is a single double, are leaves already).
+// True when the point's coordinates are doubles (their interval approximations are points).
+bool IsDoublePoint(const ExactPoint& p) {
+  const auto& a = p.approx();
+  return a.x().inf() == a.x().sup() && a.y().inf() == a.y().sup() && a.z().inf() == a.z().sup();
+}
+
+// Evaluates every constructed coordinate exactly. CGAL then prunes the lazy-evaluation graph
+// below the point (so it does not grow along a chain of booleans) and recomputes its interval
+// approximation from the exact value, so equal exact points have equal intervals afterwards.
+// Input coordinates (doubles) are leaves already.
 void Flatten(ExactSurface& s) {
-  for (ExactSurface::Vertex_index v : s.vertices()) {
-    const ExactPoint& p = s.point(v);
-    const auto x = CGAL::to_interval(p.x()), y = CGAL::to_interval(p.y()), z = CGAL::to_interval(p.z());
-    if (x.first == x.second && y.first == y.second && z.first == z.second) continue;
-    s.point(v) = ExactPoint(Epeck::FT(p.x().exact()), Epeck::FT(p.y().exact()), Epeck::FT(p.z().exact()));
-  }
+  for (ExactSurface::Vertex_index v : s.vertices())
+    if (!IsDoublePoint(s.point(v))) (void)CGAL::exact(s.point(v));
 }
 
 // A position held by two distinct vertices: corefinement's answer where the result touches
-// itself in a point (operands meeting only in a vertex). Sorted with exact comparisons.
+// itself in a point (operands meeting only in a vertex). After Flatten, equal exact points have
+// equal interval approximations, so candidates are found by sorting those (doubles) and only
+// runs of equal intervals are compared exactly.
 // Also a vertex shared by two fans of triangles (CGAL keeps those in some configurations):
 // its incoming halfedges outnumber the ones met circulating around it.
 std::optional<Vec3> CoincidentVertex(const ExactSurface& s) {
   std::vector<std::uint32_t> incoming(s.num_vertices(), 0);
   for (ExactSurface::Halfedge_index h : s.halfedges()) ++incoming[s.target(h).idx()];
+  auto toVec = [&](ExactSurface::Vertex_index v) {
+    const ExactPoint& p = s.point(v);
+    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
   for (ExactSurface::Vertex_index v : s.vertices()) {
     std::uint32_t fan = 0;
     for (ExactSurface::Halfedge_index h : CGAL::halfedges_around_target(s.halfedge(v), s)) {
       (void)h;
       ++fan;
     }
-    if (fan != incoming[v.idx()]) {
-      const ExactPoint& p = s.point(v);
-      return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    }
+    if (fan != incoming[v.idx()]) return toVec(v);
   }
-  std::vector<ExactSurface::Vertex_index> vs(s.vertices().begin(), s.vertices().end());
-  std::sort(vs.begin(), vs.end(), [&](auto a, auto b) { return CGAL::compare_xyz(s.point(a), s.point(b)) == CGAL::SMALLER; });
-  for (std::size_t i = 1; i < vs.size(); ++i)
-    if (s.point(vs[i - 1]) == s.point(vs[i])) {
-      const ExactPoint& p = s.point(vs[i]);
-      return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    }
+  using Key = std::array<double, 6>;
+  std::vector<std::pair<Key, ExactSurface::Vertex_index>> keys;
+  keys.reserve(s.number_of_vertices());
+  for (ExactSurface::Vertex_index v : s.vertices()) {
+    const auto& a = s.point(v).approx();
+    keys.push_back({{a.x().inf(), a.y().inf(), a.z().inf(), a.x().sup(), a.y().sup(), a.z().sup()}, v});
+  }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i + 1;
+    while (j < keys.size() && keys[j].first == keys[i].first) ++j;
+    for (std::size_t a = i; a < j; ++a)
+      for (std::size_t b = a + 1; b < j; ++b)
+        if (s.point(keys[a].second) == s.point(keys[b].second)) return toVec(keys[a].second);
+    i = j;
+  }
   return std::nullopt;
 }
 
@@ -150,13 +165,13 @@ Solid Corefine(Op op, const Solid& a, const Solid& b) {
                         ": the result would not be a 2-manifold (the operands touch only along an edge or at a "
                         "vertex there); a Solid cannot hold it: move an operand apart or let them overlap");
   if (sa.has_garbage()) sa.collect_garbage();
+  Flatten(sa);
   if (const std::optional<Vec3> p = CoincidentVertex(sa)) {
     char where[96];
     std::snprintf(where, sizeof where, "(%.9g, %.9g, %.9g)", p->x(), p->y(), p->z());
     throw GeometryError(std::string(Name(op)) + ": the result would not be a 2-manifold (it touches itself only at the vertex " +
                         where + "); a Solid cannot hold it: move an operand apart or let them overlap");
   }
-  Flatten(sa);
   MergeCoplanarFaces(sa);
   return Solid::FromExact(MakeExactSolid(std::move(sa)));
 }

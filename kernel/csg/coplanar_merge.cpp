@@ -18,10 +18,13 @@
 // it was as a point set. Should the triangulation fail (it cannot for a valid input; the
 // guard is for the unexpected), the surface is left unmerged.
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include <list>
+#include <optional>
 #include <numeric>
 #include <vector>
 
@@ -112,9 +115,94 @@ std::pair<int, int> ProjectionAxes(const ExactPoint& p, const ExactPoint& q, con
 
 Epeck::Point_2 Project(const ExactPoint& p, std::pair<int, int> axes) { return {p[axes.first], p[axes.second]}; }
 
+bool LessXyz(const ExactPoint& p, const ExactPoint& q) { return CGAL::compare_xyz(p, q) == CGAL::SMALLER; }
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// The point as doubles when its coordinates are doubles (interval approximations are points).
+std::optional<Epick::Point_3> AsDoubles(const ExactPoint& p) {
+  const auto& a = p.approx();
+  if (a.x().inf() != a.x().sup() || a.y().inf() != a.y().sup() || a.z().inf() != a.z().sup()) return std::nullopt;
+  return Epick::Point_3(a.x().inf(), a.y().inf(), a.z().inf());
+}
+
+// Triangles (u, v, a) and (v, u, b) lie in one plane, on opposite sides of uv: decided exactly,
+// with Epick's predicates (static filter, then exact on the doubles) when all four points are
+// doubles, which is much cheaper than Epeck's exact (rational) fallback on coplanar input.
+bool CoplanarAcross(const ExactPoint& u, const ExactPoint& v, const ExactPoint& a, const ExactPoint& b) {
+  const std::optional<Epick::Point_3> du = AsDoubles(u), dv = AsDoubles(v), da = AsDoubles(a), db = AsDoubles(b);
+  if (du && dv && da && db)
+    return CGAL::coplanar(*du, *dv, *da, *db) && CGAL::coplanar_orientation(*du, *dv, *da, *db) == CGAL::NEGATIVE;
+  return CGAL::coplanar(u, v, a, b) && CGAL::coplanar_orientation(u, v, a, b) == CGAL::NEGATIVE;
+}
+
 }  // namespace
 
+void ClassifyPlanes(ExactSurface& s) {
+  if (s.has_garbage()) s.collect_garbage();
+  FaceIdMap planes = PlaneIds(s);
+  UnionFind regions(s.num_faces());
+  for (ExactSurface::Edge_index e : s.edges()) {
+    const HalfedgeIndex h = s.halfedge(e), o = s.opposite(h);
+    if (s.is_border(h) || s.is_border(o)) continue;
+    if (CoplanarAcross(s.point(s.source(h)), s.point(s.target(h)), s.point(s.target(s.next(h))), s.point(s.target(s.next(o)))))
+      regions.Unite(s.face(h).idx(), s.face(o).idx());
+  }
+  for (FaceIndex f : s.faces()) planes[f] = regions.Find(f.idx());
+}
+
+namespace {
+void MergeRegions(ExactSurface& s);
+}  // namespace
+
+// Where a planar face's Delaunay triangulation is not unique (four or more corners on one
+// circle: rectangles, regular polygons, a sphere's trapezoids), the triangulators (CGAL's inside
+// corefinement, ours above) choose by insertion order, and corefinement's order follows
+// containers ordered by memory address: the same boolean could come out triangulated
+// differently from call to call. Here every such choice is made by geometry alone: an edge
+// inside a region (both triangles of one face id and plane class) whose quadrilateral is
+// strictly convex with its four corners on one circle (exact, in the plane) is flipped when the
+// smallest corner (exact xyz order) is not on it. Each flip replaces an edge by one through a
+// smaller vertex, so this ends; on a cocircular convex cell it ends in the fan from the cell's
+// smallest corner whatever the starting triangulation.
+void CanonicalizeCocircular(ExactSurface& s) {
+  FaceIdMap ids = FaceIds(s);
+  FaceIdMap planes = PlaneIds(s);
+  std::vector<HalfedgeIndex> work;
+  for (ExactSurface::Edge_index e : s.edges()) work.push_back(s.halfedge(e));
+  std::size_t flips = 0;
+  const std::size_t maxFlips = 4 * s.number_of_edges() + 16;  // a guard: the potential argument bounds it
+  while (!work.empty() && flips < maxFlips) {
+    const HalfedgeIndex h = work.back();
+    work.pop_back();
+    const HalfedgeIndex o = s.opposite(h);
+    if (s.is_border(h) || s.is_border(o)) continue;
+    const FaceIndex f1 = s.face(h), f2 = s.face(o);
+    if (ids[f1] != ids[f2] || planes[f1] == kUnknownPlane || planes[f1] != planes[f2]) continue;
+    const VertexIndex u = s.source(h), v = s.target(h), a = s.target(s.next(h)), b = s.target(s.next(o));
+    const ExactPoint &pu = s.point(u), &pv = s.point(v), &pa = s.point(a), &pb = s.point(b);
+    // The smallest corner must be a or b (else the edge is the canonical one already).
+    const ExactPoint& m = LessXyz(pu, pv) ? pu : pv;
+    if (!LessXyz(pa, m) && !LessXyz(pb, m)) continue;
+    if (CGAL::coplanar_side_of_bounded_circle(pu, pv, pa, pb) != CGAL::ON_BOUNDARY) continue;
+    // Strictly convex: u and v strictly on opposite sides of ab (a and b are, across uv).
+    const CGAL::Orientation ou = CGAL::coplanar_orientation(pa, pb, pu, pv);
+    if (ou != CGAL::NEGATIVE) continue;
+    if (CGAL::halfedge(a, b, s).second) continue;  // ab is an edge elsewhere: keep the manifold
+    CGAL::Euler::flip_edge(h, s);
+    ++flips;
+    for (HalfedgeIndex g : {s.next(h), s.prev(h), s.next(o), s.prev(o)}) work.push_back(g);
+  }
+}
+
 void MergeCoplanarFaces(ExactSurface& s) {
+  MergeRegions(s);
+  CanonicalizeCocircular(s);
+}
+
+namespace {
+// Steps 1-3 of the note at the top.
+void MergeRegions(ExactSurface& s) {
   if (s.has_garbage()) s.collect_garbage();
   const std::size_t faceCount = s.number_of_faces();
   if (faceCount < 3) return;
@@ -134,11 +222,8 @@ void MergeCoplanarFaces(ExactSurface& s) {
       anyMerged |= regions.Unite(f1.idx(), f2.idx());
       continue;
     }
-    const ExactPoint& u = s.point(s.source(h));
-    const ExactPoint& v = s.point(s.target(h));
-    const ExactPoint& a = s.point(s.target(s.next(h)));
-    const ExactPoint& b = s.point(s.target(s.next(o)));
-    if (!CGAL::coplanar(u, v, a, b) || CGAL::coplanar_orientation(u, v, a, b) != CGAL::NEGATIVE) continue;
+    if (!CoplanarAcross(s.point(s.source(h)), s.point(s.target(h)), s.point(s.target(s.next(h))), s.point(s.target(s.next(o)))))
+      continue;
     anyMerged |= regions.Unite(f1.idx(), f2.idx());
   }
   std::vector<std::uint32_t> regionOf(faceCount);
@@ -196,6 +281,10 @@ void MergeCoplanarFaces(ExactSurface& s) {
   }
 
   try {
+    // Vertex -> CDT handle, shared by all regions: reset after each (allocating it per region
+    // made the merge quadratic in the mesh size).
+    std::vector<Cdt::Vertex_handle> handle(s.num_vertices());
+    std::vector<VertexIndex> inserted;
     for (std::uint32_t r = 0; r < faceCount; ++r) {
       if (members[r].empty()) continue;
       const FaceIndex ref = members[r].front();
@@ -205,14 +294,17 @@ void MergeCoplanarFaces(ExactSurface& s) {
       const bool reversed = CGAL::orientation(Project(p, axes), Project(q, axes), Project(pr, axes)) == CGAL::NEGATIVE;
 
       Cdt cdt;
-      std::vector<Cdt::Vertex_handle> handle(s.num_vertices());
+      for (VertexIndex v : inserted) handle[v.idx()] = Cdt::Vertex_handle();
+      inserted.clear();
       auto insert = [&](VertexIndex v) {
         if (handle[v.idx()] == Cdt::Vertex_handle()) {
           handle[v.idx()] = cdt.insert(Project(s.point(v), axes));
           handle[v.idx()]->info() = newIndex[v.idx()];
+          inserted.push_back(v);
         }
         return handle[v.idx()];
       };
+      std::vector<std::pair<VertexIndex, VertexIndex>> constraints;
       for (FaceIndex f : members[r]) {
         for (HalfedgeIndex h : CGAL::halfedges_around_face(s.halfedge(f), s)) {
           if (region(s.opposite(h)) == r || removable[s.source(h).idx()]) continue;
@@ -223,9 +315,29 @@ void MergeCoplanarFaces(ExactSurface& s) {
             while (region(s.opposite(n)) == r) n = s.next(s.opposite(n));
             g = n;
           }
-          cdt.insert_constraint(insert(s.source(h)), insert(s.target(g)));
+          constraints.emplace_back(s.source(h), s.target(g));
         }
       }
+      // Inserted in an order that depends on the geometry alone (points in exact xyz order,
+      // then the constraints by their ends' ranks), not on the order of the surface's faces
+      // (which follows CGAL's address-ordered containers): where the Delaunay triangulation is
+      // not unique (cocircular corners), the same region is then triangulated the same way.
+      std::vector<VertexIndex> corners;
+      for (const auto& [a, b] : constraints) {
+        corners.push_back(a);
+        corners.push_back(b);
+      }
+      std::sort(corners.begin(), corners.end());
+      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+      std::sort(corners.begin(), corners.end(), [&](VertexIndex a, VertexIndex b) { return LessXyz(s.point(a), s.point(b)); });
+      for (VertexIndex v : corners) insert(v);
+      for (auto& [a, b] : constraints)
+        if (LessXyz(s.point(b), s.point(a))) std::swap(a, b);
+      std::sort(constraints.begin(), constraints.end(), [&](const auto& x, const auto& y) {
+        if (x.first != y.first) return LessXyz(s.point(x.first), s.point(y.first));
+        return LessXyz(s.point(x.second), s.point(y.second));
+      });
+      for (const auto& [a, b] : constraints) cdt.insert_constraint(insert(a), insert(b));
       MarkNesting(cdt);
       for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         if (f->info().nesting % 2 != 1) continue;
@@ -243,5 +355,7 @@ void MergeCoplanarFaces(ExactSurface& s) {
   } catch (const GeometryError&) {
   }
 }
+
+}  // namespace
 
 }  // namespace gestalt::internal

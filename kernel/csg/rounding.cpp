@@ -11,7 +11,10 @@
 //
 // Repair, on the rounded mesh, with every decision exact on the doubles:
 //  1. find the triangles that intersect others (Validate's exact test) or became degenerate
-//     (exactly collinear corners);
+//     (exactly collinear corners). Only triangles with a corner that rounding moved are
+//     tested (against all others): the exact surface is a valid solid, so two triangles with
+//     all corners unmoved are unchanged and cannot intersect. Most vertices of a boolean's
+//     result are input vertices (doubles), so this is a small part of the mesh;
 //  2. around them, collapse edges no longer than eps::kRelative times the bounding-box
 //     diagonal, shortest first, each only if the link condition holds (the two ends share
 //     exactly the two opposite vertices, so the mesh stays a closed 2-manifold); the kept end
@@ -37,24 +40,33 @@ namespace {
 
 constexpr int kMaxRounds = 8;
 
-double Round(const Epeck::FT& x) {
+// The nearest double; `moved` is set when that is not the exact value. (After Flatten, and
+// for every input coordinate, the interval of a representable value is that single double.)
+double Round(const Epeck::FT& x, bool& moved) {
   const std::pair<double, double> i = CGAL::to_interval(x);
   if (i.first == i.second) return i.first;
+  moved = true;
   return CGAL::to_double(x.exact());
 }
 
 // Triangles taking part in an exact self-intersection or with exactly collinear corners.
-std::vector<std::uint32_t> BadTriangles(const Mesh& m) {
+// With `candidates` (sorted), only those are tested, alone and against all others: the caller
+// knows that the other triangles are exactly those of the valid exact solid.
+std::vector<std::uint32_t> BadTriangles(const Mesh& m, const std::vector<std::uint32_t>* candidates = nullptr) {
   std::vector<std::uint32_t> bad;
-  const SelfIntersections si = FindSelfIntersections(m, SIZE_MAX);
+  const SelfIntersections si = candidates ? FindSelfIntersections(m, *candidates, SIZE_MAX) : FindSelfIntersections(m, SIZE_MAX);
   for (const auto& [a, b] : si.pairs) {
     bad.push_back(a);
     bad.push_back(b);
   }
-  for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
+  auto collinear = [&](std::uint32_t t) {
     const Triangle& tri = m.triangles[t];
     if (Collinear(m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]])) bad.push_back(t);
-  }
+  };
+  if (candidates)
+    for (std::uint32_t t : *candidates) collinear(t);
+  else
+    for (std::uint32_t t = 0; t < m.triangles.size(); ++t) collinear(t);
   std::sort(bad.begin(), bad.end());
   bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
   return bad;
@@ -159,7 +171,7 @@ void DropUnusedVertices(Mesh& m) {
 // position, each triangle rotated to start at its smallest index, triangles sorted. CGAL's
 // corefinement visits intersections in an order that depends on memory addresses, so without
 // this the same boolean gives the same triangles in a different order from call to call.
-void Canonicalize(Mesh& m) {
+void Canonicalize(Mesh& m, std::vector<char>& moved) {
   const std::size_t n = m.positions.size();
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
@@ -169,11 +181,14 @@ void Canonicalize(Mesh& m) {
   });
   std::vector<std::uint32_t> index(n);
   std::vector<Vec3> positions(n);
+  std::vector<char> movedSorted(n);
   for (std::uint32_t k = 0; k < n; ++k) {
     index[order[k]] = k;
     positions[k] = m.positions[order[k]];
+    movedSorted[k] = moved[order[k]];
   }
   m.positions = std::move(positions);
+  moved = std::move(movedSorted);
   std::vector<std::pair<Triangle, std::uint32_t>> faces(m.triangles.size());
   for (std::size_t f = 0; f < m.triangles.size(); ++f) {
     Triangle t = {index[m.triangles[f][0]], index[m.triangles[f][1]], index[m.triangles[f][2]]};
@@ -193,10 +208,14 @@ Mesh RoundToMesh(const ExactSurface& surface) {
   Mesh m;
   m.positions.reserve(surface.number_of_vertices());
   std::vector<std::uint32_t> index(surface.num_vertices(), UINT32_MAX);
+  std::vector<char> moved;  // per vertex: rounding changed it
+  moved.reserve(surface.number_of_vertices());
   for (ExactSurface::Vertex_index v : surface.vertices()) {
     const ExactPoint& p = surface.point(v);
     index[v.idx()] = static_cast<std::uint32_t>(m.positions.size());
-    m.positions.emplace_back(Round(p.x()), Round(p.y()), Round(p.z()));
+    bool changed = false;
+    m.positions.emplace_back(Round(p.x(), changed), Round(p.y(), changed), Round(p.z(), changed));
+    moved.push_back(changed);
   }
   auto [ids, hasIds] = surface.property_map<ExactSurface::Face_index, std::uint32_t>(kFaceIdProperty);
   m.triangles.reserve(surface.number_of_faces());
@@ -208,9 +227,17 @@ Mesh RoundToMesh(const ExactSurface& surface) {
     m.triangles.push_back(t);
     m.faceIds.push_back(hasIds ? ids[f] : 0u);
   }
-  Canonicalize(m);
+  Canonicalize(m, moved);
 
-  std::vector<std::uint32_t> bad = BadTriangles(m);
+  // The exact surface is a valid solid, so two triangles whose corners all kept their exact
+  // positions are exactly as they were there: neither degenerate nor intersecting each other.
+  // Only triangles with a rounded corner need the test (alone and against all others).
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
+    const Triangle& tri = m.triangles[t];
+    if (moved[tri[0]] || moved[tri[1]] || moved[tri[2]]) candidates.push_back(t);
+  }
+  std::vector<std::uint32_t> bad = BadTriangles(m, &candidates);
   if (bad.empty()) return m;
   const double maxLength = eps::kRelative * m.Bounds().Diagonal();
   for (int round = 0; round < kMaxRounds && !bad.empty(); ++round) {

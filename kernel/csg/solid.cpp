@@ -151,7 +151,9 @@ Solid::Solid(const Mesh& mesh) {
   if (mesh.triangles.empty()) return;
   const ValidationReport report = Validate(mesh, {.selfIntersections = true, .maxDefectsPerKind = 1});
   if (!report.ValidSolid()) throw GeometryError("Solid: " + internal::DescribeInvalid(mesh, report));
-  exact_ = internal::MakeExactSolid(internal::ToExactSurface(mesh));
+  internal::ExactSurface surface = internal::ToExactSurface(mesh);
+  internal::ClassifyPlanes(surface);
+  exact_ = internal::MakeExactSolid(std::move(surface));
 }
 
 Solid Solid::FromExact(std::shared_ptr<const internal::ExactSolid> exact) {

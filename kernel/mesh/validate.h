@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,10 @@ struct SelfIntersections {
   std::size_t count = 0;
 };
 SelfIntersections FindSelfIntersections(const Mesh& mesh, std::size_t maxPairs);
+// The same, restricted to the pairs in which at least one triangle is in `candidates` (sorted,
+// distinct triangle indices): what a caller needs who knows that two triangles outside the
+// set cannot intersect (they are unchanged from a mesh known to be free of intersections).
+SelfIntersections FindSelfIntersections(const Mesh& mesh, std::span<const std::uint32_t> candidates, std::size_t maxPairs);
 // True when the three points are collinear (exact).
 bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c);
 }  // namespace internal

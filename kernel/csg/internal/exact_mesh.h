@@ -61,6 +61,11 @@ ExactSurface ToExactSurface(const Mesh& mesh);
 // invalid solid; GeometryError when it cannot be repaired (kernel/csg/rounding.cpp).
 Mesh RoundToMesh(const ExactSurface& surface);
 
+// Gives each face the plane class of its region of coplanar neighbours (exact predicates),
+// without merging: for a solid entering CSG, so that booleans need no coplanarity predicate
+// between the pieces of one planar face (kernel/csg/coplanar_merge.cpp).
+void ClassifyPlanes(ExactSurface& surface);
+
 // Merges coplanar neighbouring triangles into planar faces and re-triangulates each face with
 // no more triangles than it needs (kernel/csg/coplanar_merge.cpp). Exact predicates only.
 void MergeCoplanarFaces(ExactSurface& surface);

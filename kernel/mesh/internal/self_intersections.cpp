@@ -17,6 +17,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "kernel/mesh/validate.h"
 
@@ -70,29 +71,62 @@ bool Intersect(const Mesh& mesh, std::uint32_t fa, std::uint32_t fb) {
 
 bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c) { return CGAL::collinear(ToCgal(a), ToCgal(b), ToCgal(c)); }
 
-SelfIntersections FindSelfIntersections(const Mesh& mesh, std::size_t maxPairs) {
-  std::vector<Box> boxes;
-  boxes.reserve(mesh.triangles.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-    const Vec3 &p = mesh.positions[t[0]], &q = mesh.positions[t[1]], &r = mesh.positions[t[2]];
-    if (Collinear(p, q, r)) continue;
-    const Vec3 lo = p.cwiseMin(q).cwiseMin(r), hi = p.cwiseMax(q).cwiseMax(r);
-    double blo[3] = {lo.x(), lo.y(), lo.z()}, bhi[3] = {hi.x(), hi.y(), hi.z()};
-    boxes.emplace_back(blo, bhi, f);
-  }
+namespace {
+
+// The box of triangle f, or nothing for a degenerate triangle (skipped, see the note above).
+bool TriangleBox(const Mesh& mesh, std::size_t f, std::vector<Box>& boxes) {
+  const Triangle& t = mesh.triangles[f];
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
+  const Vec3 &p = mesh.positions[t[0]], &q = mesh.positions[t[1]], &r = mesh.positions[t[2]];
+  if (Collinear(p, q, r)) return false;
+  const Vec3 lo = p.cwiseMin(q).cwiseMin(r), hi = p.cwiseMax(q).cwiseMax(r);
+  double blo[3] = {lo.x(), lo.y(), lo.z()}, bhi[3] = {hi.x(), hi.y(), hi.z()};
+  boxes.emplace_back(blo, bhi, f);
+  return true;
+}
+
+struct PairCollector {
+  const Mesh& mesh;
+  std::size_t maxPairs;
   SelfIntersections result;
-  auto callback = [&](const Box& x, const Box& y) {
+  void operator()(const Box& x, const Box& y) {
     auto fa = static_cast<std::uint32_t>(x.handle()), fb = static_cast<std::uint32_t>(y.handle());
     if (fa > fb) std::swap(fa, fb);
     if (!Intersect(mesh, fa, fb)) return;
     ++result.count;
     if (result.pairs.size() < maxPairs) result.pairs.emplace_back(fa, fb);
-  };
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), callback);
-  std::sort(result.pairs.begin(), result.pairs.end());
-  return result;
+  }
+};
+
+}  // namespace
+
+SelfIntersections FindSelfIntersections(const Mesh& mesh, std::size_t maxPairs) {
+  std::vector<Box> boxes;
+  boxes.reserve(mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) TriangleBox(mesh, f, boxes);
+  PairCollector collect{mesh, maxPairs, {}};
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), std::ref(collect));
+  std::sort(collect.result.pairs.begin(), collect.result.pairs.end());
+  return collect.result;
+}
+
+SelfIntersections FindSelfIntersections(const Mesh& mesh, std::span<const std::uint32_t> candidates, std::size_t maxPairs) {
+  // Candidates among themselves (each pair once), then candidates against the others.
+  std::vector<Box> chosen, others;
+  chosen.reserve(candidates.size());
+  others.reserve(mesh.triangles.size() - std::min(mesh.triangles.size(), candidates.size()));
+  std::size_t next = 0;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const bool isCandidate = next < candidates.size() && candidates[next] == f;
+    if (isCandidate) ++next;
+    TriangleBox(mesh, f, isCandidate ? chosen : others);
+  }
+  PairCollector collect{mesh, maxPairs, {}};
+  if (chosen.empty()) return collect.result;
+  CGAL::box_self_intersection_d(chosen.begin(), chosen.end(), std::ref(collect));
+  CGAL::box_intersection_d(chosen.begin(), chosen.end(), others.begin(), others.end(), std::ref(collect));
+  std::sort(collect.result.pairs.begin(), collect.result.pairs.end());
+  return collect.result;
 }
 
 }  // namespace gestalt::internal
