@@ -66,6 +66,9 @@ add_library(gestalt_kernel_cgal STATIC
   csg/hull.cpp
   shape2d/triangulate.cpp
   csg/rounding.cpp
+  csg/regularize.cpp
+  csg/sheets.cpp
+  csg/touching_boolean.cpp
 )
 target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
 target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)

@@ -16,12 +16,13 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <optional>
 #include <vector>
 
 #include "kernel/core/error.h"
+#include "kernel/csg/internal/exact_arrays.h"
 #include "kernel/csg/internal/exact_mesh.h"
+#include "kernel/csg/internal/touching.h"
 #include "kernel/csg/solid.h"
 
 namespace gestalt {
@@ -75,16 +76,7 @@ std::uint32_t SeparatePlanes(FaceIdMap& first, const ExactSurface& a, FaceIdMap&
   return m;
 }
 
-enum class Op { kUnion, kIntersection, kDifference };
-
-const char* Name(Op op) {
-  switch (op) {
-    case Op::kUnion: return "Union";
-    case Op::kIntersection: return "Intersection";
-    case Op::kDifference: return "Difference";
-  }
-  return "";
-}
+using Op = BooleanOp;
 
 // True when the point's coordinates are doubles (their interval approximations are points).
 bool IsDoublePoint(const ExactPoint& p) {
@@ -92,58 +84,20 @@ bool IsDoublePoint(const ExactPoint& p) {
   return a.x().inf() == a.x().sup() && a.y().inf() == a.y().sup() && a.z().inf() == a.z().sup();
 }
 
+}  // namespace
+
 // Evaluates every constructed coordinate exactly. CGAL then prunes the lazy-evaluation graph
 // below the point (so it does not grow along a chain of booleans) and recomputes its interval
 // approximation from the exact value, so equal exact points have equal intervals afterwards.
 // Input coordinates (doubles) are leaves already.
-void Flatten(ExactSurface& s) {
+void Flatten(ExactSurface& s) {  // (declared in touching.h)
   for (ExactSurface::Vertex_index v : s.vertices())
     if (!IsDoublePoint(s.point(v))) (void)CGAL::exact(s.point(v));
 }
 
-// A position held by two distinct vertices: corefinement's answer where the result touches
-// itself in a point (operands meeting only in a vertex). After Flatten, equal exact points have
-// equal interval approximations, so candidates are found by sorting those (doubles) and only
-// runs of equal intervals are compared exactly.
-// Also a vertex shared by two fans of triangles (CGAL keeps those in some configurations):
-// its incoming halfedges outnumber the ones met circulating around it.
-std::optional<Vec3> CoincidentVertex(const ExactSurface& s) {
-  std::vector<std::uint32_t> incoming(s.num_vertices(), 0);
-  for (ExactSurface::Halfedge_index h : s.halfedges()) ++incoming[s.target(h).idx()];
-  auto toVec = [&](ExactSurface::Vertex_index v) {
-    const ExactPoint& p = s.point(v);
-    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
-  for (ExactSurface::Vertex_index v : s.vertices()) {
-    std::uint32_t fan = 0;
-    for (ExactSurface::Halfedge_index h : CGAL::halfedges_around_target(s.halfedge(v), s)) {
-      (void)h;
-      ++fan;
-    }
-    if (fan != incoming[v.idx()]) return toVec(v);
-  }
-  using Key = std::array<double, 6>;
-  std::vector<std::pair<Key, ExactSurface::Vertex_index>> keys;
-  keys.reserve(s.number_of_vertices());
-  for (ExactSurface::Vertex_index v : s.vertices()) {
-    const auto& a = s.point(v).approx();
-    keys.push_back({{a.x().inf(), a.y().inf(), a.z().inf(), a.x().sup(), a.y().sup(), a.z().sup()}, v});
-  }
-  std::sort(keys.begin(), keys.end());
-  for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i + 1;
-    while (j < keys.size() && keys[j].first == keys[i].first) ++j;
-    for (std::size_t a = i; a < j; ++a)
-      for (std::size_t b = a + 1; b < j; ++b)
-        if (s.point(keys[a].second) == s.point(keys[b].second)) return toVec(keys[a].second);
-    i = j;
-  }
-  return std::nullopt;
-}
+namespace {
 
-Solid Corefine(Op op, const Solid& a, const Solid& b) {
-  ExactSurface sa = a.Exact()->surface;  // corefinement modifies its inputs: copies
-  ExactSurface sb = b.Exact()->surface;
+IdVisitor MakeVisitor(ExactSurface& sa, ExactSurface& sb) {
   IdVisitor visitor;
   visitor.state = std::make_shared<IdState>();
   visitor.state->first = &sa;
@@ -153,6 +107,27 @@ Solid Corefine(Op op, const Solid& a, const Solid& b) {
   visitor.state->secondPlanes = PlaneIds(sb);
   visitor.nextPlane = std::make_shared<std::uint32_t>(
       SeparatePlanes(visitor.state->firstPlanes, sa, visitor.state->secondPlanes, sb));
+  return visitor;
+}
+
+// CGAL refuses results that touch themselves along an edge (not a 2-manifold as a point set):
+// corefine without output, select the regularized faces and split the touching edges and
+// vertices ourselves (regularize.cpp, sheets.cpp).
+ExactSurface CorefineTouching(Op op, const Solid& a, const Solid& b) {
+  ExactSurface sa = a.Exact()->surface;
+  ExactSurface sb = b.Exact()->surface;
+  IdVisitor visitor = MakeVisitor(sa, sb);
+  PMP::corefine(sa, sb, CGAL::parameters::visitor(visitor));
+  return BuildSheets(SelectRegularizedFaces(op, sa, sb));
+}
+
+}  // namespace
+
+ExactSurface CorefineUnmerged(Op op, const Solid& a, const Solid& b) {
+  if (const std::optional<PinchConflict> c = FindPinchConflict(a.Exact()->surface, b.Exact()->surface)) RefusePinch(op, *c);
+  ExactSurface sa = a.Exact()->surface;  // corefinement modifies its inputs: copies
+  ExactSurface sb = b.Exact()->surface;
+  IdVisitor visitor = MakeVisitor(sa, sb);
   const auto np = CGAL::parameters::visitor(visitor);
   bool ok = false;
   switch (op) {
@@ -160,18 +135,24 @@ Solid Corefine(Op op, const Solid& a, const Solid& b) {
     case Op::kIntersection: ok = PMP::corefine_and_compute_intersection(sa, sb, sa, np); break;
     case Op::kDifference: ok = PMP::corefine_and_compute_difference(sa, sb, sa, np); break;
   }
-  if (!ok)
-    throw GeometryError(std::string(Name(op)) +
-                        ": the result would not be a 2-manifold (the operands touch only along an edge or at a "
-                        "vertex there); a Solid cannot hold it: move an operand apart or let them overlap");
-  if (sa.has_garbage()) sa.collect_garbage();
-  Flatten(sa);
-  if (const std::optional<Vec3> p = CoincidentVertex(sa)) {
-    char where[96];
-    std::snprintf(where, sizeof where, "(%.9g, %.9g, %.9g)", p->x(), p->y(), p->z());
-    throw GeometryError(std::string(Name(op)) + ": the result would not be a 2-manifold (it touches itself only at the vertex " +
-                        where + "); a Solid cannot hold it: move an operand apart or let them overlap");
+  if (!ok) {
+    sa = CorefineTouching(op, a, b);
+  } else {
+    if (sa.has_garbage()) sa.collect_garbage();
+    // A result touching itself in a vertex: CGAL may leave one vertex with several fans.
+    if (HasMultiFanVertex(sa)) sa = BuildSheets(ToArrays(sa));
   }
+  return sa;
+}
+
+namespace {
+
+Solid Corefine(Op op, const Solid& a, const Solid& b) {
+  // An operand touching itself where the other's surface passes: one component at a time.
+  if (const std::optional<PinchConflict> c = FindPinchConflict(a.Exact()->surface, b.Exact()->surface))
+    return BooleanByComponents(op, a, b, *c);
+  ExactSurface sa = CorefineUnmerged(op, a, b);
+  Flatten(sa);
   MergeCoplanarFaces(sa);
   return Solid::FromExact(MakeExactSolid(std::move(sa)));
 }

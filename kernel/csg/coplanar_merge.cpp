@@ -31,6 +31,7 @@
 #include "kernel/core/error.h"
 #include "kernel/csg/internal/exact_arrays.h"
 #include "kernel/csg/internal/exact_mesh.h"
+#include "kernel/csg/internal/touching.h"
 
 namespace gestalt::internal {
 namespace {
@@ -233,11 +234,21 @@ void MergeRegions(ExactSurface& s) {
   if (!anyMerged) return;
   auto region = [&](HalfedgeIndex h) { return s.is_border(h) ? UINT32_MAX : regionOf[s.face(h).idx()]; };
 
-  // 2. Removable vertices.
+  // 2. Removable vertices. Where the solid touches itself (coincident vertices), the regions
+  // around are kept as they are: a triangulation would weld the copies, and a copy dropped from
+  // a straight boundary would leave its twin on another region's edge.
+  std::vector<char> pinned = CoincidentVertices(s);
+  std::vector<char> pinnedRegion(faceCount, 0);
+  for (FaceIndex f : s.faces())
+    for (VertexIndex v : CGAL::vertices_around_face(s.halfedge(f), s))
+      if (pinned[v.idx()]) pinnedRegion[regionOf[f.idx()]] = 1;
+  for (FaceIndex f : s.faces())
+    if (pinnedRegion[regionOf[f.idx()]])
+      for (VertexIndex v : CGAL::vertices_around_face(s.halfedge(f), s)) pinned[v.idx()] = 1;
   std::vector<char> removable(s.num_vertices(), 0);
   bool anyRemovable = false;
   for (VertexIndex v : s.vertices()) {
-    if (s.is_isolated(v)) continue;
+    if (s.is_isolated(v) || pinned[v.idx()]) continue;
     int boundaryEdges = 0;
     VertexIndex ends[2];
     for (HalfedgeIndex h : CGAL::halfedges_around_target(s.halfedge(v), s)) {

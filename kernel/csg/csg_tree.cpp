@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cfloat>
 #include <cstring>
+#include <optional>
 
 #include "kernel/core/error.h"
 
@@ -107,6 +108,29 @@ Solid Reduce(std::vector<Solid>& s, std::size_t lo, std::size_t hi, bool paralle
   return u;
 }
 
+Solid UnionByFold(std::vector<Solid> solids) {
+  std::sort(solids.begin(), solids.end(), [](const Solid& a, const Solid& b) {
+    return a.Bounds().Size().prod() > b.Bounds().Size().prod();
+  });
+  Solid acc = solids.front();
+  std::vector<Solid> pending(solids.begin() + 1, solids.end());
+  while (!pending.empty()) {
+    std::vector<Solid> deferred;
+    std::optional<GeometryError> last;
+    for (const Solid& s : pending) {
+      try {
+        acc = Union(acc, s);
+      } catch (const GeometryError& e) {
+        deferred.push_back(s);
+        last = e;
+      }
+    }
+    if (deferred.size() == pending.size()) throw *last;
+    pending = std::move(deferred);
+  }
+  return acc;
+}
+
 Solid UnionWith(std::vector<Solid> solids, bool parallel, ProgressCounter& progress) {
   const std::size_t n = solids.size();
   std::erase_if(solids, [](const Solid& s) { return s.Empty(); });
@@ -123,8 +147,17 @@ Solid UnionWith(std::vector<Solid> solids, bool parallel, ProgressCounter& progr
   std::sort(keys.begin(), keys.end());
   std::vector<Solid> sorted;
   sorted.reserve(solids.size());
-  for (const auto& k : keys) sorted.push_back(std::move(solids[k.second]));
-  return Reduce(sorted, 0, sorted.size(), parallel, progress);
+  for (const auto& k : keys) sorted.push_back(solids[k.second]);
+  try {
+    return Reduce(sorted, 0, sorted.size(), parallel, progress);
+  } catch (const GeometryError&) {
+    if (solids.size() < 3) throw;
+    // A partial union the Solid cannot hold (parts touching along an edge joined at both
+    // ends, kernel/csg/README.md) may vanish in the whole: e.g. two cylinders touching along a
+    // line that a third part covers. Retry as a fold, largest box first, deferring an operand
+    // whose union fails until the others are in.
+    return UnionByFold(std::move(solids));
+  }
 }
 
 }  // namespace
@@ -300,9 +333,19 @@ class CsgEvaluator {
   Solid Compute(const CsgTree::Node& n) {
     switch (n.op) {
       case CsgOp::kLeaf: return n.solid.Transformed(n.transform);
-      case CsgOp::kUnion:
+      case CsgOp::kUnion: {
         if (n.operands.empty()) return {};
-        return UnionWith(EvaluateAll(n.operands), options_.parallel, progress_);
+        try {
+          return UnionWith(EvaluateAll(n.operands), options_.parallel, progress_);
+        } catch (const GeometryError&) {
+          // A nested partial union may touch itself in a way a Solid cannot hold while the
+          // whole union does not (UnionByFold): all nested union operands in one fold.
+          std::vector<CsgTree> flat;
+          FlattenUnion(n, flat);
+          if (flat.size() <= n.operands.size()) throw;
+          return UnionByFold(EvaluateAll(flat));
+        }
+      }
       case CsgOp::kIntersection: {
         // Disjoint boxes anywhere: empty, without evaluating anything.
         if (n.bounds.Empty()) {
@@ -344,6 +387,13 @@ class CsgEvaluator {
       }
     }
     return {};
+  }
+
+  static void FlattenUnion(const CsgTree::Node& n, std::vector<CsgTree>& out) {
+    for (const CsgTree& t : n.operands) {
+      if (t.node_->op == CsgOp::kUnion && !t.node_->operands.empty()) FlattenUnion(*t.node_, out);
+      else out.push_back(t);
+    }
   }
 
   const CsgEvaluateOptions& options_;

@@ -1,5 +1,8 @@
-// Solid: a closed, outward-oriented, 2-manifold triangle mesh free of self-intersections,
-// proven at construction (DESIGN.md, "Core types") and kept so by every operation here.
+// Solid: a closed, outward-oriented triangle mesh, 2-manifold by its indices and free of
+// self-intersections, proven at construction (DESIGN.md, "Core types") and kept so by every
+// operation here. Where the solid touches itself (two cubes sharing only an edge, spheres
+// touching in a point) the contact is duplicated: coincident but distinct vertices, one copy
+// per sheet; the self-intersection test treats them as one point (kernel/csg/README.md).
 //
 // A Solid holds exact coordinates (CGAL Epeck behind an opaque shared pointer), so chains of
 // booleans stay exact; coordinates are rounded to double only when a Mesh leaves the module
@@ -70,8 +73,10 @@ class Solid {
 // Regularized set operations (lecture 8.2.1: A op* B = closure(interior(A op B))), computed
 // exactly by CGAL's corefinement with Epeck; coplanar triangles of the result are merged into
 // as few as its planar faces need. Touching faces merge, solids that only touch intersect to
-// the empty solid. A union whose result would not be a 2-manifold (operands touching only
-// along an edge or at a vertex) throws GeometryError saying so: a Solid cannot hold it.
+// the empty solid; a result touching itself along an edge or in a vertex is a Solid with the
+// contact duplicated. GeometryError, naming the point, where an operand touches itself in one
+// shell exactly where the other's surface passes, or where a contact edge would be joined at
+// both ends (kernel/csg/README.md, "Touching in a point or along an edge").
 Solid Union(const Solid& a, const Solid& b);
 Solid Intersection(const Solid& a, const Solid& b);
 Solid Difference(const Solid& a, const Solid& b);

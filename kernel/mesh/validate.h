@@ -18,7 +18,8 @@ enum class DefectKind {
   kInwardOrientation,        // closed and consistent, but the enclosed volume is negative
   kDegenerateTriangle,       // zero area (repeated index, or collinear corners, decided exactly)
   kDuplicateTriangle,        // the same three vertices as an earlier triangle
-  kSelfIntersection,         // two triangles that meet other than in shared vertices / edges
+  kSelfIntersection,         // two triangles that meet other than in corners / edges they share
+                             // (by index or by exact position: coincident vertices are one here)
   kUnusedVertex,             // a vertex no triangle uses (reported, but not an error)
 };
 const char* ToString(DefectKind kind);

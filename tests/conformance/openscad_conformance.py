@@ -75,7 +75,7 @@ EXPECTED = {
     "Old/example019": "pass",
     "Old/example020": "pass",
     "Old/example021": "unsupported: projection()",
-    "Old/example022": "Union: the result would not be a 2-manifold",
+    "Old/example022": "pass",
     "Old/example023": "pass",
     "Old/example024": "CSG: the exact result is valid but its rounding",
     "Parametric/candleStand": "internal error: Unauthorized intersections of constraints",

@@ -2,8 +2,10 @@
 // be closed, 2-manifold and outward; for axis-aligned boxes on an integer grid the volume must
 // be exact, checked against an independent evaluation of the same chain on the grid's cells
 // (coordinate compression: every box coordinate is an integer, so unit cells decide exactly).
-// A union the Solid cannot hold (operands touching only along an edge or in a vertex) is
-// refused with GeometryError; the chain then skips that step, and the reference does too.
+// Results touching themselves along an edge or in a vertex are Solids (coincident vertices);
+// a step whose operand touches itself exactly where the other operand's surface passes is
+// refused with GeometryError (kernel/csg/README.md, "Limits"); the chain then skips that step,
+// and the reference does too.
 // The rotated chain runs one seed: exact coordinates of rotated parts grow with the chain
 // (about 5 s CPU for 100 steps here; see kernel/csg/README.md).
 #include <gtest/gtest.h>
@@ -91,7 +93,7 @@ TEST(CsgFuzz, ChainsOfAxisAlignedBoxesHaveExactVolumes) {
           for (std::size_t i = 0; i < ref.in.size(); ++i) nextRef.in[i] &= cb.in[i];
         }
       } catch (const GeometryError& e) {
-        EXPECT_NE(std::string(e.what()).find("2-manifold"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("touches itself"), std::string::npos) << e.what();
         ++refused;
         continue;
       }

@@ -3,7 +3,11 @@
 // result is a valid closed 2-manifold (Validate, with the exact self-intersection test).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "kernel/core/error.h"
 #include "kernel/csg/solid.h"
@@ -25,13 +29,14 @@ void ExpectSolid(const Solid& s, double volume, double tolerance, const char* wh
   EXPECT_NEAR(s.Volume(), volume, tolerance);
 }
 
-std::string UnionError(const Solid& a, const Solid& b) {
-  try {
-    (void)Union(a, b);
-  } catch (const GeometryError& e) {
-    return e.what();
-  }
-  return "";
+// How many positions are held by more than one vertex (where a solid touches itself).
+std::size_t CoincidentPositions(const Mesh& m) {
+  std::vector<Vec3> p = m.positions;
+  std::sort(p.begin(), p.end(), [](const Vec3& x, const Vec3& y) { return std::tie(x.x(), x.y(), x.z()) < std::tie(y.x(), y.y(), y.z()); });
+  std::size_t n = 0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (p[i] == p[i - 1] && (i < 2 || p[i - 1] != p[i - 2])) ++n;
+  return n;
 }
 
 const Solid kUnit = Cuboid({0, 0, 0}, {1, 1, 1});
@@ -56,17 +61,57 @@ TEST(CsgTouching, CubesSharingAFaceUniteIntoOneBox) {
 }
 
 TEST(CsgTouching, CubesSharingAnEdgeOrAVertex) {
-  // Touching along an edge or in a vertex: the union is not a 2-manifold and is refused with a
-  // message saying so; the intersection is empty; the difference leaves the first cube.
-  for (const Vec3& lo : {Vec3(1, 1, 0), Vec3(1, 1, 1)}) {
+  // Given unit cubes touching along an edge (2 shared corner positions) or in a vertex (1):
+  // the union is a Solid of two shells with the contact duplicated (coincident but distinct
+  // vertices, kernel/csg/README.md), volume exactly 2; the intersection is empty; the
+  // difference leaves the first cube.
+  for (const auto& [lo, shared] : {std::pair(Vec3(1, 1, 0), 2u), std::pair(Vec3(1, 1, 1), 1u)}) {
+    SCOPED_TRACE(shared);
     const Solid b = Cuboid(lo, lo + Vec3(1, 1, 1));
-    const std::string e = UnionError(kUnit, b);
-    EXPECT_NE(e.find("not be a 2-manifold"), std::string::npos) << e;
+    const Solid u = kUnit + b;
+    ExpectSolid(u, 2.0, 0.0, "union");
+    EXPECT_EQ(u.TriangleCount(), 24u);
+    EXPECT_EQ(u.ToMesh().positions.size(), 16u);
+    EXPECT_EQ(CoincidentPositions(u.ToMesh()), shared);
+    EXPECT_EQ(ComputeTopology(u.ToMesh()).components, 2u);
     EXPECT_TRUE((kUnit & b).Empty());
     const Solid d = kUnit - b;
-    ExpectSolid(d, 1.0, 1e-15, "difference");
+    ExpectSolid(d, 1.0, 0.0, "difference");
     EXPECT_EQ(d.TriangleCount(), 12u);
+    // The touching Solid is an operand like any other: a box over the contact fills it.
+    const Solid c = Cuboid({0.5, 0.5, -0.5}, {1.5, 1.5, 1.75});
+    const Solid filled = u + c;
+    ExpectSolid(filled, shared == 2 ? 3.75 : 3.8125, 1e-15, "filled");
+    EXPECT_EQ(CoincidentPositions(filled.ToMesh()), 0u);
+    EXPECT_EQ(ComputeTopology(filled.ToMesh()).components, 1u);
+    ExpectSolid(u - c, shared == 2 ? 1.5 : 1.5625, 1e-15, "cut around the contact");
+    // A cutter whose face passes exactly through the contact: the shells are cut one by one.
+    const Solid lid = Cuboid({0, 0, 0.5}, {2, 2, 3});
+    ExpectSolid(u - lid, shared == 2 ? 1.0 : 0.5, 1e-15, "cut through the contact");
+    ExpectSolid(u & lid, shared == 2 ? 1.0 : 1.5, 1e-15, "intersection through the contact");
+    ExpectSolid(u + lid, shared == 2 ? 2.0 * 2.0 * 2.5 + 1.0 : 2.0 * 2.0 * 2.5 + 0.5, 1e-15, "union through the contact");
+    EXPECT_EQ(CoincidentPositions((u - lid).ToMesh()), shared == 2 ? 2u : 0u);
   }
+  // A shell touching itself where a cutter passes cannot be split into shells: refused with a
+  // message naming the point. The ring of three cubes around one edge touches itself there.
+  const Solid edge = kUnit + Cuboid({1, 1, 0}, {2, 2, 1});
+  const Solid three = edge + Cuboid({0, 1, 0}, {1, 2, 1});  // the third fills a quadrant beside the edge
+  ExpectSolid(three, 3.0, 0.0, "L of three cubes");
+  EXPECT_EQ(ComputeTopology(three.ToMesh()).components, 1u);
+  EXPECT_EQ(CoincidentPositions(three.ToMesh()), 0u);
+  // A shell touching itself along an edge whose upper end is joined (cube beside a cube under
+  // a slab): a cutter through the contact is refused, naming the point.
+  const Solid step = kUnit + Cuboid({0, 0, 1}, {2, 2, 2}) + Cuboid({1, 1, 0}, {2, 2, 1});
+  ExpectSolid(step, 6.0, 0.0, "one shell touching itself");
+  EXPECT_EQ(ComputeTopology(step.ToMesh()).components, 1u);
+  EXPECT_EQ(CoincidentPositions(step.ToMesh()), 1u);
+  std::string e;
+  try {
+    (void)(step - Cuboid({0, 0, -1}, {2, 2, 0.5}));
+  } catch (const GeometryError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("touches itself at"), std::string::npos) << e;
 }
 
 TEST(CsgTouching, ASolidWithItself) {
@@ -92,11 +137,13 @@ TEST(CsgTouching, TangentSpheres) {
   // so spheres at distance 2r touch in exactly one point.
   const Solid a(OpenScadSphere(1.0, {.fn = 10}));
   const Solid b = a.Transformed(Transform::Translate({2, 0, 0}));
-  // The union is two shells touching in one point: not a 2-manifold, refused naming the point
-  // (kernel/csg/README.md, "Touching in a point or along an edge").
-  const std::string e = UnionError(a, b);
-  EXPECT_NE(e.find("2-manifold"), std::string::npos) << e;
-  EXPECT_NE(e.find("at the vertex (1, 0, 0)"), std::string::npos) << e;
+  // The union is two shells touching in one point, stored with the contact vertex duplicated:
+  // a valid Solid whose volume is the sum of the two polyhedra's (kernel/csg/README.md).
+  const Solid t = a + b;
+  ExpectSolid(t, a.Volume() + b.Volume(), 1e-14, "union");
+  EXPECT_EQ(t.TriangleCount(), a.TriangleCount() + b.TriangleCount());
+  EXPECT_EQ(CoincidentPositions(t.ToMesh()), 1u);
+  EXPECT_EQ(ComputeTopology(t.ToMesh()).components, 2u);
   EXPECT_TRUE((a & b).Empty());
   ExpectSolid(a - b, a.Volume(), 1e-15, "difference");
   // Slightly overlapping: a lens, symmetric about x = 0.99.
@@ -110,7 +157,8 @@ TEST(CsgTouching, TangentSpheres) {
 TEST(CsgTouching, APointTouchingTheInsideOfAFace) {
   // Given an octahedron standing on its lower corner, placed exactly on the flat top cap of an
   // OpenSCAD sphere (caps are polygons, so the contact point is inside a face, not a vertex):
-  // the union is refused, the intersection is empty, the difference leaves the sphere.
+  // the union is both, touching in a point; the intersection is empty; the difference leaves
+  // the sphere.
   const Solid sphere(OpenScadSphere(1.0, {.fn = 10}));
   const double top = sphere.Bounds().max.z();
   EXPECT_EQ(top, sphere.ToMesh().Bounds().max.z());  // the cap's height is a double: exact contact
@@ -118,8 +166,9 @@ TEST(CsgTouching, APointTouchingTheInsideOfAFace) {
                                      {0, 0.25, top + 0.25}, {0, -0.25, top + 0.25}, {0, 0, top + 0.5}};
   const Solid octahedron = ConvexHull(corners);
   ASSERT_FALSE(octahedron.Empty());
-  const std::string e = UnionError(sphere, octahedron);
-  EXPECT_NE(e.find("not be a 2-manifold"), std::string::npos) << e;
+  const Solid touching = sphere + octahedron;
+  ExpectSolid(touching, sphere.Volume() + octahedron.Volume(), 1e-14, "union touching in a point");
+  EXPECT_EQ(CoincidentPositions(touching.ToMesh()), 1u);
   EXPECT_TRUE((sphere & octahedron).Empty());
   ExpectSolid(sphere - octahedron, sphere.Volume(), 1e-15, "difference");
   // Lifted by 1e-12 the two are disjoint and unite; lowered by 1e-12 they overlap and unite.

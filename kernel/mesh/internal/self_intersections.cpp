@@ -1,14 +1,17 @@
 // Exact self-intersection test for an indexed triangle mesh (CGAL Epick predicates).
 //
 // Candidate pairs come from CGAL's box_self_intersection_d on the triangles' bounding boxes.
-// A pair counts as intersecting when the triangles meet anywhere other than in what their
-// indices say they share:
+// A pair counts as intersecting when the triangles meet anywhere other than in the corners
+// they share, by index or by position (distinct vertices at one exact position are one here: a
+// solid that touches itself along an edge or in a vertex is stored with such coincident
+// copies, kernel/csg/README.md):
 //   - no shared vertex: any contact (CGAL::do_intersect of the two triangles);
 //   - one shared vertex v: the edge opposite v in either triangle touches the other triangle
 //     (two triangles that meet only in v cannot reach each other's opposite edge, and any
 //     other contact reaches one of them);
 //   - a shared edge: only a coplanar fold, with both opposite vertices on the same side;
-//   - three shared vertices: a duplicate, reported as such by validation, not here.
+//   - three shared vertices: a duplicate, reported as such by validation, not here; but three
+//     shared positions with distinct vertices are two coincident triangles: intersecting.
 // Triangles with collinear corners are skipped (validation reports them as degenerate): the
 // predicates above assume proper triangles. Numbers are exact: Epick's filtered predicates
 // fall back to exact arithmetic when the double filter cannot decide.
@@ -18,6 +21,8 @@
 
 #include <algorithm>
 #include <functional>
+#include <tuple>
+#include <vector>
 
 #include "kernel/mesh/validate.h"
 
@@ -32,13 +37,13 @@ using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t, 
 
 P3 ToCgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 
-bool Intersect(const Mesh& mesh, std::uint32_t fa, std::uint32_t fb) {
+bool Intersect(const Mesh& mesh, const std::vector<std::uint32_t>& weld, std::uint32_t fa, std::uint32_t fb) {
   const Triangle& a = mesh.triangles[fa];
   const Triangle& b = mesh.triangles[fb];
   int sharedA[3], sharedB[3], shared = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (a[i] == b[j]) {
+      if (weld[a[i]] == weld[b[j]]) {
         sharedA[shared] = i;
         sharedB[shared] = j;
         ++shared;
@@ -63,8 +68,23 @@ bool Intersect(const Mesh& mesh, std::uint32_t fa, std::uint32_t fb) {
       return CGAL::coplanar_orientation(e0, e1, pa[apexA], pb[apexB]) == CGAL::POSITIVE;
     }
     default:
-      return false;
+      return !(std::is_permutation(a.begin(), a.end(), b.begin()));
   }
+}
+
+// The first vertex at each exact position, for every vertex.
+std::vector<std::uint32_t> WeldByPosition(const Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  std::vector<std::uint32_t> order(n), weld(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+  auto key = [&](std::uint32_t i) {
+    const Vec3& p = mesh.positions[i];
+    return std::tuple(p.x(), p.y(), p.z(), i);
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return key(x) < key(y); });
+  for (std::size_t k = 0; k < n; ++k)
+    weld[order[k]] = k > 0 && mesh.positions[order[k]] == mesh.positions[order[k - 1]] ? weld[order[k - 1]] : order[k];
+  return weld;
 }
 
 }  // namespace
@@ -88,11 +108,12 @@ bool TriangleBox(const Mesh& mesh, std::size_t f, std::vector<Box>& boxes) {
 struct PairCollector {
   const Mesh& mesh;
   std::size_t maxPairs;
+  const std::vector<std::uint32_t>& weld;
   SelfIntersections result;
   void operator()(const Box& x, const Box& y) {
     auto fa = static_cast<std::uint32_t>(x.handle()), fb = static_cast<std::uint32_t>(y.handle());
     if (fa > fb) std::swap(fa, fb);
-    if (!Intersect(mesh, fa, fb)) return;
+    if (!Intersect(mesh, weld, fa, fb)) return;
     ++result.count;
     if (result.pairs.size() < maxPairs) result.pairs.emplace_back(fa, fb);
   }
@@ -104,7 +125,8 @@ SelfIntersections FindSelfIntersections(const Mesh& mesh, std::size_t maxPairs) 
   std::vector<Box> boxes;
   boxes.reserve(mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) TriangleBox(mesh, f, boxes);
-  PairCollector collect{mesh, maxPairs, {}};
+  const std::vector<std::uint32_t> weld = WeldByPosition(mesh);
+  PairCollector collect{mesh, maxPairs, weld, {}};
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), std::ref(collect));
   std::sort(collect.result.pairs.begin(), collect.result.pairs.end());
   return collect.result;
@@ -121,7 +143,8 @@ SelfIntersections FindSelfIntersections(const Mesh& mesh, std::span<const std::u
     if (isCandidate) ++next;
     TriangleBox(mesh, f, isCandidate ? chosen : others);
   }
-  PairCollector collect{mesh, maxPairs, {}};
+  const std::vector<std::uint32_t> weld = WeldByPosition(mesh);
+  PairCollector collect{mesh, maxPairs, weld, {}};
   if (chosen.empty()) return collect.result;
   CGAL::box_self_intersection_d(chosen.begin(), chosen.end(), std::ref(collect));
   CGAL::box_intersection_d(chosen.begin(), chosen.end(), others.begin(), others.end(), std::ref(collect));
