@@ -6,17 +6,22 @@
 //     and which lie on opposite sides of their shared edge (exact predicates) are one planar
 //     face (union-find over the edges).
 //  2. Removable vertices: a vertex inside a region (no region boundary edge at it), or one on
-//     a straight boundary between exactly two regions (two boundary edges, the vertex strictly
-//     between their other ends). Every other vertex is a corner and is kept, so neighbouring
-//     regions stay conforming (no T-junctions).
+//     a straight boundary between exactly two regions (two boundary edges, collinear, the
+//     vertex strictly between their other ends). The boundary between two regions is not
+//     always straight: coplanar neighbours with different face ids stay separate regions, and
+//     their common boundary may bend (candleStand: a cylinder's bottom on a plate); without
+//     the collinearity test such a bend was dropped, the constraint then cut across the
+//     region and the exact triangulation threw "Unauthorized intersections of constraints".
+//     Every other vertex is a corner and is kept, so neighbouring regions stay conforming
+//     (no T-junctions).
 //  3. Each region with a removable vertex is re-triangulated: its boundary, with removable
 //     vertices skipped, is inserted as constraints into an exact constrained Delaunay
 //     triangulation in the plane's dominant projection; triangles at odd nesting depth (inside
 //     an odd number of boundary loops) are the region. A polygon with n corners and h holes
 //     gets n + 2h - 2 triangles, the fewest possible without new vertices.
 // Coordinates are never changed and no vertex is added, so the surface stays exactly what
-// it was as a point set. Should the triangulation fail (it cannot for a valid input; the
-// guard is for the unexpected), the surface is left unmerged.
+// it was as a point set. Should the triangulation fail (it cannot for a valid input), the
+// failure is a GeometryError saying so, never a CGAL exception escaping.
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -25,6 +30,7 @@
 
 #include <list>
 #include <optional>
+#include <string>
 #include <numeric>
 #include <vector>
 
@@ -257,7 +263,8 @@ void MergeRegions(ExactSurface& s) {
       ++boundaryEdges;
     }
     const bool r = boundaryEdges == 0 ||
-                   (boundaryEdges == 2 && CGAL::collinear_are_strictly_ordered_along_line(s.point(ends[0]), s.point(v), s.point(ends[1])));
+                   (boundaryEdges == 2 && CGAL::collinear(s.point(ends[0]), s.point(v), s.point(ends[1])) &&
+                    CGAL::collinear_are_strictly_ordered_along_line(s.point(ends[0]), s.point(v), s.point(ends[1])));
     removable[v.idx()] = r;
     anyRemovable |= r;
   }
@@ -361,9 +368,9 @@ void MergeRegions(ExactSurface& s) {
     }
     ExactSurface merged = FromArrays(out);
     s = std::move(merged);
-  } catch (const CGAL::Failure_exception&) {
-    // Leave the surface unmerged (see the note at the top).
-  } catch (const GeometryError&) {
+  } catch (const std::exception& e) {  // CGAL::Failure_exception, Intersection_of_constraints_exception
+    throw GeometryError(std::string("CSG: internal error: re-triangulating a planar face of the result failed (") + e.what() +
+                        ")");
   }
 }
 

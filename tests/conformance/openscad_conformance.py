@@ -78,7 +78,7 @@ EXPECTED = {
     "Old/example022": "pass",
     "Old/example023": "pass",
     "Old/example024": "CSG: the exact result is valid but its rounding",
-    "Parametric/candleStand": "internal error: Unauthorized intersections of constraints",
+    "Parametric/candleStand": "pass",
     "Parametric/sign": "unsupported: text()",
     "gestalt/primitives": "pass",
     "gestalt/booleans": "pass",
