@@ -77,6 +77,13 @@ if(GESTALT_BUILD_PYTHON)
     message(WARNING "python_tests not registered: neither ${Python_EXECUTABLE} nor /usr/bin/python3 "
                     "(Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}) has numpy and pytest")
   endif()
+  # FreeCAD conformance (tests/conformance/freecad_conformance.py): FreeCAD's exact B-rep volumes
+  # against ours within the bound the tolerance implies. Skipped (exit 77) without freecadcmd.
+  add_test(NAME freecad_conformance
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/conformance/freecad_conformance.py
+            ${CMAKE_BINARY_DIR}/conformance/freecad)
+  set_tests_properties(freecad_conformance PROPERTIES ENVIRONMENT "${_gestalt_python_env}"
+                       SKIP_RETURN_CODE 77 TIMEOUT 600)
   # The main job in Python; needs no numpy, so it runs under the module's own interpreter.
   add_test(NAME python_example_wheel
     COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/wheel.py --spokes 16 --out ${CMAKE_BINARY_DIR}/out/python)

@@ -249,8 +249,10 @@ def main():
     print(summary)
     open(os.path.join(work, "conformance.md"), "w").write(text + "\n\n" + summary + "\n")
     if doc:
-        head = open(doc).read().split("<!-- table -->")[0] if os.path.exists(doc) else ""
-        open(doc, "w").write(head + "<!-- table -->\n" + text + "\n\n" + summary + "\n")
+        content = open(doc).read() if os.path.exists(doc) else ""
+        head = content.split("<!-- table -->")[0]
+        tail = content.split("<!-- end table -->", 1)[1] if "<!-- end table -->" in content else "\n"
+        open(doc, "w").write(head + "<!-- table -->\n" + text + "\n\n" + summary + "\n<!-- end table -->" + tail)
     for r in bad:
         print("%s: %s, %s" % (r["name"], r["status"], r["verdict"]))
     return 1 if bad else 0
