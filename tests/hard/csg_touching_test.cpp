@@ -78,6 +78,9 @@ TEST(CsgTouching, CubesSharingAnEdgeOrAVertex) {
     const Solid d = kUnit - b;
     ExpectSolid(d, 1.0, 0.0, "difference");
     EXPECT_EQ(d.TriangleCount(), 12u);
+    // Its Mesh is accepted at the door again (coincident vertices are not a self-intersection).
+    const Solid again(u.ToMesh());
+    EXPECT_EQ(again.Volume(), 2.0);
     // The touching Solid is an operand like any other: a box over the contact fills it.
     const Solid c = Cuboid({0.5, 0.5, -0.5}, {1.5, 1.5, 1.75});
     const Solid filled = u + c;
@@ -112,6 +115,22 @@ TEST(CsgTouching, CubesSharingAnEdgeOrAVertex) {
     e = x.what();
   }
   EXPECT_NE(e.find("touches itself at"), std::string::npos) << e;
+}
+
+TEST(CsgTouching, CoincidentFacesWithSeparateVerticesAreRefused) {
+  // Given two tetrahedra glued along a face whose vertices are duplicated (a zero-thickness
+  // inner wall): each edge has two triangles by its indices, but two triangles lie on the same
+  // three positions, which the door refuses as a self-intersection.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {4, 5, 6}, {4, 7, 5}, {5, 7, 6}, {6, 7, 4}};
+  std::string e;
+  try {
+    (void)Solid(m);
+  } catch (const GeometryError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("self-intersecting mesh"), std::string::npos) << e;
 }
 
 TEST(CsgTouching, ASolidWithItself) {
