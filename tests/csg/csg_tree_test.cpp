@@ -4,6 +4,8 @@
 
 #include <atomic>
 
+#include "kernel/core/error.h"
+
 #include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/primitives.h"
 #include "kernel/mesh/validate.h"
@@ -89,6 +91,30 @@ TEST(CsgTree, OperatorsOnSolids) {
   EXPECT_DOUBLE_EQ((a + b).Volume(), 1.5);
   EXPECT_DOUBLE_EQ((a - b).Volume(), 0.5);
   EXPECT_DOUBLE_EQ((a & b).Volume(), 0.5);
+}
+
+}  // namespace
+}  // namespace gestalt
+
+namespace gestalt {
+namespace {
+
+CsgTree BoxLeaf(const Vec3& lo, const Vec3& hi) { return CsgTree::Leaf(Solid(Box(hi - lo)), Transform::Translate(lo)); }
+
+TEST(CsgTree, UnionWhosePartialUnionCannotBeHeld) {
+  // Given two blocks touching along the edge x = y = 1, z in [0, 1], a slab above and a slab
+  // below joining both ends of that edge (no Solid holds that: the split would need a
+  // zero-length edge), and a fifth box covering the edge: the whole union is a valid solid.
+  // Whatever partial union the balanced reduction tries, the tree must deliver it (retrying as
+  // one fold when a partial union is refused); nested unions are flattened for the retry.
+  const CsgTree pinch = CsgTree::Union({BoxLeaf({0, 0, 0}, {1, 1, 1}), BoxLeaf({1, 1, 0}, {2, 2, 1}),
+                                        CsgTree::Union({BoxLeaf({0, 0, 1}, {2, 2, 2}), BoxLeaf({0, 0, -1}, {2, 2, 0})})});
+  EXPECT_THROW((void)pinch.Evaluate({.parallel = false}), GeometryError);
+  const CsgTree all = CsgTree::Union({pinch, BoxLeaf({0.5, 0.5, -0.5}, {1.5, 1.5, 1.5})});
+  const Solid s = all.Evaluate({.parallel = false});
+  EXPECT_TRUE(Validate(s.ToMesh()).ValidSolid());
+  // 1 + 1 + 4 + 4 + 2, less the cover's overlaps 0.25 + 0.25 + 0.5 + 0.5.
+  EXPECT_EQ(s.Volume(), 10.5);
 }
 
 }  // namespace
