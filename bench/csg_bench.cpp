@@ -32,6 +32,13 @@ using namespace gestalt;
 
 namespace {
 
+// CPU time (user + system, all threads) of this process so far.
+double CpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 double Seconds(const std::function<void()>& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();
@@ -73,6 +80,7 @@ double OpenScadSeconds(const std::string& name, const std::string& scad, int tim
 struct Row {
   std::string name;
   double seconds = 0;
+  double cpu = 0;  // CPU seconds of the best run (all threads): steadier than wall time under load
   std::size_t triangles = 0;
   bool valid = false;
   double peakMb = 0;
@@ -85,8 +93,8 @@ void Print(const Row& r) {
   if (r.openscad > 0)
     std::snprintf(os, sizeof os, "%9.2f s  %7.0f MB  %7.0fx", r.openscad, r.openscadPeakMb, r.openscad / r.seconds);
   if (r.openscad < 0) std::snprintf(os, sizeof os, "  > %.0f s (timeout), > %.0fx", -r.openscad, -r.openscad / r.seconds);
-  std::printf("| %-34s | %9.3f s | %9zu | %8.0f | %-5s | %s\n", r.name.c_str(), r.seconds, r.triangles, r.peakMb,
-              r.valid ? "yes" : "NO", os);
+  std::printf("| %-34s | %9.3f s | %7.3f s | %9zu | %8.0f | %-5s | %s\n", r.name.c_str(), r.seconds, r.cpu, r.triangles,
+              r.peakMb, r.valid ? "yes" : "NO", os);
   std::fflush(stdout);
 }
 
@@ -98,11 +106,14 @@ Row Measure(const std::string& name, const std::function<CsgTree()>& make) {
   Solid s;
   for (int i = 0; i < gRepeat; ++i) {
     const CsgTree t = make();
+    const double cpu0 = CpuSeconds();
     const double sec = Seconds([&] {
       s = t.Evaluate();
       (void)s.ToMesh();
     });
-    r.seconds = i == 0 ? sec : std::min(r.seconds, sec);
+    const double cpu = CpuSeconds() - cpu0;
+    if (i == 0 || sec < r.seconds) r.seconds = sec;
+    if (i == 0 || cpu < r.cpu) r.cpu = cpu;
   }
   r.triangles = s.TriangleCount();
   r.valid = Validate(s.ToMesh()).ValidSolid();
@@ -117,12 +128,12 @@ Row MeasureInChild(const std::string& name, const std::function<CsgTree()>& make
   if (pid == 0) {
     close(fd[0]);
     const Row r = Measure(name, make);
-    const double out[3] = {r.seconds, double(r.triangles), r.valid ? 1.0 : 0.0};
+    const double out[4] = {r.seconds, double(r.triangles), r.valid ? 1.0 : 0.0, r.cpu};
     const ssize_t n = write(fd[1], out, sizeof out);
     _exit(n == ssize_t(sizeof out) ? 0 : 1);
   }
   close(fd[1]);
-  double in[3] = {0, 0, 0};
+  double in[4] = {0, 0, 0, 0};
   const ssize_t n = read(fd[0], in, sizeof in);
   close(fd[0]);
   int status = 0;
@@ -133,6 +144,7 @@ Row MeasureInChild(const std::string& name, const std::function<CsgTree()>& make
     r.seconds = in[0];
     r.triangles = std::size_t(in[1]);
     r.valid = in[2] != 0;
+    r.cpu = in[3];
   }
   r.peakMb = usage.ru_maxrss / 1024.0;
   return r;
@@ -266,10 +278,10 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) gRepeat = std::max(1, std::atoi(argv[++i]));
     if (!std::strcmp(argv[i], "--openscad-timeout") && i + 1 < argc) openscadTimeout = std::atoi(argv[++i]);
   }
-  std::printf("| %-34s | %11s | %9s | %8s | %-5s | %s\n", "case", "gestalt", "triangles", "peak MB", "valid",
+  std::printf("| %-34s | %11s | %9s | %9s | %8s | %-5s | %s\n", "case", "gestalt", "CPU", "triangles", "peak MB", "valid",
               "openscad 2021.01: time, peak MB, ratio");
-  std::printf("|%s|%s|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(13, '-').c_str(), std::string(11, '-').c_str(),
-              std::string(10, '-').c_str(), std::string(7, '-').c_str(), std::string(38, '-').c_str());
+  std::printf("|%s|%s|%s|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(13, '-').c_str(), std::string(11, '-').c_str(),
+              std::string(11, '-').c_str(), std::string(10, '-').c_str(), std::string(7, '-').c_str(), std::string(38, '-').c_str());
   for (const Case& c : Cases(level4, thousand)) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
     Row r = inProcess ? Measure(c.name, c.make) : MeasureInChild(c.name, c.make);

@@ -34,11 +34,14 @@ using FaceDescriptor = ExactSurface::Face_index;
 
 struct IdState {
   const ExactSurface* first = nullptr;
-  FaceIdMap firstIds, secondIds, firstPlanes, secondPlanes;
+  FaceIdMap firstIds, secondIds, firstPlanes, secondPlanes, firstSplit, secondSplit;
   std::uint32_t pending = 0, pendingPlane = kUnknownPlane;
   FaceIdMap& Of(const ExactSurface& m) { return &m == first ? firstIds : secondIds; }
   FaceIdMap& PlanesOf(const ExactSurface& m) { return &m == first ? firstPlanes : secondPlanes; }
+  FaceIdMap& SplitOf(const ExactSurface& m) { return &m == first ? firstSplit : secondSplit; }
 };
+
+FaceIdMap SplitMarks(ExactSurface& m) { return m.add_property_map<ExactSurface::Face_index, std::uint32_t>(kSplitProperty, 0).first; }
 
 // Carries face ids and plane classes through the corefinement (copied by value inside CGAL:
 // shares its state). A split face's pieces lie in its plane: they inherit its class, or,
@@ -51,14 +54,17 @@ struct IdVisitor : PMP::Corefinement::Default_visitor<ExactSurface> {
     std::uint32_t& p = state->PlanesOf(tm)[f];
     if (p == kUnknownPlane) p = (*nextPlane)++;
     state->pendingPlane = p;
+    state->SplitOf(tm)[f] = 1;  // the face itself becomes one of the pieces
   }
   void after_subface_created(FaceDescriptor f, ExactSurface& tm) {
     state->Of(tm)[f] = state->pending;
     state->PlanesOf(tm)[f] = state->pendingPlane;
+    state->SplitOf(tm)[f] = 1;
   }
   void after_face_copy(FaceDescriptor fOld, const ExactSurface& src, FaceDescriptor fNew, ExactSurface& tgt) {
     state->Of(tgt)[fNew] = state->Of(src)[fOld];
     state->PlanesOf(tgt)[fNew] = state->PlanesOf(src)[fOld];
+    state->SplitOf(tgt)[fNew] = state->SplitOf(src)[fOld];
   }
 };
 
@@ -105,6 +111,8 @@ IdVisitor MakeVisitor(ExactSurface& sa, ExactSurface& sb) {
   visitor.state->secondIds = FaceIds(sb);
   visitor.state->firstPlanes = PlaneIds(sa);
   visitor.state->secondPlanes = PlaneIds(sb);
+  visitor.state->firstSplit = SplitMarks(sa);
+  visitor.state->secondSplit = SplitMarks(sb);
   visitor.nextPlane = std::make_shared<std::uint32_t>(
       SeparatePlanes(visitor.state->firstPlanes, sa, visitor.state->secondPlanes, sb));
   return visitor;
@@ -153,6 +161,7 @@ Solid Corefine(Op op, const Solid& a, const Solid& b) {
     return BooleanByComponents(op, a, b, *c);
   ExactSurface sa = CorefineUnmerged(op, a, b);
   Flatten(sa);
+  CanonicalizeCocircular(sa);
   MergeCoplanarFaces(sa);
   return Solid::FromExact(MakeExactSolid(std::move(sa)));
 }

@@ -104,19 +104,14 @@ void MarkNesting(Cdt& cdt) {
   }
 }
 
-// The two axes of the projection that keeps the triangle pqr non-degenerate (its normal's
-// largest component is dropped; checked exactly).
+// The two axes of the projection that keeps the triangle pqr non-degenerate: the normal's
+// largest component (compared exactly, the first of equal ones) is dropped. Every triangle of
+// a planar region has a proportional normal, so every one gives the same axes.
 std::pair<int, int> ProjectionAxes(const ExactPoint& p, const ExactPoint& q, const ExactPoint& r) {
   const Epeck::Vector_3 n = CGAL::cross_product(q - p, r - p);
   int k = 0;
-  double best = -1.0;
-  for (int i = 0; i < 3; ++i) {
-    const double a = std::abs(CGAL::to_double(n[i]));
-    if (a > best && !CGAL::is_zero(n[i])) {
-      best = a;
-      k = i;
-    }
-  }
+  for (int i = 1; i < 3; ++i)
+    if (CGAL::compare(CGAL::abs(n[i]), CGAL::abs(n[k])) == CGAL::LARGER) k = i;
   return {(k + 1) % 3, (k + 2) % 3};
 }
 
@@ -143,6 +138,13 @@ bool CoplanarAcross(const ExactPoint& u, const ExactPoint& v, const ExactPoint& 
   return CGAL::coplanar(u, v, a, b) && CGAL::coplanar_orientation(u, v, a, b) == CGAL::NEGATIVE;
 }
 
+// The four coplanar points lie on one circle (exact; Epick when all are doubles).
+bool Cocircular(const ExactPoint& u, const ExactPoint& v, const ExactPoint& a, const ExactPoint& b) {
+  const std::optional<Epick::Point_3> du = AsDoubles(u), dv = AsDoubles(v), da = AsDoubles(a), db = AsDoubles(b);
+  if (du && dv && da && db) return CGAL::coplanar_side_of_bounded_circle(*du, *dv, *da, *db) == CGAL::ON_BOUNDARY;
+  return CGAL::coplanar_side_of_bounded_circle(u, v, a, b) == CGAL::ON_BOUNDARY;
+}
+
 }  // namespace
 
 void ClassifyPlanes(ExactSurface& s) {
@@ -158,21 +160,21 @@ void ClassifyPlanes(ExactSurface& s) {
   for (FaceIndex f : s.faces()) planes[f] = regions.Find(f.idx());
 }
 
-namespace {
-void MergeRegions(ExactSurface& s);
-}  // namespace
-
 // Where a planar face's Delaunay triangulation is not unique (four or more corners on one
-// circle: rectangles, regular polygons, a sphere's trapezoids), the triangulators (CGAL's inside
-// corefinement, ours above) choose by insertion order, and corefinement's order follows
-// containers ordered by memory address: the same boolean could come out triangulated
-// differently from call to call. Here every such choice is made by geometry alone: an edge
-// inside a region (both triangles of one face id and plane class) whose quadrilateral is
-// strictly convex with its four corners on one circle (exact, in the plane) is flipped when the
-// smallest corner (exact xyz order) is not on it. Each flip replaces an edge by one through a
-// smaller vertex, so this ends; on a cocircular convex cell it ends in the fan from the cell's
-// smallest corner whatever the starting triangulation.
+// circle: rectangles, regular polygons, a sphere's trapezoids), CGAL's triangulation of the
+// faces that corefinement splits chooses by insertion order, and that order follows containers
+// ordered by memory address: the same boolean could come out triangulated differently from
+// call to call. Here every such choice is made by geometry alone: an edge between two pieces of
+// one split face (both marked kSplitProperty, one face id and plane class) whose quadrilateral
+// is strictly convex with its four corners on one circle (exact, in the plane) is flipped when
+// the smallest corner (exact xyz order) is not on it. Each flip replaces an edge by one through
+// a smaller vertex, so this ends; on a cocircular convex cell it ends in the fan from the
+// cell's smallest corner whatever the starting triangulation. Faces not split keep their
+// triangles (their order is the input's, which is deterministic), and the merge's own CDT
+// below is fed in exact xyz order.
 void CanonicalizeCocircular(ExactSurface& s) {
+  auto [split, hasSplit] = s.property_map<FaceIndex, std::uint32_t>(kSplitProperty);
+  if (!hasSplit) return;
   FaceIdMap ids = FaceIds(s);
   FaceIdMap planes = PlaneIds(s);
   std::vector<HalfedgeIndex> work;
@@ -185,13 +187,13 @@ void CanonicalizeCocircular(ExactSurface& s) {
     const HalfedgeIndex o = s.opposite(h);
     if (s.is_border(h) || s.is_border(o)) continue;
     const FaceIndex f1 = s.face(h), f2 = s.face(o);
-    if (ids[f1] != ids[f2] || planes[f1] == kUnknownPlane || planes[f1] != planes[f2]) continue;
+    if (!split[f1] || !split[f2] || ids[f1] != ids[f2] || planes[f1] == kUnknownPlane || planes[f1] != planes[f2]) continue;
     const VertexIndex u = s.source(h), v = s.target(h), a = s.target(s.next(h)), b = s.target(s.next(o));
     const ExactPoint &pu = s.point(u), &pv = s.point(v), &pa = s.point(a), &pb = s.point(b);
     // The smallest corner must be a or b (else the edge is the canonical one already).
     const ExactPoint& m = LessXyz(pu, pv) ? pu : pv;
     if (!LessXyz(pa, m) && !LessXyz(pb, m)) continue;
-    if (CGAL::coplanar_side_of_bounded_circle(pu, pv, pa, pb) != CGAL::ON_BOUNDARY) continue;
+    if (!Cocircular(pu, pv, pa, pb)) continue;
     // Strictly convex: u and v strictly on opposite sides of ab (a and b are, across uv).
     const CGAL::Orientation ou = CGAL::coplanar_orientation(pa, pb, pu, pv);
     if (ou != CGAL::NEGATIVE) continue;
@@ -200,16 +202,10 @@ void CanonicalizeCocircular(ExactSurface& s) {
     ++flips;
     for (HalfedgeIndex g : {s.next(h), s.prev(h), s.next(o), s.prev(o)}) work.push_back(g);
   }
+  s.remove_property_map(split);
 }
 
 void MergeCoplanarFaces(ExactSurface& s) {
-  MergeRegions(s);
-  CanonicalizeCocircular(s);
-}
-
-namespace {
-// Steps 1-3 of the note at the top.
-void MergeRegions(ExactSurface& s) {
   if (s.has_garbage()) s.collect_garbage();
   const std::size_t faceCount = s.number_of_faces();
   if (faceCount < 3) return;
@@ -373,7 +369,5 @@ void MergeRegions(ExactSurface& s) {
                         ")");
   }
 }
-
-}  // namespace
 
 }  // namespace gestalt::internal

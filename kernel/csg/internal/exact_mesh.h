@@ -61,6 +61,14 @@ ExactSurface ToExactSurface(const Mesh& mesh);
 // invalid solid; GeometryError when it cannot be repaired (kernel/csg/rounding.cpp).
 Mesh RoundToMesh(const ExactSurface& surface);
 
+// Faces that corefinement split (the pieces of one input face), marked by the boolean's
+// visitor for CanonicalizeCocircular, which removes the mark.
+inline constexpr const char* kSplitProperty = "f:gestalt_split";
+
+// Makes the triangulation of split faces depend on geometry alone where Delaunay leaves a
+// choice (cocircular corners); see kernel/csg/coplanar_merge.cpp.
+void CanonicalizeCocircular(ExactSurface& surface);
+
 // Gives each face the plane class of its region of coplanar neighbours (exact predicates),
 // without merging: for a solid entering CSG, so that booleans need no coplanarity predicate
 // between the pieces of one planar face (kernel/csg/coplanar_merge.cpp).
