@@ -150,9 +150,11 @@ Row MeasureInChild(const std::string& name, const std::function<CsgTree()>& make
   return r;
 }
 
-CsgTree Sponge(int level) {
+// Calls bar(x, y, cell) for every z-bar of the Menger sponge of `level` (side 3^level): the
+// square [x, x + cell] x [y, y + cell]; the same bars turned along x and y complete the cutters.
+template <typename Bar>
+void ForEachSpongeBar(int level, Bar&& bar) {
   const double side = std::pow(3.0, level);
-  std::vector<CsgTree> bars;
   for (int k = 1; k <= level; ++k) {
     const double cell = side / std::pow(3.0, k);
     const int n = static_cast<int>(std::pow(3.0, k - 1));
@@ -161,13 +163,20 @@ CsgTree Sponge(int level) {
         bool inHole = false;
         for (int a = i, b = j; a > 0 || b > 0; a /= 3, b /= 3)
           if (a % 3 == 1 && b % 3 == 1) inHole = true;
-        if (inHole) continue;
-        const Solid z(Box({cell, cell, side + 2}).Transformed(Transform::Translate({(3 * i + 1) * cell, (3 * j + 1) * cell, -1})));
-        bars.push_back(CsgTree::Leaf(z));
-        bars.push_back(CsgTree::Leaf(z, Transform::RotateDegrees(90, {1, 0, 0}) * Transform::Translate({0, 0, -side})));
-        bars.push_back(CsgTree::Leaf(z, Transform::RotateDegrees(-90, {0, 1, 0}) * Transform::Translate({0, 0, -side})));
+        if (!inHole) bar((3 * i + 1) * cell, (3 * j + 1) * cell, cell);
       }
   }
+}
+
+CsgTree Sponge(int level) {
+  const double side = std::pow(3.0, level);
+  std::vector<CsgTree> bars;
+  ForEachSpongeBar(level, [&](double x, double y, double cell) {
+    const Solid z(Box({cell, cell, side + 2}).Transformed(Transform::Translate({x, y, -1})));
+    bars.push_back(CsgTree::Leaf(z));
+    bars.push_back(CsgTree::Leaf(z, Transform::RotateDegrees(90, {1, 0, 0}) * Transform::Translate({0, 0, -side})));
+    bars.push_back(CsgTree::Leaf(z, Transform::RotateDegrees(-90, {0, 1, 0}) * Transform::Translate({0, 0, -side})));
+  });
   return CsgTree::Difference(CsgTree::Leaf(Solid(Box(Vec3::Constant(side)))), std::move(bars));
 }
 
@@ -176,25 +185,15 @@ std::string SpongeScadBars(int level) {
   const double side = std::pow(3.0, level);
   std::string out;
   char buf[256];
-  for (int k = 1; k <= level; ++k) {
-    const double cell = side / std::pow(3.0, k);
-    const int n = static_cast<int>(std::pow(3.0, k - 1));
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        bool inHole = false;
-        for (int a = i, b = j; a > 0 || b > 0; a /= 3, b /= 3)
-          if (a % 3 == 1 && b % 3 == 1) inHole = true;
-        if (inHole) continue;
-        std::snprintf(buf, sizeof buf, "translate([%.17g,%.17g,-1])cube([%.17g,%.17g,%.17g]);", (3 * i + 1) * cell,
-                      (3 * j + 1) * cell, cell, cell, side + 2);
-        const std::string bar = buf;
-        out += bar;
-        std::snprintf(buf, sizeof buf, "rotate([90,0,0])translate([0,0,%.17g])", -side);
-        out += buf + bar;
-        std::snprintf(buf, sizeof buf, "rotate([0,-90,0])translate([0,0,%.17g])", -side);
-        out += buf + bar;
-      }
-  }
+  ForEachSpongeBar(level, [&](double x, double y, double cell) {
+    std::snprintf(buf, sizeof buf, "translate([%.17g,%.17g,-1])cube([%.17g,%.17g,%.17g]);", x, y, cell, cell, side + 2);
+    const std::string bar = buf;
+    out += bar;
+    std::snprintf(buf, sizeof buf, "rotate([90,0,0])translate([0,0,%.17g])", -side);
+    out += buf + bar;
+    std::snprintf(buf, sizeof buf, "rotate([0,-90,0])translate([0,0,%.17g])", -side);
+    out += buf + bar;
+  });
   return out;
 }
 
