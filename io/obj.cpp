@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "io/internal/mesh_formats.h"
-#include "io/internal/number_text.h"
+#include "io/internal/text_lines.h"
 #include "io/internal/text_scanner.h"
 #include "kernel/core/error.h"
 
@@ -129,24 +129,8 @@ Mesh ReadObj(ByteStream& in) {
 void WriteObj(const Mesh& mesh, ByteSink& out) {
   out.Append("# written by gestalt: " + std::to_string(mesh.positions.size()) + " vertices, " +
              std::to_string(mesh.triangles.size()) + " triangles\n");
-  for (const Vec3& p : mesh.positions) {
-    char* to = out.Reserve(3 * kMaxDoubleChars + 8);
-    *to++ = 'v';
-    *to++ = ' ';
-    to = WriteTriple(to, p);
-    *to++ = '\n';
-    out.Commit(to);
-  }
-  for (const Triangle& t : mesh.triangles) {
-    char* to = out.Reserve(3 * kMaxIntegerChars + 8);
-    *to++ = 'f';
-    for (std::uint32_t v : t) {
-      *to++ = ' ';
-      to = WriteInteger(to, std::uint64_t{v} + 1);
-    }
-    *to++ = '\n';
-    out.Commit(to);
-  }
+  WriteVertexLines(mesh, "v ", out);
+  WriteTriangleLines(mesh, "f", 1, out);
 }
 
 }  // namespace gestalt::internal

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "io/internal/mesh_formats.h"
-#include "io/internal/number_text.h"
+#include "io/internal/text_lines.h"
 #include "io/internal/text_scanner.h"
 #include "kernel/core/error.h"
 
@@ -159,22 +159,8 @@ Mesh ReadOff(ByteStream& in) {
 
 void WriteOff(const Mesh& mesh, ByteSink& out) {
   out.Append("OFF\n" + std::to_string(mesh.positions.size()) + " " + std::to_string(mesh.triangles.size()) + " 0\n");
-  for (const Vec3& p : mesh.positions) {
-    char* to = out.Reserve(3 * kMaxDoubleChars + 4);
-    to = WriteTriple(to, p);
-    *to++ = '\n';
-    out.Commit(to);
-  }
-  for (const Triangle& t : mesh.triangles) {
-    char* to = out.Reserve(3 * kMaxIntegerChars + 8);
-    *to++ = '3';
-    for (std::uint32_t v : t) {
-      *to++ = ' ';
-      to = WriteInteger(to, v);
-    }
-    *to++ = '\n';
-    out.Commit(to);
-  }
+  WriteVertexLines(mesh, "", out);
+  WriteTriangleLines(mesh, "3", 0, out);
 }
 
 }  // namespace gestalt::internal
