@@ -36,12 +36,14 @@
 #include <utility>
 #include <vector>
 
+#include "kernel/mesh/primitives.h"
 #include "kernel/core/transform.h"
 #include "kernel/mesh/hausdorff.h"
 
 namespace {
 
 using gestalt::Mesh;
+using gestalt::UvSphere;
 using gestalt::Vec3;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<K::Point_3>;
@@ -92,30 +94,6 @@ Mesh Icosphere(double r, int f) {
         if (i + j + 1 < f) m.triangles.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
       }
     }
-  }
-  return m;
-}
-
-Mesh UvSphere(double r, int segments, int rings) {
-  Mesh m;
-  m.positions.emplace_back(0, 0, r);
-  for (int j = 1; j < rings; ++j) {
-    const double theta = kPi * j / rings;
-    for (int i = 0; i < segments; ++i) {
-      const double phi = 2 * kPi * i / segments;
-      m.positions.emplace_back(r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi), r * std::cos(theta));
-    }
-  }
-  m.positions.emplace_back(0, 0, -r);
-  auto ring = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * segments + (i % segments)); };
-  const auto south = static_cast<std::uint32_t>(m.positions.size() - 1);
-  for (int i = 0; i < segments; ++i) {
-    m.triangles.push_back({0, ring(1, i), ring(1, i + 1)});
-    for (int j = 1; j + 1 < rings; ++j) {
-      m.triangles.push_back({ring(j, i), ring(j + 1, i), ring(j + 1, i + 1)});
-      m.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j, i + 1)});
-    }
-    m.triangles.push_back({ring(rings - 1, i), south, ring(rings - 1, i + 1)});
   }
   return m;
 }

@@ -147,6 +147,35 @@ Mesh Box(const Vec3& size, bool center) {
   return m;
 }
 
+Mesh UvSphere(double r, int segments, int rings) {
+  if (!(r > 0.0) || !std::isfinite(r) || segments < 3 || rings < 2 || segments > eps::kMaxSegments || rings > eps::kMaxSegments) {
+    throw InvalidInput("UvSphere: needs r > 0, 3 <= segments and 2 <= rings (each <= eps::kMaxSegments); got r = " +
+                       std::to_string(r) + ", segments = " + std::to_string(segments) + ", rings = " + std::to_string(rings));
+  }
+  Mesh m;
+  m.positions.emplace_back(0, 0, r);
+  for (int j = 1; j < rings; ++j) {
+    const double theta = kPi * j / rings;
+    for (int i = 0; i < segments; ++i) {
+      const double phi = 2 * kPi * i / segments;
+      m.positions.emplace_back(r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi), r * std::cos(theta));
+    }
+  }
+  m.positions.emplace_back(0, 0, -r);
+  const auto ring = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * segments + (i % segments)); };
+  const auto south = static_cast<std::uint32_t>(m.positions.size() - 1);
+  for (int i = 0; i < segments; ++i) {
+    m.triangles.push_back({0, ring(1, i), ring(1, i + 1)});
+    for (int j = 1; j + 1 < rings; ++j) {
+      m.triangles.push_back({ring(j, i), ring(j + 1, i), ring(j + 1, i + 1)});
+      m.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j, i + 1)});
+    }
+    m.triangles.push_back({ring(rings - 1, i), south, ring(rings - 1, i + 1)});
+  }
+  m.faceIds.assign(m.triangles.size(), 0);
+  return m;
+}
+
 Tessellated Cylinder(double r, double h, const Tolerance& tol, bool center) {
   internal::CheckPositive(r, "radius", "Cylinder");
   return FrustumChecked(r, r, h, tol, center, "Cylinder");

@@ -42,6 +42,12 @@ Mesh Box(const Vec3& size, bool center = false);
 // fewer triangles than OpenSCAD's UV sphere at the same deviation. faceIds all 0.
 Tessellated Sphere(double r, const Tolerance& tol);
 
+// UV sphere of radius r about the origin: poles on the z axis, `rings` latitude bands of
+// `segments` longitude steps (segments >= 3, rings >= 2), every vertex on the exact sphere;
+// 2 segments (rings - 1) triangles. The classic fixed-count mesh (tests and benchmarks use it as
+// an irregular input); Sphere() is the tolerance-driven one. faceIds all 0.
+Mesh UvSphere(double r, int segments, int rings);
+
 // Cylinder along +z from z = 0 to h (or centred): n = the smallest segment count with
 // r (1 - cos(pi / n)) <= tolerance (and 2 pi / n <= angle), which is the bound reported;
 // 4n - 4 triangles. Vertex 0 of each rim is at angle 0; quarter points are exact.

@@ -1,3 +1,4 @@
+#include "kernel/mesh/primitives.h"
 #include "kernel/mesh/hausdorff.h"
 
 #include <gtest/gtest.h>
@@ -31,32 +32,6 @@ Mesh Grid(int n, double size = 1.0, double x0 = 0.0, double y0 = 0.0, double z =
       m.triangles.push_back({v, v + 1, v + w + 1});
       m.triangles.push_back({v, v + w + 1, v + w});
     }
-  }
-  return m;
-}
-
-// A UV sphere of radius r: `rings` latitude bands, `segments` longitude steps; all vertices
-// on the exact sphere.
-Mesh UvSphere(double r, int segments, int rings) {
-  Mesh m;
-  m.positions.emplace_back(0, 0, r);
-  for (int j = 1; j < rings; ++j) {
-    const double theta = kPi * j / rings;
-    for (int i = 0; i < segments; ++i) {
-      const double phi = 2 * kPi * i / segments;
-      m.positions.emplace_back(r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi), r * std::cos(theta));
-    }
-  }
-  m.positions.emplace_back(0, 0, -r);
-  const auto ring = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * segments + (i % segments)); };
-  const auto south = static_cast<std::uint32_t>(m.positions.size() - 1);
-  for (int i = 0; i < segments; ++i) {
-    m.triangles.push_back({0, ring(1, i), ring(1, i + 1)});
-    for (int j = 1; j + 1 < rings; ++j) {
-      m.triangles.push_back({ring(j, i), ring(j + 1, i), ring(j + 1, i + 1)});
-      m.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j, i + 1)});
-    }
-    m.triangles.push_back({ring(rings - 1, i), south, ring(rings - 1, i + 1)});
   }
   return m;
 }

@@ -152,6 +152,24 @@ TEST(Sphere, HonoursTheAngleTolerance) {
   EXPECT_GT(t.mesh.TriangleCount(), coarse.mesh.TriangleCount());
 }
 
+TEST(UvSphere, ClosedGenusZeroWithEveryVertexOnTheSphere) {
+  const Mesh m = UvSphere(2.0, 12, 5);
+  EXPECT_EQ(m.positions.size(), 2u + 12u * 4u);
+  EXPECT_EQ(m.TriangleCount(), 2u * 12u * 4u);
+  EXPECT_EQ(m.faceIds.size(), m.TriangleCount());
+  for (const Vec3& p : m.positions) EXPECT_NEAR(p.norm(), 2.0, 1e-15);
+  const Shape s = CheckShape(m);
+  EXPECT_TRUE(s.closedOriented);
+  EXPECT_EQ(s.euler, 2);
+  // Inscribed and convex: positive volume below the ball's.
+  EXPECT_GT(Volume(m), 0.0);
+  EXPECT_LT(Volume(m), 4.0 / 3.0 * kPi * 8.0);
+  EXPECT_THROW(UvSphere(1.0, 2, 4), InvalidInput);
+  EXPECT_THROW(UvSphere(1.0, 8, 1), InvalidInput);
+  EXPECT_THROW(UvSphere(-1.0, 8, 4), InvalidInput);
+  EXPECT_THROW(UvSphere(std::numeric_limits<double>::quiet_NaN(), 8, 4), InvalidInput);
+}
+
 TEST(Cylinder, MeetsEachToleranceWithMinimalSegments) {
   for (double tol : kTolerances) {
     SCOPED_TRACE(tol);
