@@ -21,7 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxGridCoordinate = 4.0e18;
 
 cl::cInt ToGrid(double v, const Grid2d& grid, const char* where) {
-  const double s = std::round(v * grid.scale);
+  const double s = std::trunc(v * grid.scale);
   if (!std::isfinite(s) || std::fabs(s) > kMaxGridCoordinate) {
     throw InvalidInput(std::string(where) + ": coordinate " + std::to_string(v) +
                        " is not finite or beyond the 2D grid's range (scale " + std::to_string(grid.scale) + ")");

@@ -4,13 +4,14 @@
 // A Shape2d is a set of closed contours under the non-zero winding rule: outer boundaries
 // counter-clockwise, holes clockwise, as Clipper returns them. Booleans and offsets run in
 // Clipper (libpolyclipping) on integers: every coordinate is multiplied by `Grid2d::scale`,
-// rounded to the nearest integer, operated on exactly, and divided back. The default scale is
-// OpenSCAD 2021.01's CLIPPER_SCALE, 2^16 (a resolution of 1.53e-5 units), so results land on
-// the same grid as OpenSCAD's and a .csg file gives the same vertices; pass a finer grid
-// (up to 2^40 for coordinates below ~4e6) where that resolution is too coarse. Clipper's
-// integer arithmetic is exact, so the only error is the one rounding per vertex (half a grid
-// step); its results are simple polygons (StrictlySimple). Primitives (Square, Circle,
-// Polygon) are not snapped: their vertices are the exact doubles OpenSCAD makes.
+// truncated toward zero (as OpenSCAD 2021.01 converts to ClipperLib::IntPoint), operated on
+// exactly, and divided back. The default scale is OpenSCAD 2021.01's CLIPPER_SCALE, 2^16 (a
+// resolution of 1.53e-5 units), so results land on the same grid points as OpenSCAD's and a
+// .csg file gives the same vertices; pass a finer grid (up to 2^40 for coordinates below
+// ~4e6) where that resolution is too coarse. Clipper's integer arithmetic is exact, so the
+// only error is the one truncation per input vertex (less than a grid step per coordinate);
+// its results are simple polygons (StrictlySimple). Primitives (Square, Circle, Polygon) are
+// not snapped: their vertices are the exact doubles OpenSCAD makes.
 #pragma once
 
 #include <vector>
@@ -25,7 +26,8 @@ namespace gestalt {
 // One closed polyline (the last vertex joins the first).
 using Contour2d = std::vector<Vec2>;
 
-// The fixed-point grid of the 2D booleans: coordinates are multiplied by `scale` and rounded.
+// The fixed-point grid of the 2D booleans: coordinates are multiplied by `scale` and truncated
+// toward zero.
 struct Grid2d {
   double scale = 65536.0;  // 2^16, OpenSCAD 2021.01's CLIPPER_SCALE
 };

@@ -79,7 +79,10 @@ TEST(CsgReaderTest, TwoDNodesAndExtrusions) {
               12.0, 1e-12);
   EXPECT_NEAR(Volume("linear_extrude(height = 1, center = true, convexity = 1, scale = [1, 1], $fn = 0, $fa = 12, $fs = 2) {\n"
                      "  difference() { circle($fn = 8, $fa = 12, $fs = 2, r = 2); square(size = [1, 1], center = true); }\n}"),
-              NGonArea(8, 2) - 1.0, 1e-4);  // 2D booleans snap to the 2^-16 grid
+              NGonArea(8, 2) - 1.0,
+              // 2D booleans truncate to the 2^-16 grid: each vertex moves < sqrt 2 steps, so the
+              // area changes by less than the perimeter (octagon plus square) times that
+              (16 * 2 * std::sin(kPi / 8) + 4) * std::sqrt(2.0) / 65536);
   EXPECT_NEAR(Volume("linear_extrude(height = 1, center = false, convexity = 1, scale = [1, 1], $fn = 0, $fa = 12, $fs = 2) {\n"
                      "  polygon(points = [[0, 0], [4, 0], [4, 4], [0, 4], [1, 1], [3, 1], [3, 3], [1, 3]], "
                      "paths = [[0, 1, 2, 3], [4, 5, 6, 7]], convexity = 1);\n}"),

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,6 +44,35 @@ TEST(Shape2dTest, BooleansOfSquaresHaveExactAreas) {
   // disjoint intersection is empty; A - A is empty
   EXPECT_TRUE(Intersection(a, b.Transformed({.linear = Eigen::Matrix2d::Identity(), .translation = Vec2(5, 0)})).Empty());
   EXPECT_TRUE(Difference(a, a).Empty());
+}
+
+TEST(Shape2dTest, BooleansSnapTowardZeroAsOpenScad) {
+  // Given holes whose corners lie 0.7 grid steps off the 2^-16 grid, on both sides of zero,
+  // when subtracted, then each corner lands on the grid point toward zero, which is what
+  // OpenSCAD 2021.01 does (ClipperLib::IntPoint(v * CLIPPER_SCALE) truncates; measured with
+  // openscad on the same holes: x 0.3 + 0.7 step -> 19661 steps, y 1.2 + 0.7 step -> 78643).
+  const double e = 0.7 * kGridStep;
+  const Affine2d at1{.linear = Eigen::Matrix2d::Identity(), .translation = Vec2(0.3 + e, 1.2 + e)};
+  const Affine2d at2{.linear = Eigen::Matrix2d::Identity(), .translation = Vec2(-1.7 - e, -1.3 - e)};
+  const Shape2d holes = Union(Square(Vec2(0.5, 0.5)).Transformed(at1), Square(Vec2(0.5, 0.5)).Transformed(at2));
+  const Shape2d plate = Difference(Square(Vec2(4, 4), true), holes);
+  ASSERT_EQ(plate.Contours().size(), 3u);
+  std::vector<Vec2> corners;
+  for (const Contour2d& c : plate.Contours())
+    for (const Vec2& v : c)
+      if (std::fabs(v.x()) < 2 && std::fabs(v.y()) < 2) corners.push_back(v);
+  ASSERT_EQ(corners.size(), 8u);
+  auto towardZero = [](double v) { return std::trunc(v / kGridStep) * kGridStep; };
+  for (double x : {0.3 + e, 0.8 + e, -1.7 - e, -1.2 - e})
+    for (double y : {1.2 + e, 1.7 + e, -1.3 - e, -0.8 - e}) {
+      if ((x > 0) != (y > 0)) continue;
+      const Vec2 want(towardZero(x), towardZero(y));
+      const bool found = std::any_of(corners.begin(), corners.end(), [&](const Vec2& v) { return v == want; });
+      EXPECT_TRUE(found) << x << ", " << y;
+    }
+  EXPECT_EQ(towardZero(0.3 + e), 19661 * kGridStep);   // not 19662 (nearest)
+  EXPECT_EQ(towardZero(1.2 + e), 78643 * kGridStep);   // not 78644
+  EXPECT_EQ(towardZero(-1.7 - e), -111411 * kGridStep);  // not -111412
 }
 
 TEST(Shape2dTest, MirrorKeepsOrientation) {
