@@ -35,6 +35,7 @@ add_library(gestalt_kernel STATIC
   mesh/internal/triangle_bvh.cpp
   mesh/internal/topology.cpp
   csg/csg_tree.cpp
+  csg/rounding_repair.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
   surface/bezier_surface.cpp

@@ -5,10 +5,15 @@
 // once: 1e-12) and with the analytic value within the tessellation's bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
+#include "kernel/core/tolerance.h"
 #include "kernel/csg/csg_tree.h"
+#include "kernel/mesh/measures.h"
+#include "kernel/mesh/primitives.h"
 #include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/validate.h"
 
@@ -102,6 +107,90 @@ TEST(CsgRounding, SpheresOfSlightlyDifferentTessellation) {
   const Solid s(OpenScadSphere(1.0, {.fn = 16}));
   const Solid c = s.Transformed(Transform::Scale(1.0 + 1e-9) * Transform::RotateDegrees(1.0, {0, 0, 1}));
   ExpectConsistentBooleans(s, c, "scaled by 1 + 1e-9 and turned");
+}
+
+// OpenSCAD's example024 at level 2, built as its .csg says (6-digit numbers): the Menger
+// sponge of side 100 minus the bars of sizes 33.3333 and 11.1111 at offsets i * 33.3333 +
+// k * 11.1111, rotated by the .csg's matrix for rotate([45, atan(1 / sqrt 2), 0]) and cut in
+// half by z = 0. Faces that coincide in decimal (33.3333 / 2 = 33.3333 - 11.1111 - 11.1111 / 2)
+// differ by an ulp in binary, so the exact result has corners within ~1e-15 of 20-unit edges:
+// caps, which rounding lays onto or across those edges.
+struct Bar {
+  Vec3 size, at;  // a box centred at `at` (local coordinates, before the rotation)
+};
+
+// The bars of levels 1 and 2 along x, y and z (rotate([0, 0, 90]) and rotate([0, 90, 0])).
+std::vector<Bar> SpongeBars() {
+  const double l1 = 33.3333, l2 = 11.1111;  // as the .csg writes side / 3 and side / 9
+  std::vector<Bar> bars;
+  for (int axis = 0; axis < 3; ++axis) {
+    auto add = [&](double l, double y, double z) {  // a bar along x through (0, y, z), turned
+      if (axis == 0) bars.push_back({Vec3(110, l, l), Vec3(0, y, z)});
+      if (axis == 1) bars.push_back({Vec3(l, 110, l), Vec3(-y, 0, z)});
+      if (axis == 2) bars.push_back({Vec3(l, l, 110), Vec3(z, y, 0)});
+    };
+    add(l1, 0, 0);
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        if (i != 0 || j != 0) add(l2, i * l1, j * l1);
+  }
+  return bars;
+}
+
+// The volume of the cube [-50, 50]^3 minus the bars, exactly up to the rounding of the cells'
+// products (relative 1e-15): the cells between consecutive bar faces are each inside a bar or
+// not, tested at their centres.
+double SpongeVolume(const std::vector<Bar>& bars) {
+  std::array<std::vector<double>, 3> cuts;
+  for (int a = 0; a < 3; ++a) {
+    cuts[a] = {-50.0, 50.0};
+    for (const Bar& b : bars)
+      for (double s : {-0.5, 0.5}) {
+        const double x = b.at[a] + s * b.size[a];
+        if (x > -50.0 && x < 50.0) cuts[a].push_back(x);
+      }
+    std::sort(cuts[a].begin(), cuts[a].end());
+    cuts[a].erase(std::unique(cuts[a].begin(), cuts[a].end()), cuts[a].end());
+  }
+  double volume = 0;
+  for (std::size_t i = 0; i + 1 < cuts[0].size(); ++i)
+    for (std::size_t j = 0; j + 1 < cuts[1].size(); ++j)
+      for (std::size_t k = 0; k + 1 < cuts[2].size(); ++k) {
+        const Vec3 lo(cuts[0][i], cuts[1][j], cuts[2][k]), hi(cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]);
+        const Vec3 c = 0.5 * (lo + hi);
+        const bool inBar = std::any_of(bars.begin(), bars.end(), [&](const Bar& b) {
+          return ((c - b.at).cwiseAbs() - 0.5 * b.size).maxCoeff() < 0.0;
+        });
+        if (!inBar) volume += (hi - lo).prod();
+      }
+  return volume;
+}
+
+TEST(CsgRounding, RotatedMengerSpongeCutInHalfHasCaps) {
+  // Given example024 at level 2 (as above), when evaluated and rounded, then the Mesh is a
+  // valid solid (before the cap flips: 150 self-intersections, no repair) and its volume is the
+  // exact one within the repair's bound: the rotated sponge is symmetric about its centre, so
+  // the half above z = 0 has half the volume, det(M) times the unrotated sponge's.
+  const std::vector<Bar> bars = SpongeBars();
+  std::vector<CsgTree> cutters;
+  for (const Bar& b : bars) cutters.push_back(CsgTree::Leaf(Solid(Box(b.size, true)), Transform::Translate(b.at)));
+  const CsgTree sponge = CsgTree::Difference(CsgTree::Leaf(Solid(Box(Vec3(100, 100, 100), true))), cutters);
+  Mat4 m = Mat4::Identity();
+  m.block<3, 3>(0, 0) << 0.816497, 0.408248, 0.408248, 0, 0.707107, -0.707107, -0.57735, 0.57735, 0.57735;
+  const CsgTree below = CsgTree::Leaf(Solid(Box(Vec3(200, 200, 200), true)), Transform::Translate({0, 0, -100}));
+  const Solid half = CsgTree::Difference(sponge.Transformed(Transform::FromMatrix(m)), {below}).Evaluate();
+  const Mesh mesh = half.ToMesh();
+  const ValidationReport r = Validate(mesh);
+  ASSERT_TRUE(r.ValidSolid()) << r.Count(DefectKind::kSelfIntersection) << " self-intersections, "
+                              << r.Count(DefectKind::kDegenerateTriangle) << " degenerate";
+  const long double det = (long double)m.block<3, 3>(0, 0).determinant();
+  const double exact = double(det * SpongeVolume(bars) / 2);
+  // The repair moves the surface by at most 64 rounds of eps::kRelative times the diagonal,
+  // rounding by half an ulp (< 1e-14 here): the volume by at most that times the area.
+  const double bound = 64 * eps::kRelative * mesh.Bounds().Diagonal() + 1e-14;
+  EXPECT_NEAR(SignedVolume(mesh), exact, bound * Area(mesh));
+  std::printf("  rotated Menger level 2 halved: %zu triangles, volume %.15g, exact %.15g, relative difference %.2e\n",
+              mesh.TriangleCount(), SignedVolume(mesh), exact, std::fabs(SignedVolume(mesh) / exact - 1));
 }
 
 }  // namespace
