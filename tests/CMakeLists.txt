@@ -171,5 +171,5 @@ if(GESTALT_OPENSCAD)
   add_test(NAME openscad_conformance
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/conformance/openscad_conformance.py
             $<TARGET_FILE:gestalt> ${CMAKE_BINARY_DIR}/conformance)
-  set_tests_properties(openscad_conformance PROPERTIES TIMEOUT 900)
+  set_tests_properties(openscad_conformance PROPERTIES TIMEOUT 1200)
 endif()

@@ -10,7 +10,11 @@ OpenSCAD's outputs are cached by a hash of the example's folder contents in the 
 
 Every example must end in the status EXPECTED names ("pass", or a named unsupported
 feature); anything else (a failure, a crash, an unexpected error) fails the test.
-Usage: openscad_conformance.py GESTALT_EXE WORK_DIR [--doc docs/CONFORMANCE.md]
+A known difference from OpenSCAD counts only with its proof: an example in EXPLAINED whose
+volume agrees but whose Hausdorff distance does not is "differs from OpenSCAD: ..." when its
+checker proves, from the .csg's numbers and both meshes, that the exact result is ours and
+that the measured distance is what OpenSCAD's snapping explains; otherwise it is a failure.
+Usage: openscad_conformance.py GESTALT_EXE WORK_DIR [--doc docs/CONFORMANCE.md] [--only NAME]
 """
 import concurrent.futures
 import hashlib
@@ -21,10 +25,13 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import example017_slots  # noqa: E402
+
 EXAMPLES = "/usr/share/openscad/examples"
 HERE = os.path.dirname(os.path.abspath(__file__))
 OPENSCAD_TIMEOUT = 180   # seconds per openscad run (the reference); longer: "reference timed out"
-GESTALT_TIMEOUT = 120    # seconds per gestalt run
+GESTALT_TIMEOUT = 240    # seconds per gestalt run (example024: 40 s CPU, 80-95 s on this loaded machine)
 VOLUME_LIMIT = 1e-6
 HAUSDORFF_LIMIT = 1e-5
 
@@ -70,14 +77,14 @@ EXPECTED = {
     "Old/example014": "pass",
     "Old/example015": "unsupported: import of '.dxf'",
     "Old/example016": "pass",
-    "Old/example017": "fail",  # known: Hausdorff 1.0e-2 with equal volume, not yet found
+    "Old/example017": "differs from OpenSCAD: its 3D grid moves the slits' ends",
     "Old/example018": "pass",
     "Old/example019": "pass",
     "Old/example020": "pass",
     "Old/example021": "unsupported: projection()",
     "Old/example022": "pass",
     "Old/example023": "pass",
-    "Old/example024": "CSG: the exact result is valid but its rounding",
+    "Old/example024": "pass",
     "Parametric/candleStand": "pass",
     "Parametric/sign": "unsupported: text()",
     "gestalt/primitives": "pass",
@@ -85,6 +92,20 @@ EXPECTED = {
     "gestalt/extrusions": "pass",
     "gestalt/hull_offset": "pass",
 }
+
+
+# Checkers of known differences: (name) -> function(gestalt, csg, stl, work, compare json) -> bool.
+def explain_example017(gestalt, csg, stl, work, c):
+    off = os.path.join(work, "example017_gestalt.off")
+    rc, _, _ = run([gestalt, "convert", csg, off], GESTALT_TIMEOUT)
+    lines = []
+    ok = rc == 0 and example017_slots.prove(csg, stl, off, c["hausdorff"], lines.append)
+    open(os.path.join(work, "example017_proof.txt"), "w").write("\n".join(lines) + "\n")
+    return ok
+
+
+EXPLAINED = {"Old/example017": ("differs from OpenSCAD: its 3D grid moves the slits' ends "
+                                "(tests/conformance/example017_slots.py)", explain_example017)}
 
 
 def examples():
@@ -193,6 +214,10 @@ def check(gestalt, name, scad, work):
             row.update(volume=c["rel_volume_diff"], hausdorff=c["hausdorff_rel"])
             ok = c["rel_volume_diff"] <= VOLUME_LIMIT and c["hausdorff_rel"] <= HAUSDORFF_LIMIT
             row.update(status="pass" if ok else "fail")
+            if not ok and name in EXPLAINED and c["rel_volume_diff"] <= VOLUME_LIMIT:
+                reason, checker = EXPLAINED[name]
+                if checker(gestalt, csg, stl, work, c):
+                    row.update(status=reason)
     row["gestalt_s"] = time.time() - t
     row["total_s"] = time.time() - t0
     return row
@@ -231,6 +256,8 @@ def main():
     os.makedirs(work, exist_ok=True)
     t0 = time.time()
     items = examples()
+    if "--only" in sys.argv:
+        items = [e for e in items if e[0] == sys.argv[sys.argv.index("--only") + 1]]
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
         rows = list(pool.map(lambda e: check(gestalt, e[0], e[1], work), items))
     bad = []
@@ -241,14 +268,16 @@ def main():
     text = table(rows)
     counts = {}
     for r in rows:
-        key = "pass" if r["status"] == "pass" else "fail" if r["status"] == "fail" else "not compared"
+        key = r["status"] if r["status"] in ("pass", "fail") else "not compared"
+        if r["status"].startswith("differs from OpenSCAD"):
+            key = "differ from OpenSCAD (proven)"
         counts[key] = counts.get(key, 0) + 1
     summary = "%d examples: %s; %.0f s" % (len(rows), ", ".join("%d %s" % (v, k) for k, v in sorted(counts.items())),
                                            time.time() - t0)
     print(text)
     print(summary)
     open(os.path.join(work, "conformance.md"), "w").write(text + "\n\n" + summary + "\n")
-    if doc:
+    if doc and "--only" not in sys.argv:
         content = open(doc).read() if os.path.exists(doc) else ""
         head = content.split("<!-- table -->")[0]
         tail = content.split("<!-- end table -->", 1)[1] if "<!-- end table -->" in content else "\n"
