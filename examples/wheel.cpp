@@ -35,11 +35,11 @@ using namespace gestalt;
 std::vector<Mesh> WheelParts(int spokes) {
   const Mesh unitCube = Box({1, 1, 1}, /*center=*/true);
   std::vector<Mesh> parts = {Cylinder(0.15, 0.3, Tolerance::Chordal(1e-3), /*center=*/true).mesh};  // hub
-  // Each tyre piece's outer face spans 360/N degrees at radius 1.075, so neighbours meet at
-  // their outer corners (up to the rounding of the rotations) and overlap inward; their
-  // regularized union is one ring (no overlap at the outside is needed: kernel/csg handles
-  // operands that touch).
-  const double tyreLength = 2 * 1.075 * std::tan(std::numbers::pi / spokes);
+  // Neighbouring tyre pieces overlap by 0.02 at the outside. Without it their outer corners
+  // would meet, up to the rounding of the rotations: the union is still one valid Solid
+  // (touching operands are handled), but with corners ~1e-16 apart, which STL's float32
+  // welds into degenerate triangles and non-manifold edges (`gestalt check out/wheel.stl`).
+  const double tyreLength = 2 * 1.075 * std::tan(std::numbers::pi / spokes) + 0.02;
   TransformStack stack;
   for (int k = 0; k < spokes; ++k) {
     stack.RotateDegrees(360.0 / spokes, {0, 0, 1});

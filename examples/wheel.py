@@ -30,9 +30,9 @@ def wheel_parts(spokes=16):
         raise gestalt.InvalidInput("--spokes must be between 3 and 10000")
     unit_cube = gestalt.box((1.0, 1.0, 1.0), center=True)
     parts = [gestalt.cylinder(0.15, 0.3, gestalt.Tolerance.chordal_only(1e-3), center=True).mesh]  # the hub
-    # Each tyre piece's outer face spans 360/N degrees at radius 1.075: neighbours meet at their
-    # outer corners and overlap inward, so their union is one ring.
-    tyre_length = 2 * 1.075 * math.tan(math.pi / spokes)
+    # Neighbouring tyre pieces overlap by 0.02 outside: meeting at their corners they would leave
+    # corners ~1e-16 apart, which STL's float32 welds into a non-manifold mesh (examples/wheel.cpp).
+    tyre_length = 2 * 1.075 * math.tan(math.pi / spokes) + 0.02
     stack = gestalt.TransformStack()
     for _ in range(spokes):
         stack.rotate_degrees(360.0 / spokes, Z_AXIS)

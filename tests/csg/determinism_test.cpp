@@ -68,7 +68,7 @@ Solid Wheel(int spokes, bool relist = false) {
   auto solid = [&](const Mesh& m) { return Solid(relist ? Relisted(m) : m); };
   const Mesh unitCube = Box({1, 1, 1}, /*center=*/true);
   std::vector<Solid> parts = {solid(Cylinder(0.15, 0.3, Tolerance::Chordal(1e-3), /*center=*/true).mesh)};
-  const double tyreLength = 2 * 1.075 * std::tan(std::numbers::pi / spokes);
+  const double tyreLength = 2 * 1.075 * std::tan(std::numbers::pi / spokes) + 0.02;
   for (int k = 1; k <= spokes; ++k) {
     const Transform turn = Transform::RotateDegrees(360.0 * k / spokes, {0, 0, 1});
     parts.push_back(solid(unitCube.Transformed(turn * Transform::Translate({0, 0.5, 0}) * Transform::Scale({0.02, 1.0, 0.02}))));

@@ -20,7 +20,7 @@ def rotation_z(degrees):
 
 def expected_boxes(n):
     """(centre, size, rotation) of each box of the wheel, from the formula (not the stack)."""
-    tyre = 2 * 1.075 * math.tan(math.pi / n)
+    tyre = 2 * 1.075 * math.tan(math.pi / n) + 0.02
     for k in range(1, n + 1):
         r = rotation_z(360.0 * k / n)
         yield r @ (0.0, 0.5, 0.0), (0.02, 1.0, 0.02), r
