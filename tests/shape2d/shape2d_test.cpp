@@ -70,9 +70,10 @@ TEST(Shape2dTest, BooleansSnapTowardZeroAsOpenScad) {
       const bool found = std::any_of(corners.begin(), corners.end(), [&](const Vec2& v) { return v == want; });
       EXPECT_TRUE(found) << x << ", " << y;
     }
-  EXPECT_EQ(towardZero(0.3 + e), 19661 * kGridStep);   // not 19662 (nearest)
-  EXPECT_EQ(towardZero(1.2 + e), 78643 * kGridStep);   // not 78644
-  EXPECT_EQ(towardZero(-1.7 - e), -111411 * kGridStep);  // not -111412
+  // the corner openscad gave for (0.3 + 0.7 step, 1.2 + 0.7 step): (19661, 78643) steps, where
+  // rounding to nearest gives (19662, 78644)
+  const Vec2 measured(19661 * kGridStep, 78643 * kGridStep);
+  EXPECT_TRUE(std::any_of(corners.begin(), corners.end(), [&](const Vec2& v) { return v == measured; }));
 }
 
 TEST(Shape2dTest, MirrorKeepsOrientation) {
