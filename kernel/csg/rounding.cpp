@@ -13,7 +13,7 @@
 // (kernel/csg/rounding_repair.cpp), each moving the surface by at most eps::kRelative times
 // the bounding-box diagonal, a round at a time; what they cannot repair is a GeometryError
 // naming the first defect: a Mesh leaving the module is always a valid solid
-// (Validate(...).ValidSolid()), within RoundingRepairReport::Distance() of the rounded one.
+// (Validate(...).ValidSolid()), within rounds x epsilon of the rounded one.
 #include <algorithm>
 #include <array>
 #include <string>

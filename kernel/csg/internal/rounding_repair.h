@@ -17,10 +17,8 @@ struct RoundingRepairReport {
   std::size_t collapses = 0;   // edges collapsed
   std::size_t flips = 0;       // cap bases flipped
   std::vector<std::uint32_t> bad;  // triangles still degenerate or intersecting: empty = repaired
-
-  // The Hausdorff distance between the repaired mesh and the rounded one is at most this:
-  // each round moves the surface by at most epsilon, in disjoint places (see the .cpp).
-  double Distance() const { return rounds * epsilon; }
+  // The Hausdorff distance between the repaired mesh and the rounded one is at most
+  // rounds * epsilon: each round moves the surface by at most epsilon, in disjoint places.
 };
 
 // Repairs `m` in place. `moved[v]`: rounding changed vertex v (the other vertices are exact, so
