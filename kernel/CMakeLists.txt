@@ -48,11 +48,13 @@ add_library(gestalt_kernel STATIC
   surface/subdivision.cpp
   surface/internal/caps.cpp
   surface/internal/cell_measure.cpp
+  surface/internal/subdivision_bound.cpp
+  surface/internal/subdivision_refined.cpp
   scene/shape.cpp
   scene/scene.cpp
 )
 target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp only
+target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp and internal/subdivision_*.cpp only
 target_link_libraries(gestalt_kernel
   PUBLIC Eigen3::Eigen
   PRIVATE TBB::tbb Polyclipping::polyclipping)

@@ -3,10 +3,12 @@
 // creases, uniform refinement and limit-surface evaluation (positions and normals).
 //
 // Tolerance: SubdivisionLimit refines uniformly to the smallest level L whose limit mesh (the
-// level-L faces with their vertices moved to the limit surface) is within tol.chordal of the
-// limit points of level L+1's edge and face points (their distance to the linear interpolation
-// of their parents' limit points). That estimate is SAMPLED (at every new vertex of L+1), not
-// proven; chordalError reports it. The refinement is uniform, not adaptive per region.
+// level-L faces with their vertices moved to their limit points, quads split along the shorter
+// diagonal) has a PROVEN two-sided bound <= tol.chordal against the exact limit surface;
+// chordalError reports that bound (parameter-wise over each level-L face, so it bounds the
+// distance both ways; the argument is in kernel/surface/internal/subdivision_bound.h and
+// docs/SURFACES.md). The refinement is uniform, not adaptive per region; the angle tolerance is
+// not used.
 #pragma once
 
 #include <cstdint>
@@ -50,6 +52,20 @@ struct LimitPoint {
 };
 // The limit points of the vertices of the level-`level` mesh, in its vertex order.
 std::vector<LimitPoint> LimitPoints(const PolygonMesh& cage, int level, const SubdivisionOptions& options = {});
+
+// A limit mesh (SubdivisionLimit's: the vertices of some level L at their limit points, its
+// faces triangulated) measured against the exact limit surface both ways: surfaceToMesh the
+// largest distance of the exact limit points of the vertices `finer` levels below L from the
+// mesh; meshToSurface the largest distance of points on the mesh (a barycentric grid, 4 steps
+// per edge, on every triangle) from those exact limit points joined into triangles (that
+// reference's own deviation is of the order of 4^-finer of the mesh's). InvalidInput if the
+// mesh has not the vertex count of a level of the cage, or level + finer > 12.
+struct LimitDeviation {
+  int level = 0;
+  double meshToSurface = 0.0;
+  double surfaceToMesh = 0.0;
+};
+LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int finer, const SubdivisionOptions& options = {});
 
 // The limit surface tessellated to a tolerance (see the file comment), with vertex normals.
 Tessellated SubdivisionLimit(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options = {});

@@ -2,6 +2,9 @@
 // the bicubic B-spline's, Loop, creases, tolerance.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "kernel/core/error.h"
 #include "kernel/mesh/measures.h"
 #include "kernel/mesh/primitives.h"
@@ -80,6 +83,75 @@ TEST(Subdivision, LoopCreasesAndTolerance) {
   testing::internal::CaptureStderr();
   EXPECT_THROW(Refine(Cube(), 1, {.creases = {{0, 7, 1.0}}}), InvalidInput);
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+// A pentagonal prism: its two pentagons give valence-5 vertices after one step.
+PolygonMesh PentagonalPrism() {
+  PolygonMesh c;
+  for (int z = 0; z < 2; ++z)
+    for (int k = 0; k < 5; ++k) c.positions.emplace_back(std::cos(2 * M_PI * k / 5), std::sin(2 * M_PI * k / 5), 1.2 * z);
+  c.faces = {{4, 3, 2, 1, 0}, {5, 6, 7, 8, 9}};
+  for (std::uint32_t k = 0; k < 5; ++k) c.faces.push_back({k, (k + 1) % 5, 5 + (k + 1) % 5, 5 + k});
+  return c;
+}
+
+// A 4 x 4 grid of heights: an open sheet with boundary (valence-2 corners, valence-3 sides).
+PolygonMesh Sheet() {
+  PolygonMesh c;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) c.positions.emplace_back(i, j, 0.4 * std::sin(1.3 * i) * std::cos(0.9 * j));
+  for (std::uint32_t i = 0; i < 3; ++i)
+    for (std::uint32_t j = 0; j < 3; ++j) c.faces.push_back({4 * i + j, 4 * (i + 1) + j, 4 * (i + 1) + j + 1, 4 * i + j + 1});
+  return c;
+}
+
+PolygonMesh Octahedron() {
+  PolygonMesh c;
+  c.positions = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
+  c.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  return c;
+}
+
+PolygonMesh Tetrahedron() {
+  PolygonMesh c;
+  c.positions = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
+  c.faces = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+  return c;
+}
+
+struct Case {
+  const char* name;
+  PolygonMesh cage;
+  SubdivisionOptions options;
+};
+
+std::vector<Case> BoundCases() {
+  SubdivisionOptions creased;  // the cube's top square infinitely sharp, one bottom edge semi-sharp
+  creased.creases = {{4, 5, 10.0}, {5, 7, 10.0}, {7, 6, 10.0}, {6, 4, 10.0}, {0, 1, 1.5}};
+  SubdivisionOptions loop{.scheme = SubdivisionScheme::kLoop};
+  return {{"cube", Cube(), {}},         {"pentagonal prism", PentagonalPrism(), {}}, {"sheet", Sheet(), {}},
+          {"creased cube", Cube(), creased}, {"Loop tetrahedron", Tetrahedron(), loop}, {"Loop octahedron", Octahedron(), loop}};
+}
+
+TEST(SubdivisionBound, HoldsBothWaysAgainstTheExactLimit) {
+  // Given cages with extraordinary vertices, boundaries, creases and Loop triangles, when the
+  // limit is tessellated to a tolerance, then the exact limit surface (OpenSubdiv's limit
+  // points 3 levels finer, at their parameters in each face) is within the reported bound both
+  // ways, and the bound within the tolerance.
+  for (const Case& c : BoundCases()) {
+    for (double tol : {3e-2, 3e-3}) {
+      const Tessellated t = SubdivisionLimit(c.cage, Tolerance::Chordal(tol), c.options);
+      const LimitDeviation d = MeasureLimitMesh(c.cage, t.mesh, 2, c.options);
+      std::printf("%-18s tol %.0e level %d triangles %7zu bound %.3e mesh->surf %.3e surf->mesh %.3e\n", c.name, tol, d.level,
+                  t.mesh.TriangleCount(), t.chordalError, d.meshToSurface, d.surfaceToMesh);
+      std::fflush(stdout);
+      EXPECT_LE(t.chordalError, tol) << c.name;
+      EXPECT_LE(d.meshToSurface, t.chordalError) << c.name;
+      EXPECT_LE(d.surfaceToMesh, t.chordalError) << c.name;
+      // Not absurdly loose: the larger measured deviation is a sizeable part of the bound.
+      EXPECT_GE(std::max(d.meshToSurface, d.surfaceToMesh), 0.04 * t.chordalError) << c.name;
+    }
+  }
 }
 
 }  // namespace

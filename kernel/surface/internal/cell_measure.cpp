@@ -36,14 +36,11 @@ std::vector<Vec4> Elevate(const std::vector<Vec4>& g, int m, int n) {
 
 }  // namespace
 
-CellMeasure MeasureCell(const BezierSurface& s, bool wantAngle, double slack) {
+double DeviationFromBilinear(const BezierSurface& s, const Vec3 (&corner)[2][2]) {
   const int m = s.DegreeU(), n = s.DegreeV();
   const std::vector<Vec4>& h = s.Homogeneous();
-  const Vec3 c00 = Project(s.H(0, 0)), c10 = Project(s.H(m, 0)), c01 = Project(s.H(0, n)), c11 = Project(s.H(m, n));
-  CellMeasure r;
   // A − W·L in degree (m+1, n+1).
   const std::vector<Vec4> a = Elevate(h, m, n);
-  const Vec3 corner[2][2] = {{c00, c01}, {c10, c11}};
   double minW = 1e300;
   std::vector<Vec4> dnet(a.size());
   for (int k = 0; k <= m + 1; ++k) {
@@ -77,11 +74,19 @@ CellMeasure MeasureCell(const BezierSurface& s, bool wantAngle, double slack) {
       for (const Vec4& q : g) maxD = std::max(maxD, q.head<3>().norm());
     }
   }
+  return maxD / minW;
+}
+
+CellMeasure MeasureCell(const BezierSurface& s, bool wantAngle, double slack) {
+  const int m = s.DegreeU(), n = s.DegreeV();
+  const Vec3 c00 = Project(s.H(0, 0)), c10 = Project(s.H(m, 0)), c01 = Project(s.H(0, n)), c11 = Project(s.H(m, n));
+  CellMeasure r;
+  const Vec3 corner[2][2] = {{c00, c01}, {c10, c11}};
   // A cell with a collapsed side (a pole: two corners equal) maps its bilinear interpolant onto
   // its one triangle as a set, so the Hausdorff distance needs no twist term there.
   auto same = [&](const Vec3& a, const Vec3& b) { return (a - b).norm() <= slack; };
   const bool degenerate = same(c00, c10) || same(c01, c11) || same(c00, c01) || same(c10, c11);
-  r.bound = maxD / minW + (degenerate ? 0.0 : (c00 - c10 - c01 + c11).norm() / 4.0);
+  r.bound = DeviationFromBilinear(s, corner) + (degenerate ? 0.0 : (c00 - c10 - c01 + c11).norm() / 4.0);
   for (int i = 0; i <= m; ++i) {
     for (int j = 0; j <= n; ++j) {
       const Vec3 p = Project(s.H(i, j));

@@ -22,6 +22,11 @@ struct CellMeasure {
 // collapsed edge, where a leg is zero up to rounding and its direction is noise).
 CellMeasure MeasureCell(const BezierSurface& cell, bool wantAngle, double slack);
 
+// Bound on max over (u, v) of |S(u, v) − L(u, v)|, L the bilinear interpolant of the given
+// corner points (corner[i][j] at (u, v) = (i, j)); with the cell's own corners this is the first
+// term of the patch-mesh bound (kernel/surface/patch_mesh.h).
+double DeviationFromBilinear(const BezierSurface& cell, const Vec3 (&corner)[2][2]);
+
 // Angle (radians, in [0, π]) between two vectors; 0 if either is zero.
 double AngleBetween(const Vec3& a, const Vec3& b);
 
