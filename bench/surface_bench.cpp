@@ -9,8 +9,9 @@
 // torus: a 3 x 3 barycentric grid) to the exact surface: torus analytically, vase in the
 // meridian plane (closest point on the profile or the rim's cap), teapot by Newton from the point's
 // parameters in its cell to a surface point (an upper estimate of the distance: the distance to
-// one surface point), subdivision to a reference mesh 10x finer (its own bound added).
-// Usage: bench_surface [teapot.bpt]
+// one surface point), subdivision by MeasureLimitMesh (exact limit points 2 levels finer, 1 at
+// 1e-4, and the mesh points' distance to them joined into triangles).
+// Usage: bench_surface [teapot.bpt] [--subdivision-only]
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -142,7 +143,8 @@ int main(int argc, char** argv) {
     f();
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  if (std::filesystem::exists(path)) {
+  const bool all = !(argc > 2 && std::string(argv[2]) == "--subdivision-only");
+  if (all && std::filesystem::exists(path)) {
     const std::vector<BezierSurface> teapot = ReadBpt(path);
     Header("teapot (32 bicubic patches; OpenCASCADE 7.6: 0.01 -> 10,482 tris 0.17 s, 0.001 -> 92,594 tris 1.19 s, cracked seams)");
     std::vector<Vec3> surfacePts;
@@ -158,7 +160,7 @@ int main(int argc, char** argv) {
                   r.tessellated.chordalError, s2m, m2s);
     }
   }
-  {
+  if (all) {
     const double R = 2.0, a = 0.5;
     Header("torus by revolution (R = 2, r = 0.5; exact rational patches)");
     std::vector<Vec3> surfacePts;
@@ -176,7 +178,7 @@ int main(int argc, char** argv) {
                   Max(PointDistances(surfacePts, r.mesh)), m2s);
     }
   }
-  {
+  if (all) {
     // examples/vase.py: the natural C2 spline through these (r, z) points, revolved, the rim capped.
     const std::vector<Vec2> pts = {Vec2(0.0, 0.0), Vec2(0.6, 0.0), Vec2(1.0, 0.3), Vec2(1.2, 1.0),
                                    Vec2(0.7, 2.0), Vec2(0.45, 2.6), Vec2(0.65, 3.0)};
@@ -221,17 +223,17 @@ int main(int argc, char** argv) {
     PolygonMesh cube;
     for (int i = 0; i < 8; ++i) cube.positions.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
     cube.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    // Stops at 1e-4 (level 8, 786k triangles): the error falls ~4x per level, so 1e-5 needs about
-    // level 10 (12.6M) and its reference 10x finer two levels more (~200M triangles).
-    Header("Catmull-Clark limit surface of the unit cube (uniform level from the tolerance; bound sampled)");
+    // Stops at 1e-4 (level 8, 786k triangles): 1e-5 needs level 10 (12.6M triangles), and the
+    // reference two levels finer.
+    Header("Catmull-Clark limit surface of the unit cube (uniform level from the tolerance; bound proven)");
     for (double tol : tols) {
       if (tol < 1e-4) break;
       Tessellated r;
       const double t = BestOf3([&] { r = SubdivisionLimit(cube, Tolerance::Chordal(tol)); });
-      const Tessellated ref = SubdivisionLimit(cube, Tolerance::Chordal(tol / 10));
-      const double m2s = Max(PointDistances(TrianglePoints(r.mesh, 2), ref.mesh)) + ref.chordalError;
-      const double s2m = Max(PointDistances(ref.mesh.positions, r.mesh));
-      std::printf("%-9g %10zu %10.3f %11.3e %13.3e %13.3e\n", tol, r.mesh.TriangleCount(), t, r.chordalError, s2m, m2s);
+      const LimitDeviation d = MeasureLimitMesh(cube, r.mesh, tol < 1e-3 ? 1 : 2);
+      std::printf("%-9g %10zu %10.3f %11.3e %13.3e %13.3e   level %d, measured/bound %.2f\n", tol, r.mesh.TriangleCount(), t,
+                  r.chordalError, d.surfaceToMesh, d.meshToSurface, d.level,
+                  std::max(d.surfaceToMesh, d.meshToSurface) / r.chordalError);
     }
   }
   return 0;

@@ -48,6 +48,7 @@ add_library(gestalt_kernel STATIC
   surface/subdivision.cpp
   surface/internal/caps.cpp
   surface/internal/cell_measure.cpp
+  surface/internal/path_bounds.cpp
   surface/internal/subdivision_bound.cpp
   surface/internal/subdivision_refined.cpp
   scene/shape.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "kernel/core/error.h"
@@ -9,6 +10,7 @@
 #include "kernel/mesh/measures.h"
 #include "kernel/mesh/validate.h"
 #include "kernel/surface/internal/caps.h"
+#include "kernel/surface/internal/path_bounds.h"
 
 namespace gestalt {
 namespace {
@@ -147,60 +149,107 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
                           " at parameter " + std::to_string(u));
     }
   }
-  // Refine the path samples until each profile point's trajectory is within tol/2 of its chords.
-  auto frameFrom = [&](const Frame& f, double u) {
-    Frame g;
-    g.origin = path.Evaluate(u);
-    g.tangent = Tangent(path, u);
-    g.normal = ReflectStep(f.origin, f.tangent, f.normal, g.origin, g.tangent);
-    g.binormal = g.tangent.cross(g.normal);
-    return g;
+  // The output frames at the path samples: Frenet, or rotation-minimizing (double reflection)
+  // with a closed path's mismatch spread linearly in u; `rmf` keeps them before the spread.
+  const bool closedPath = isClosed(path);
+  double mismatch = 0.0;
+  std::vector<Frame> rmf;
+  auto outputFrames = [&](const std::vector<double>& params) {
+    if (o.frames == FrameMethod::kFrenet) return FrenetFrames(path, params);
+    rmf = RotationMinimizingFrames(path, params, o.initialNormal);
+    std::vector<Frame> frames = rmf;
+    mismatch = 0.0;
+    if (closedPath) {
+      const Frame& a = frames.front();
+      const Frame& b = frames.back();
+      mismatch = std::atan2(b.normal.cross(a.normal).dot(b.tangent), b.normal.dot(a.normal));
+      for (std::size_t i = 0; i < frames.size(); ++i) {
+        const double ang = mismatch * (params[i] - pa) / (pb - pa);
+        Frame& f = frames[i];
+        f.normal = std::cos(ang) * f.normal + std::sin(ang) * f.binormal;
+        f.binormal = f.tangent.cross(f.normal);
+      }
+    }
+    return frames;
   };
   auto place = [&](const Frame& f, double u, std::size_t k) {
     const Vec2 p = profileAt(k, u) * scaleAt(u);
     return Vec3(f.origin + p.x() * f.normal + p.y() * f.binormal);
   };
-  double pathSag = 0.0;
-  for (int pass = 0; pass < 30; ++pass) {
-    const std::vector<Frame> fr = RotationMinimizingFrames(path, up, o.initialNormal);
+  // The proven bound of the mesh's side cells over [up[i], up[i+1]] (the argument is in
+  // sweep.h): the trajectories' sag h²/8 max|Q''| plus the cells' twist / 4.
+  const std::vector<Nurbs<3>::Piece> pieces = path.BezierPieces();
+  const double dScale = (o.endScale - o.startScale) / (pb - pa);
+  auto intervalBound = [&](const std::vector<double>& u, const std::vector<Frame>& fr, std::size_t i) {
+    const double h = u[i + 1] - u[i];
+    const internal::PathBounds d = internal::BoundPath(path, pieces, u[i], u[i + 1]);
+    const double inf = std::numeric_limits<double>::infinity();
+    if (!(d.speedMin > 0.0)) return inf;
+    const double k1 = d.d[2] / d.speedMin;                                                      // |T'|
+    const double k2 = (2 * k1 * d.d[2] + d.d[3]) / d.speedMin + d.d[2] * d.d[2] / (d.speedMin * d.speedMin);  // |T''|
+    double omega = 0.0, omega1 = 0.0;  // the frame's turn about T relative to an RMF: rate and its derivative
+    if (o.frames == FrameMethod::kFrenet) {
+      if (!(d.crossMin > 0.0)) return inf;  // the Frenet frame is undefined where the curvature vanishes
+      const double tau = d.d[3] / d.crossMin;
+      const double dTau = d.d[4] / d.crossMin + 2 * d.d[1] * d.d[3] * d.d[3] / (d.crossMin * d.crossMin);
+      omega = tau * d.d[1];
+      omega1 = dTau * d.d[1] + tau * d.d[2];
+    } else {
+      // The RMF transported from the frame at u[i] (8 double-reflection steps) misses the next
+      // output frame by gamma; the exact frame turns by gamma linearly over the interval.
+      Frame f = rmf[i];
+      for (int s = 1; s <= 8; ++s) f = [&] {
+        Frame g;
+        const double us = u[i] + h * s / 8.0;
+        g.origin = path.Evaluate(us);
+        g.tangent = Tangent(path, us);
+        g.normal = ReflectStep(f.origin, f.tangent, f.normal, g.origin, g.tangent);
+        return g;
+      }();
+      const Frame& n = rmf[i + 1];
+      const double gamma = std::atan2(f.normal.cross(n.normal).dot(n.tangent), f.normal.dot(n.normal));
+      omega = std::abs(gamma) / h + std::abs(mismatch) / (pb - pa);
+    }
+    const double rot = k1 + omega;                                           // |N'|, |B'|
+    const double bend = k2 + k1 * k1 + 2 * omega * k1 + omega * omega + omega1;  // |N''|, |B''|
+    double worst = 0.0;
+    for (std::size_t k = 0; k < tp.size(); ++k) {
+      // Q(u) = O + P.x N + P.y B with P = scale(u) · morph(u), both linear in u.
+      const Vec2 ma = profileAt(k, u[i]), mb = profileAt(k, u[i + 1]);
+      const double dm = (mb - ma).norm() / h;
+      const double cmax = std::max(scaleAt(u[i]), scaleAt(u[i + 1]));
+      const double p1 = std::abs(dScale) * std::max(ma.norm(), mb.norm()) + cmax * dm;
+      const double pSum = cmax * std::max(ma.lpNorm<1>(), mb.lpNorm<1>());
+      const double q2 = d.d[2] + 2 * std::abs(dScale) * dm + 2 * p1 * rot + pSum * bend;
+      const std::size_t k1n = (k + 1) % tp.size();
+      const Vec3 twist = place(fr[i], u[i], k) - place(fr[i + 1], u[i + 1], k) - place(fr[i], u[i], k1n) + place(fr[i + 1], u[i + 1], k1n);
+      worst = std::max(worst, h * h / 8.0 * q2 + twist.norm() / 4.0);
+    }
+    return worst;
+  };
+  // Every knot is a sample (no interval crosses one); intervals above tol/2 are halved.
+  for (double b : path.Breakpoints()) up.push_back(b);
+  std::sort(up.begin(), up.end());
+  up.erase(std::unique(up.begin(), up.end()), up.end());
+  double pathBound = 0.0;
+  std::vector<Frame> frames;
+  for (int pass = 0;; ++pass) {
+    frames = outputFrames(up);
     std::vector<double> next{up.front()};
     bool split = false;
-    pathSag = 0.0;
+    pathBound = 0.0;
     for (std::size_t i = 0; i + 1 < up.size(); ++i) {
-      double worst = 0.0;
-      for (double t : {0.25, 0.5, 0.75}) {
-        const double um = up[i] + t * (up[i + 1] - up[i]);
-        const Frame fm = frameFrom(fr[i], um);
-        for (std::size_t k = 0; k < tp.size(); ++k) {
-          const Vec3 chord = (1 - t) * place(fr[i], up[i], k) + t * place(fr[i + 1], up[i + 1], k);
-          worst = std::max(worst, (place(fm, um, k) - chord).norm());
-        }
-      }
-      pathSag = std::max(pathSag, worst);
-      if (worst > half) {
+      const double b = intervalBound(up, frames, i);
+      pathBound = std::max(pathBound, b);
+      if (b > half && pass < 30) {
         next.push_back(0.5 * (up[i] + up[i + 1]));
         split = true;
       }
       next.push_back(up[i + 1]);
     }
-    up = next;
     if (!split) break;
+    up = next;
     if (up.size() > static_cast<std::size_t>(eps::kMaxSegments)) throw GeometryError("Sweep: too many path samples");
-  }
-  std::vector<Frame> frames = o.frames == FrameMethod::kFrenet ? FrenetFrames(path, up)
-                                                               : RotationMinimizingFrames(path, up, o.initialNormal);
-  const bool closedPath = isClosed(path);
-  if (closedPath && o.frames == FrameMethod::kRotationMinimizing) {
-    // Spread the closing mismatch of the RMF evenly (rotation about the tangent).
-    const Frame& a = frames.front();
-    const Frame& b = frames.back();
-    const double mismatch = std::atan2(b.normal.cross(a.normal).dot(b.tangent), b.normal.dot(a.normal));
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      const double ang = mismatch * (up[i] - pa) / (pb - pa);
-      Frame& f = frames[i];
-      f.normal = std::cos(ang) * f.normal + std::sin(ang) * f.binormal;
-      f.binormal = f.tangent.cross(f.normal);
-    }
   }
   // Rings of vertices, side quads split into triangles.
   Tessellated out;
@@ -222,7 +271,7 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
     for (const auto& c : chains) internal::EarClip(m, c, face++);
   }
   if (internal::BoundaryEdges(m).empty() && SignedVolume(m) < 0.0) m = m.Flipped();
-  out.chordalError = profileBound * maxScale + pathSag;
+  out.chordalError = profileBound * maxScale + pathBound;
   if (o.checkSelfIntersection) {
     ValidateOptions vo;
     vo.maxDefectsPerKind = 1;
