@@ -43,7 +43,7 @@ def main(argv=None):
     gestalt.write_mesh(cage.triangulated(), os.path.join(args.out, "subdivision_cage.stl"))
     gestalt.write_mesh(limit.mesh, os.path.join(args.out, "subdivision_limit.stl"))
     print(f"subdivision: cage {cage.vertex_count} vertices {cage.face_count} faces, limit triangles "
-          f"{limit.mesh.triangle_count}, sampled bound {limit.chordal_error:.3e}, genus {topo.genus}, "
+          f"{limit.mesh.triangle_count}, bound {limit.chordal_error:.3e}, genus {topo.genus}, "
           f"valid solid {'yes' if report.valid_solid else 'no'}")
     return 0 if report.valid_solid else 1
 

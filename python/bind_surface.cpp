@@ -266,7 +266,7 @@ void BindRevolveSweep(py::module_& m) {
         py::arg("check_self_intersection") = ds.checkSelfIntersection, py::arg("initial_normal") = Vec3Arg{},
         "Sweeps a closed Nurbs2 profile along a Nurbs3 path (frames 'rotation_minimizing' or 'frenet'),\n"
         "scaled linearly from start_scale to end_scale, optionally morphed into end_profile; caps close\n"
-        "an open path. A Tessellated (bound: profile part proven, path part sampled). GeometryError for\n"
+        "an open path. A Tessellated (proven bound: profile polyline plus the trajectories' sag and the cells' twist). GeometryError for\n"
         "a self-intersecting result.");
 }
 
@@ -318,7 +318,7 @@ void BindSubdivision(py::module_& m) {
         py::arg("cage"), py::arg("tolerance") = Tolerance{}, py::kw_only(), py::arg("scheme") = "catmull_clark",
         py::arg("creases") = CreaseList{},
         (std::string("The limit surface tessellated by uniform refinement to the tolerance (a Tessellated;\n"
-                     "the chordal_error is a sampled estimate, not proven).\n") + kSchemeDoc).c_str());
+                     "the chordal_error is a proven bound of the distance to the exact limit surface, both ways).\n") + kSchemeDoc).c_str());
 }
 
 }  // namespace
