@@ -65,6 +65,7 @@ target_link_libraries(gestalt_kernel
 add_library(gestalt_kernel_cgal STATIC
   mesh/internal/self_intersections.cpp
   csg/solid.cpp
+  csg/exact_transform.cpp
   csg/boolean.cpp
   csg/coplanar_merge.cpp
   csg/hull.cpp

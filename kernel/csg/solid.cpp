@@ -14,6 +14,7 @@
 #include "kernel/core/error.h"
 #include "kernel/csg/internal/exact_arrays.h"
 #include "kernel/csg/internal/exact_mesh.h"
+#include "kernel/csg/internal/exact_transform.h"
 #include "kernel/csg/solid.h"
 #include "kernel/mesh/measures.h"
 #include "kernel/mesh/validate.h"
@@ -182,7 +183,7 @@ Solid Solid::Transformed(const Transform& t) const {
   const internal::Epeck::Aff_transformation_3 aff(m(0, 0), m(0, 1), m(0, 2), m(0, 3), m(1, 0), m(1, 1), m(1, 2), m(1, 3),
                                                   m(2, 0), m(2, 1), m(2, 2), m(2, 3));
   internal::ExactArrays a = internal::ToArrays(exact_->surface);
-  for (internal::ExactPoint& p : a.points) p = p.transform(aff);
+  for (internal::ExactPoint& p : a.points) p = internal::TransformExactly(p, m, aff);
   if (t.SwapsHandedness())
     for (Triangle& tri : a.triangles) std::swap(tri[1], tri[2]);
   return FromExact(internal::MakeExactSolid(internal::FromArrays(a)));

@@ -82,6 +82,30 @@ TEST(Solid, TransformsAreExactAndMirrorsStayOutward) {
                InvalidInput);
 }
 
+TEST(Solid, ATransformFollowedByItsInverseGivesTheExactOriginal) {
+  // Given a sphere moved by (0.1, 0.2, 0.3) (sums that are not doubles: the moved solid holds
+  // them as exact rationals) and then moved back, and the same with a rotation by 90 degrees
+  // about z (matrix entries 0, 1, -1: exact inverses), then the result has exactly the
+  // original's coordinates: nothing was rounded on the way.
+  const Mesh sphere = Sphere(1.0, Tolerance::Chordal(1e-2)).mesh;
+  const Solid s(sphere);
+  const Vec3 t(0.1, 0.2, 0.3);
+  const Solid moved = s.Transformed(Transform::Translate(t));
+  const Solid back = moved.Transformed(Transform::Translate(-t));
+  bool someSumIsNotADouble = false;
+  for (const Vec3& p : sphere.positions)
+    for (int i = 0; i < 3; ++i) someSumIsNotADouble |= (p[i] + t[i]) - t[i] != p[i];
+  EXPECT_TRUE(someSumIsNotADouble);  // (else this test could not tell exact from rounded)
+  const Mat4 quarter = (Mat4() << 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1).finished();
+  const Solid turnedBack =
+      moved.Transformed(Transform::FromMatrix(quarter)).Transformed(Transform::FromMatrix(quarter.inverse())).Transformed(Transform::Translate(-t));
+  for (const Solid* r : {&back, &turnedBack}) {
+    const Mesh& m = r->ToMesh();
+    ASSERT_EQ(m.positions.size(), s.ToMesh().positions.size());
+    EXPECT_EQ(m.positions, s.ToMesh().positions);
+  }
+}
+
 TEST(Solid, BooleansOfOverlappingCubes) {
   // Given two unit cubes overlapping by half, the three results have the analytic volumes.
   const Solid a = Cube({0, 0, 0}, {1, 1, 1});
