@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
       Tessellated r;
       const double t = BestOf3([&] { r = SubdivisionLimit(cube, Tolerance::Chordal(tol)); });
       const LimitDeviation d = MeasureLimitMesh(cube, r.mesh, tol < 1e-3 ? 1 : 2);
-      std::printf("%-9g %10zu %10.3f %11.3e %13.3e %13.3e   level %d, measured/bound %.2f\n", tol, r.mesh.TriangleCount(), t,
+      std::printf("%-9g %10zu %10.3f %11.3e %13.3e %13.3e\n  (level %d, measured/bound %.2f)\n", tol, r.mesh.TriangleCount(), t,
                   r.chordalError, d.surfaceToMesh, d.meshToSurface, d.level,
                   std::max(d.surfaceToMesh, d.meshToSurface) / r.chordalError);
     }

@@ -6,10 +6,25 @@
 // follow torsion without spinning; Frenet frames are available for comparison (they flip by π
 // where the curvature passes through zero). A closed path spreads the RMF's closing mismatch
 // evenly along the path.
-// The bound: the profile polyline is within tol/2 of the profile (proven, kernel/curve/draw.h),
-// times the largest scale; the path is sampled until the trajectory of every profile sample
-// deviates from its chord by <= tol/2 at interval midpoints and quarter points (SAMPLED, not
-// proven). chordalError reports their sum.
+// The exact surface: S(u, s) = O(u) + P.x N(u) + P.y B(u), P = scale(u) · morph(profile(s), u),
+// with the frames of the output: Frenet frames of the path (where the curvature is not zero),
+// or on each path interval [u_i, u_i+1] the rotation-minimizing frame transported from the
+// output frame at u_i (the ODE N' = −(N·T')T), turned about the tangent linearly in u by the
+// small angle that meets the output frame at u_i+1 (double reflection is the RMF to O(h^4);
+// that angle is found with 8 double-reflection steps over the interval) and, on a closed path,
+// by the closing mismatch spread linearly in u.
+// The bound (PROVEN, parameter-wise per side cell, so both ways): with S_p the surface of the
+// profile polyline and L the bilinear interpolant of a cell's corners,
+//   |S − T| <= |S − S_p| + |S_p − L| + |L − T| <= maxScale·profileBound + max_k sag_k + |twist|/4,
+// profileBound the proven polyline bound (kernel/curve/draw.h, tol/2), sag_k <= h²/8 max|Q_k''|
+// for each profile point's trajectory Q_k(u) (S_p − L is a convex combination of two
+// trajectories' chord errors), and max|Q''| from proven interval bounds of the path's
+// derivatives (internal/path_bounds.h: |O^(k)| for k <= 4, min|O'|, min|O' x O''|), giving
+// |T'| <= |O''|/|O'|, |T''|, and the frame's turn rate ω about T relative to an RMF (Frenet: the
+// torsion times the speed, and its derivative; RMF: the per-interval angle / h plus the spread
+// mismatch rate): |N'| <= |T'| + ω, |N''| <= |T''| + |T'|² + 2ω|T'| + ω² + |ω'|. Every knot of the
+// path is a sample; intervals whose bound exceeds tol/2 are halved (30 passes at most). Where
+// the Frenet frame is undefined (zero curvature) the bound is infinite and reported as such.
 // Self-intersection: refused with GeometryError when the profile reaches farther from the path
 // than the path's smallest radius of curvature (a local fold), and, when checkSelfIntersection
 // is set, when the exact triangle-triangle test of Validate finds any intersection (a global one).
