@@ -16,7 +16,6 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <vector>
 
 #include "kernel/core/error.h"
@@ -90,18 +89,14 @@ bool IsDoublePoint(const ExactPoint& p) {
   return a.x().inf() == a.x().sup() && a.y().inf() == a.y().sup() && a.z().inf() == a.z().sup();
 }
 
-}  // namespace
-
 // Evaluates every constructed coordinate exactly. CGAL then prunes the lazy-evaluation graph
 // below the point (so it does not grow along a chain of booleans) and recomputes its interval
 // approximation from the exact value, so equal exact points have equal intervals afterwards.
 // Input coordinates (doubles) are leaves already.
-void Flatten(ExactSurface& s) {  // (declared in touching.h)
+void Flatten(ExactSurface& s) {
   for (ExactSurface::Vertex_index v : s.vertices())
     if (!IsDoublePoint(s.point(v))) (void)CGAL::exact(s.point(v));
 }
-
-namespace {
 
 IdVisitor MakeVisitor(ExactSurface& sa, ExactSurface& sb) {
   IdVisitor visitor;
@@ -120,19 +115,20 @@ IdVisitor MakeVisitor(ExactSurface& sa, ExactSurface& sb) {
 
 // CGAL refuses results that touch themselves along an edge (not a 2-manifold as a point set):
 // corefine without output, select the regularized faces and split the touching edges and
-// vertices ourselves (regularize.cpp, sheets.cpp).
+// vertices ourselves (regularize.cpp, sheets.cpp). Operands that touch themselves are
+// corefined with their coincident features made known (touching_boolean.cpp).
 ExactSurface CorefineTouching(Op op, const Solid& a, const Solid& b) {
   ExactSurface sa = a.Exact()->surface;
   ExactSurface sb = b.Exact()->surface;
   IdVisitor visitor = MakeVisitor(sa, sb);
-  PMP::corefine(sa, sb, CGAL::parameters::visitor(visitor));
+  const CoincidentFeatureMap fa = CoincidentFeatures(sa), fb = CoincidentFeatures(sb);
+  PMP::corefine(sa, sb, CGAL::parameters::visitor(visitor).non_manifold_feature_map(fa), CGAL::parameters::non_manifold_feature_map(fb));
   return BuildSheets(SelectRegularizedFaces(op, sa, sb));
 }
 
-}  // namespace
-
 ExactSurface CorefineUnmerged(Op op, const Solid& a, const Solid& b) {
-  if (const std::optional<PinchConflict> c = FindPinchConflict(a.Exact()->surface, b.Exact()->surface)) RefusePinch(op, *c);
+  // An operand touching itself where the other's surface passes: CGAL's boolean cannot take it.
+  if (PinchConflict(a.Exact()->surface, b.Exact()->surface)) return CorefineTouching(op, a, b);
   ExactSurface sa = a.Exact()->surface;  // corefinement modifies its inputs: copies
   ExactSurface sb = b.Exact()->surface;
   IdVisitor visitor = MakeVisitor(sa, sb);
@@ -153,12 +149,7 @@ ExactSurface CorefineUnmerged(Op op, const Solid& a, const Solid& b) {
   return sa;
 }
 
-namespace {
-
 Solid Corefine(Op op, const Solid& a, const Solid& b) {
-  // An operand touching itself where the other's surface passes: one component at a time.
-  if (const std::optional<PinchConflict> c = FindPinchConflict(a.Exact()->surface, b.Exact()->surface))
-    return BooleanByComponents(op, a, b, *c);
   ExactSurface sa = CorefineUnmerged(op, a, b);
   Flatten(sa);
   CanonicalizeCocircular(sa);

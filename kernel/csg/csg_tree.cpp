@@ -19,9 +19,6 @@
 #include <atomic>
 #include <cfloat>
 #include <cstring>
-#include <optional>
-
-#include "kernel/core/error.h"
 
 namespace gestalt {
 
@@ -108,29 +105,6 @@ Solid Reduce(std::vector<Solid>& s, std::size_t lo, std::size_t hi, bool paralle
   return u;
 }
 
-Solid UnionByFold(std::vector<Solid> solids) {
-  std::sort(solids.begin(), solids.end(), [](const Solid& a, const Solid& b) {
-    return a.Bounds().Size().prod() > b.Bounds().Size().prod();
-  });
-  Solid acc = solids.front();
-  std::vector<Solid> pending(solids.begin() + 1, solids.end());
-  while (!pending.empty()) {
-    std::vector<Solid> deferred;
-    std::optional<GeometryError> last;
-    for (const Solid& s : pending) {
-      try {
-        acc = Union(acc, s);
-      } catch (const GeometryError& e) {
-        deferred.push_back(s);
-        last = e;
-      }
-    }
-    if (deferred.size() == pending.size()) throw *last;
-    pending = std::move(deferred);
-  }
-  return acc;
-}
-
 Solid UnionWith(std::vector<Solid> solids, bool parallel, ProgressCounter& progress) {
   const std::size_t n = solids.size();
   std::erase_if(solids, [](const Solid& s) { return s.Empty(); });
@@ -148,16 +122,7 @@ Solid UnionWith(std::vector<Solid> solids, bool parallel, ProgressCounter& progr
   std::vector<Solid> sorted;
   sorted.reserve(solids.size());
   for (const auto& k : keys) sorted.push_back(solids[k.second]);
-  try {
-    return Reduce(sorted, 0, sorted.size(), parallel, progress);
-  } catch (const GeometryError&) {
-    if (solids.size() < 3) throw;
-    // A partial union the Solid cannot hold (parts touching along an edge joined at both
-    // ends, kernel/csg/README.md) may vanish in the whole: e.g. two cylinders touching along a
-    // line that a third part covers. Retry as a fold, largest box first, deferring an operand
-    // whose union fails until the others are in.
-    return UnionByFold(std::move(solids));
-  }
+  return Reduce(sorted, 0, sorted.size(), parallel, progress);
 }
 
 }  // namespace
@@ -335,16 +300,7 @@ class CsgEvaluator {
       case CsgOp::kLeaf: return n.solid.Transformed(n.transform);
       case CsgOp::kUnion: {
         if (n.operands.empty()) return {};
-        try {
-          return UnionWith(EvaluateAll(n.operands), options_.parallel, progress_);
-        } catch (const GeometryError&) {
-          // A nested partial union may touch itself in a way a Solid cannot hold while the
-          // whole union does not (UnionByFold): all nested union operands in one fold.
-          std::vector<CsgTree> flat;
-          FlattenUnion(n, flat);
-          if (flat.size() <= n.operands.size()) throw;
-          return UnionByFold(EvaluateAll(flat));
-        }
+        return UnionWith(EvaluateAll(n.operands), options_.parallel, progress_);
       }
       case CsgOp::kIntersection: {
         // Disjoint boxes anywhere: empty, without evaluating anything.
@@ -387,13 +343,6 @@ class CsgEvaluator {
       }
     }
     return {};
-  }
-
-  static void FlattenUnion(const CsgTree::Node& n, std::vector<CsgTree>& out) {
-    for (const CsgTree& t : n.operands) {
-      if (t.node_->op == CsgOp::kUnion && !t.node_->operands.empty()) FlattenUnion(*t.node_, out);
-      else out.push_back(t);
-    }
   }
 
   const CsgEvaluateOptions& options_;

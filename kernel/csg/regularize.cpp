@@ -113,19 +113,18 @@ void AppendKept(BooleanOp op, bool first, const ExactSurface& s, const ExactSurf
 
 }  // namespace
 
-std::optional<ExactPoint> TouchedPinch(const ExactSurface& s, const std::vector<char>& twin, const ExactSurface& other) {
-  if (std::find(twin.begin(), twin.end(), 1) == twin.end()) return std::nullopt;
+bool TouchedPinch(const ExactSurface& s, const std::vector<char>& twin, const ExactSurface& other) {
+  if (std::find(twin.begin(), twin.end(), 1) == twin.end()) return false;
   Tree tree(faces(other).first, faces(other).second, other);
   CGAL::Side_of_triangle_mesh<ExactSurface, Epeck, CGAL::Default, Tree> side(tree);
   for (ExactSurface::Vertex_index v : s.vertices())
-    if (twin[v.idx()] && side(s.point(v)) == CGAL::ON_BOUNDARY) return s.point(v);
+    if (twin[v.idx()] && side(s.point(v)) == CGAL::ON_BOUNDARY) return true;
   for (ExactSurface::Edge_index e : s.edges()) {
     const ExactSurface::Vertex_index u = s.vertex(e, 0), v = s.vertex(e, 1);
     if (!twin[u.idx()] && !twin[v.idx()]) continue;  // a duplicated edge may be joined at one end
-    const Epeck::Segment_3 segment(s.point(u), s.point(v));
-    if (tree.do_intersect(segment)) return CGAL::midpoint(s.point(u), s.point(v));
+    if (tree.do_intersect(Epeck::Segment_3(s.point(u), s.point(v)))) return true;
   }
-  return std::nullopt;
+  return false;
 }
 
 ExactArrays SelectRegularizedFaces(BooleanOp op, const ExactSurface& a, const ExactSurface& b) {

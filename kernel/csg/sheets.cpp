@@ -14,8 +14,11 @@
 //     the orientation of two faces' third vertices about the edge.
 //  3. Split vertices: the corners at a vertex joined through paired edges form cycles (fans);
 //     each fan gets its own vertex.
-// A pinch whose ends are joined again (two sheets touching along an edge PQ while one fan
-// goes around P and one around Q) would need a zero-length edge: reported, not produced.
+//  4. Sheets touching along an edge PQ whose ends are joined again (one fan around P and one
+//     around Q) would need the edge twice between the same two vertices. The edge is then split
+//     at its exact midpoint M in every face at it and steps 1-3 run again: M gets one copy per
+//     sheet (the pairing around PM and MQ is the one around PQ), and the copies of PM and MQ
+//     share P and Q. Faces are added (two per face at PQ), no point is moved.
 #include <CGAL/Kernel/global_functions.h>
 
 #include <algorithm>
@@ -117,17 +120,26 @@ std::vector<char> CoincidentVertices(const ExactSurface& s) {
   return twin;
 }
 
-ExactSurface BuildSheets(const ExactArrays& in) {
-  const std::size_t nf = in.triangles.size();
-  // 1. Weld by exact position.
-  std::vector<std::uint32_t> order(in.points.size());
+namespace {
+
+// 1. Weld: per point, the index of the first point at its exact position.
+std::vector<std::uint32_t> Weld(const std::vector<ExactPoint>& points) {
+  std::vector<std::uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return CGAL::compare_xyz(in.points[a], in.points[b]) == CGAL::SMALLER;
+    return CGAL::compare_xyz(points[a], points[b]) == CGAL::SMALLER;
   });
-  std::vector<std::uint32_t> weld(in.points.size());
+  std::vector<std::uint32_t> weld(points.size());
   for (std::size_t i = 0; i < order.size(); ++i)
-    weld[order[i]] = (i > 0 && in.points[order[i]] == in.points[order[i - 1]]) ? weld[order[i - 1]] : order[i];
+    weld[order[i]] = (i > 0 && points[order[i]] == points[order[i - 1]]) ? weld[order[i - 1]] : order[i];
+  return weld;
+}
+
+// Steps 1-3 (above). `joined` receives the contact edges whose ends are single fans (as welded
+// point indices of `in`, smaller first): there the output uses a directed edge twice.
+ExactArrays SplitSheets(const ExactArrays& in, std::vector<std::pair<std::uint32_t, std::uint32_t>>& joined) {
+  const std::size_t nf = in.triangles.size();
+  const std::vector<std::uint32_t> weld = Weld(in.points);
   auto corner = [&](std::size_t f, int k) { return weld[in.triangles[f][k]]; };
 
   // 2. Faces around each edge, paired across the solid wedges.
@@ -191,6 +203,7 @@ ExactSurface BuildSheets(const ExactArrays& in) {
   // 3. One vertex per fan.
   ExactArrays out;
   std::vector<std::uint32_t> vertexOf(3 * nf, UINT32_MAX);
+  std::vector<std::uint32_t> welded;  // per output vertex: its welded point of `in`
   out.triangles.resize(nf);
   for (std::uint32_t f = 0; f < nf; ++f)
     for (std::uint32_t k = 0; k < 3; ++k) {
@@ -198,6 +211,7 @@ ExactSurface BuildSheets(const ExactArrays& in) {
       if (vertexOf[root] == UINT32_MAX) {
         vertexOf[root] = static_cast<std::uint32_t>(out.points.size());
         out.points.push_back(in.points[corner(f, k)]);
+        welded.push_back(corner(f, k));
       }
       out.triangles[f][k] = vertexOf[root];
     }
@@ -209,12 +223,55 @@ ExactSurface BuildSheets(const ExactArrays& in) {
   for (const Triangle& t : out.triangles)
     for (int k = 0; k < 3; ++k) directed.emplace_back(t[k], t[(k + 1) % 3]);
   std::sort(directed.begin(), directed.end());
+  joined.clear();
   for (std::size_t k = 1; k < directed.size(); ++k)
-    if (directed[k] == directed[k - 1])
-      throw GeometryError("CSG: the result touches itself along the edge " + Where(out.points[directed[k].first]) + " - " +
-                          Where(out.points[directed[k].second]) +
-                          " and is joined at both its ends; a Solid cannot hold that (it would need a zero-length edge): "
-                          "move an operand apart or let them overlap");
+    if (directed[k] == directed[k - 1]) {
+      const std::uint32_t a = welded[directed[k].first], b = welded[directed[k].second];
+      joined.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(joined.begin(), joined.end());
+  joined.erase(std::unique(joined.begin(), joined.end()), joined.end());
+  return out;
+}
+
+// `in` with each edge of `edges` (welded point indices) split at its midpoint (exact) in every
+// triangle that has it; the halves keep the triangle's face id and plane class.
+ExactArrays SplitAtMidpoints(const ExactArrays& in, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+  ExactArrays out = in;
+  out.planes.resize(out.triangles.size(), kUnknownPlane);
+  std::vector<std::uint32_t> weld = Weld(in.points);
+  for (const auto& [u, v] : edges) {
+    const auto m = static_cast<std::uint32_t>(out.points.size());
+    out.points.push_back(CGAL::midpoint(in.points[u], in.points[v]));
+    weld.push_back(m);
+    for (std::size_t f = 0; f < out.triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        Triangle& t = out.triangles[f];
+        const std::uint32_t a = weld[t[k]], b = weld[t[(k + 1) % 3]];
+        if (std::min(a, b) != u || std::max(a, b) != v) continue;
+        const Triangle half = {m, t[(k + 1) % 3], t[(k + 2) % 3]};
+        t[(k + 1) % 3] = m;
+        out.triangles.push_back(half);
+        out.faceIds.push_back(out.faceIds[f]);
+        out.planes.push_back(out.planes[f]);
+        break;
+      }
+  }
+  return out;
+}
+
+}  // namespace
+
+ExactSurface BuildSheets(const ExactArrays& in) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> joined;
+  ExactArrays out = SplitSheets(in, joined);
+  if (joined.empty()) return FromArrays(out);
+  // Sheets touching along an edge whose ends are joined: its midpoint gets one copy per sheet.
+  const ExactArrays split = SplitAtMidpoints(in, joined);
+  out = SplitSheets(split, joined);
+  if (!joined.empty())
+    throw GeometryError("CSG: internal error: the sheets touching along the edge " + Where(split.points[joined[0].first]) +
+                        " - " + Where(split.points[joined[0].second]) + " stay joined after splitting it");
   return FromArrays(out);
 }
 

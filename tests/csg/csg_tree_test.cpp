@@ -4,7 +4,6 @@
 
 #include <atomic>
 
-#include "kernel/core/error.h"
 
 #include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/primitives.h"
@@ -101,15 +100,15 @@ namespace {
 
 CsgTree BoxLeaf(const Vec3& lo, const Vec3& hi) { return CsgTree::Leaf(Solid(Box(hi - lo)), Transform::Translate(lo)); }
 
-TEST(CsgTree, UnionWhosePartialUnionCannotBeHeld) {
-  // Given two blocks touching along the edge x = y = 1, z in [0, 1], a slab above and a slab
-  // below joining both ends of that edge (no Solid holds that: the split would need a
-  // zero-length edge), and a fifth box covering the edge: the whole union is a valid solid.
-  // Whatever partial union the balanced reduction tries, the tree must deliver it (retrying as
-  // one fold when a partial union is refused); nested unions are flattened for the retry.
+TEST(CsgTree, UnionWithAPartialUnionTouchingItselfAlongAnEdgeJoinedAtBothEnds) {
+  // Given two blocks touching along the edge x = y = 1, z in [0, 1], with a slab above and a
+  // slab below joining both ends of that edge: the union is a Solid (the edge split at its
+  // midpoint, one copy per sheet), and a fifth box covering the edge fills the contact.
   const CsgTree pinch = CsgTree::Union({BoxLeaf({0, 0, 0}, {1, 1, 1}), BoxLeaf({1, 1, 0}, {2, 2, 1}),
                                         CsgTree::Union({BoxLeaf({0, 0, 1}, {2, 2, 2}), BoxLeaf({0, 0, -1}, {2, 2, 0})})});
-  EXPECT_THROW((void)pinch.Evaluate({.parallel = false}), GeometryError);
+  const Solid p = pinch.Evaluate({.parallel = false});
+  EXPECT_TRUE(Validate(p.ToMesh()).ValidSolid());
+  EXPECT_EQ(p.Volume(), 10.0);
   const CsgTree all = CsgTree::Union({pinch, BoxLeaf({0.5, 0.5, -0.5}, {1.5, 1.5, 1.5})});
   const Solid s = all.Evaluate({.parallel = false});
   EXPECT_TRUE(Validate(s.ToMesh()).ValidSolid());

@@ -2,17 +2,16 @@
 // be closed, 2-manifold and outward; for axis-aligned boxes on an integer grid the volume must
 // be exact, checked against an independent evaluation of the same chain on the grid's cells
 // (coordinate compression: every box coordinate is an integer, so unit cells decide exactly).
-// Results touching themselves along an edge or in a vertex are Solids (coincident vertices);
-// a step whose operand touches itself exactly where the other operand's surface passes is
-// refused with GeometryError (kernel/csg/README.md, "Limits"); the chain then skips that step,
-// and the reference does too.
+// Results touching themselves along an edge or in a vertex are Solids (coincident vertices),
+// and every step must succeed: about a third of them have an operand that touches itself
+// exactly where the other operand's surface passes, or a result touching itself along an edge
+// joined at both ends (kernel/csg/README.md, "Touching in a point or along an edge").
 // The rotated chain runs one seed: exact coordinates of rotated parts grow with the chain
 // (about 5 s CPU for 100 steps here; see kernel/csg/README.md).
 #include <gtest/gtest.h>
 
 #include <numbers>
 #include <random>
-#include <string>
 
 #include "kernel/core/error.h"
 #include "kernel/csg/solid.h"
@@ -74,31 +73,17 @@ TEST(CsgFuzz, ChainsOfAxisAlignedBoxesHaveExactVolumes) {
     IntBox first = RandomBox(rng, 4, 10);
     Solid s = SolidOf(first);
     Cells ref = CellsOf(first);
-    int refused = 0;
     for (int step = 0; step < 100; ++step) {
       const int kind = std::uniform_int_distribution<int>(0, 9)(rng);
       const IntBox b = kind < 9 ? RandomBox(rng, 1, 8) : RandomBox(rng, 10, 16);
       const Cells cb = CellsOf(b);
-      Solid next;
-      Cells nextRef = ref;
       try {
-        if (kind < 6) {
-          next = s + SolidOf(b);
-          for (std::size_t i = 0; i < ref.in.size(); ++i) nextRef.in[i] |= cb.in[i];
-        } else if (kind < 9) {
-          next = s - SolidOf(b);
-          for (std::size_t i = 0; i < ref.in.size(); ++i) nextRef.in[i] &= !cb.in[i];
-        } else {
-          next = s & SolidOf(b);
-          for (std::size_t i = 0; i < ref.in.size(); ++i) nextRef.in[i] &= cb.in[i];
-        }
+        s = kind < 6 ? s + SolidOf(b) : kind < 9 ? s - SolidOf(b) : s & SolidOf(b);
       } catch (const GeometryError& e) {
-        EXPECT_NE(std::string(e.what()).find("touches itself"), std::string::npos) << e.what();
-        ++refused;
-        continue;
+        FAIL() << "step " << step << " refused: " << e.what();
       }
-      s = next;
-      ref = nextRef;
+      for (std::size_t i = 0; i < ref.in.size(); ++i)
+        ref.in[i] = kind < 6 ? (ref.in[i] | cb.in[i]) : kind < 9 ? (ref.in[i] & !cb.in[i]) : (ref.in[i] & cb.in[i]);
       ASSERT_NEAR(s.Volume(), double(ref.Count()), 1e-9) << "step " << step;
       ExpectClosedManifold(s, step % 25 == 24);
       if (s.Empty()) {  // restart from a fresh box so the chain keeps working
@@ -107,8 +92,7 @@ TEST(CsgFuzz, ChainsOfAxisAlignedBoxesHaveExactVolumes) {
         ref = CellsOf(first);
       }
     }
-    EXPECT_LT(refused, 50);
-    std::printf("  seed %u: %zu triangles at the end, %d steps refused\n", seed, s.TriangleCount(), refused);
+    std::printf("  seed %u: %zu triangles at the end\n", seed, s.TriangleCount());
   }
 }
 

@@ -88,33 +88,112 @@ TEST(CsgTouching, CubesSharingAnEdgeOrAVertex) {
     EXPECT_EQ(CoincidentPositions(filled.ToMesh()), 0u);
     EXPECT_EQ(ComputeTopology(filled.ToMesh()).components, 1u);
     ExpectSolid(u - c, shared == 2 ? 1.5 : 1.5625, 1e-15, "cut around the contact");
-    // A cutter whose face passes exactly through the contact: the shells are cut one by one.
+    // A cutter whose face passes exactly through the contact (corefined with the copies made
+    // known to CGAL as one feature, kernel/csg/README.md).
     const Solid lid = Cuboid({0, 0, 0.5}, {2, 2, 3});
     ExpectSolid(u - lid, shared == 2 ? 1.0 : 0.5, 1e-15, "cut through the contact");
     ExpectSolid(u & lid, shared == 2 ? 1.0 : 1.5, 1e-15, "intersection through the contact");
     ExpectSolid(u + lid, shared == 2 ? 2.0 * 2.0 * 2.5 + 1.0 : 2.0 * 2.0 * 2.5 + 0.5, 1e-15, "union through the contact");
     EXPECT_EQ(CoincidentPositions((u - lid).ToMesh()), shared == 2 ? 2u : 0u);
   }
-  // A shell touching itself where a cutter passes cannot be split into shells: refused with a
-  // message naming the point. The ring of three cubes around one edge touches itself there.
+  // The ring of three cubes around one edge is one shell without a contact.
   const Solid edge = kUnit + Cuboid({1, 1, 0}, {2, 2, 1});
   const Solid three = edge + Cuboid({0, 1, 0}, {1, 2, 1});  // the third fills a quadrant beside the edge
   ExpectSolid(three, 3.0, 0.0, "L of three cubes");
   EXPECT_EQ(ComputeTopology(three.ToMesh()).components, 1u);
   EXPECT_EQ(CoincidentPositions(three.ToMesh()), 0u);
-  // A shell touching itself along an edge whose upper end is joined (cube beside a cube under
-  // a slab): a cutter through the contact is refused, naming the point.
+}
+
+TEST(CsgTouching, OneShellTouchingItselfWhereACutterPasses) {
+  // Given one shell touching itself along the edge x = y = 1, z in [0, 1], whose upper end is
+  // joined (two diagonal cubes under a slab): the lower end is held by two coincident vertices.
   const Solid step = kUnit + Cuboid({0, 0, 1}, {2, 2, 2}) + Cuboid({1, 1, 0}, {2, 2, 1});
   ExpectSolid(step, 6.0, 0.0, "one shell touching itself");
   EXPECT_EQ(ComputeTopology(step.ToMesh()).components, 1u);
   EXPECT_EQ(CoincidentPositions(step.ToMesh()), 1u);
-  std::string e;
-  try {
-    (void)(step - Cuboid({0, 0, -1}, {2, 2, 0.5}));
-  } catch (const GeometryError& x) {
-    e = x.what();
-  }
-  EXPECT_NE(e.find("touches itself at"), std::string::npos) << e;
+  // When a cutter's face crosses the contact edge, the booleans are exact.
+  const Solid below = Cuboid({0, 0, -1}, {2, 2, 0.5});
+  const Solid cut = step - below;
+  ExpectSolid(cut, 5.0, 0.0, "difference");
+  EXPECT_EQ(CoincidentPositions(cut.ToMesh()), 1u);
+  const Solid lower = step & below;
+  ExpectSolid(lower, 1.0, 0.0, "intersection: two half cubes touching along an edge");
+  EXPECT_EQ(ComputeTopology(lower.ToMesh()).components, 2u);
+  EXPECT_EQ(CoincidentPositions(lower.ToMesh()), 2u);
+  // A box around the lower half of the contact: what remains of the contact is joined at both
+  // ends (by the slab above, by the box below), and is split at its midpoint.
+  const Solid plug = Cuboid({0.5, 0.5, -0.5}, {1.5, 1.5, 0.5});
+  const Solid plugged = step + plug;
+  ExpectSolid(plugged, 6.0 + 1.0 - 0.25, 0.0, "union");
+  EXPECT_EQ(ComputeTopology(plugged.ToMesh()).components, 1u);
+  EXPECT_EQ(CoincidentPositions(plugged.ToMesh()), 1u);
+  ExpectSolid(step - plug, 6.0 - 0.25, 0.0, "difference around the contact");
+  ExpectSolid(step & plug, 0.25, 0.0, "intersection around the contact");
+}
+
+TEST(CsgTouching, SheetsTouchingAlongAnEdgeJoinedAtBothEnds) {
+  // Given a 2x2x3 block with two diagonal unit cubes cut from its middle layer, the two cubes
+  // left there touch along the edge x = y = 1, z in [1, 2], joined to the slabs at both ends:
+  // the edge is split at its midpoint, which has one copy per sheet.
+  const Solid block = Cuboid({0, 0, 0}, {2, 2, 3}) - Cuboid({1, 0, 1}, {2, 1, 2});
+  const Solid pinched = block - Cuboid({0, 1, 1}, {1, 2, 2});
+  ExpectSolid(pinched, 10.0, 0.0, "block minus two diagonal cubes");
+  EXPECT_EQ(ComputeTopology(pinched.ToMesh()).components, 1u);
+  EXPECT_EQ(CoincidentPositions(pinched.ToMesh()), 1u);
+  EXPECT_TRUE(Solid(pinched.ToMesh()).Volume() == 10.0);  // accepted at the door again
+  // When the result is cut through the midpoint, through an end, or filled around the middle of
+  // the contact, the booleans are exact.
+  ExpectSolid(pinched - Cuboid({-1, -1, 1.5}, {3, 3, 4}), 5.0, 0.0, "cut through the midpoint");
+  ExpectSolid(pinched - Cuboid({-1, -1, 2}, {3, 3, 4}), 6.0, 0.0, "cut through an end");
+  const Solid middle = Cuboid({0.5, 0.5, 1.25}, {1.5, 1.5, 1.75});
+  ExpectSolid(pinched + middle, 10.25, 0.0, "filled in the middle");
+  const Solid core = pinched & middle;
+  ExpectSolid(core, 0.25, 0.0, "intersection in the middle");
+  EXPECT_EQ(ComputeTopology(core.ToMesh()).components, 2u);
+  ExpectSolid(pinched - middle, 9.75, 0.0, "cut in the middle");
+}
+
+TEST(CsgTouching, ACutterThroughAVertexContact) {
+  // Given two unit cubes touching in the vertex (1, 1, 1), and planes of a cutter through it.
+  const Solid u = kUnit + Cuboid({1, 1, 1}, {2, 2, 2});
+  const Solid above = Cuboid({-1, -1, 1}, {3, 3, 3});
+  ExpectSolid(u - above, 1.0, 0.0, "difference");
+  ExpectSolid(u & above, 1.0, 0.0, "intersection");
+  const Solid slab = Cuboid({0, 0, 1}, {2, 2, 1.5});
+  ExpectSolid(u + slab, 3.5, 0.0, "union with a slab on the contact");
+  ExpectSolid(u - Cuboid({-1, -1, -1}, {1, 3, 3}), 1.0, 0.0, "difference through x = 1");
+  // The same contact inside one shell: walls join the two cubes away from it.
+  const Solid ring = u + Cuboid({0, -1, 0}, {3, 0, 2}) + Cuboid({2, -1, 0}, {3, 2, 2});
+  ExpectSolid(ring, 1.0 + 1.0 + 6.0 + 6.0 - 2.0, 0.0, "one shell touching itself in a vertex");
+  EXPECT_EQ(ComputeTopology(ring.ToMesh()).components, 1u);
+  EXPECT_EQ(CoincidentPositions(ring.ToMesh()), 1u);
+  const Solid top = Cuboid({-1, -2, 1}, {4, 4, 3});
+  ExpectSolid(ring - top, 6.0, 0.0, "one shell minus the half above the contact");
+  ExpectSolid(ring & top, 6.0, 0.0, "one shell and the half above the contact");
+  // Tangent spheres, cut by the plane x = 1 through their contact point.
+  const Solid a(OpenScadSphere(1.0, {.fn = 10}));
+  const Solid b = a.Transformed(Transform::Translate({2, 0, 0}));
+  const Solid t = a + b;
+  const Solid right = Cuboid({1, -2, -2}, {4, 2, 2});
+  ExpectSolid(t - right, a.Volume(), 1e-14, "tangent spheres minus the right half-space");
+  ExpectSolid(t & right, b.Volume(), 1e-14, "tangent spheres and the right half-space");
+}
+
+TEST(CsgTouching, BothOperandsTouchThemselvesAlongOneEdge) {
+  // Given two pairs of diagonal cubes touching along the same vertical line x = y = 1: the first
+  // along z in [0, 1], the second (the other diagonal) along z in [0.5, 1.5]. They meet only on
+  // faces, so the union is their sum, the intersection empty, the difference the first.
+  const Solid first = kUnit + Cuboid({1, 1, 0}, {2, 2, 1});
+  const Solid second = Cuboid({0, 1, 0.5}, {1, 2, 1.5}) + Cuboid({1, 0, 0.5}, {2, 1, 1.5});
+  ExpectSolid(first + second, 4.0, 0.0, "union");
+  EXPECT_TRUE((first & second).Empty());
+  ExpectSolid(first - second, 2.0, 0.0, "difference");
+  // The complementary diagonal at the same height fills the 2x2x1 box: one box, no contact.
+  const Solid other = Cuboid({0, 1, 0}, {1, 2, 1}) + Cuboid({1, 0, 0}, {2, 1, 1});
+  const Solid box = first + other;
+  ExpectSolid(box, 4.0, 0.0, "box");
+  EXPECT_EQ(CoincidentPositions(box.ToMesh()), 0u);
+  EXPECT_EQ(box.TriangleCount(), 12u);
 }
 
 TEST(CsgTouching, CoincidentFacesWithSeparateVerticesAreRefused) {

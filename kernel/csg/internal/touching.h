@@ -1,11 +1,14 @@
 // Booleans whose result touches itself (operands meeting only along an edge or in a vertex):
 // the regularized face set of two corefined surfaces, and the 2-manifold surface built from a
 // face set whose edges may carry 4, 6, ... faces. Internal to the CGAL translation units of
-// kernel/csg (regularize.cpp, sheets.cpp); the note on the representation is in
+// kernel/csg (regularize.cpp, sheets.cpp, touching_boolean.cpp); the note on the representation is in
 // kernel/csg/README.md, "Touching in a point or along an edge".
 #pragma once
 
-#include <optional>
+#include <CGAL/boost/graph/graph_traits_Surface_mesh.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Polygon_mesh_processing/Non_manifold_feature_map.h>
+
 #include <vector>
 
 #include "kernel/csg/internal/exact_arrays.h"
@@ -28,17 +31,17 @@ ExactArrays SelectRegularizedFaces(BooleanOp op, const ExactSurface& a, const Ex
 // Where the surface `s`, which touches itself at its coincident vertices (`twin`, from
 // CoincidentVertices), is touched there by `other`'s surface: a coincident vertex on `other`'s
 // surface or an edge at a coincident vertex meeting it. CGAL's corefinement would
-// make two intersection points at one position there (and fails); nullopt when there is none.
-std::optional<ExactPoint> TouchedPinch(const ExactSurface& s, const std::vector<char>& twin, const ExactSurface& other);
+// make two intersection points at one position there unless told of the copies.
+bool TouchedPinch(const ExactSurface& s, const std::vector<char>& twin, const ExactSurface& other);
 
 // The closed 2-manifold surface bounding a regularized face set. Positions are welded
 // exactly; an edge with 2k faces (k > 1: sheets touching along it) is split: its faces,
 // sorted by angle around it, are paired across the solid wedges (each face with its
 // neighbour on its inner side), and each vertex gets one copy per fan of faces around it.
 // The result is 2-manifold by its indices, with distinct vertices at the same position where
-// the solid touches itself. GeometryError when the faces do not bound a volume (an edge with
-// an odd count, inconsistent directions, coincident faces), or when two sheets touch along an
-// edge whose ends are joined (the split would need a zero-length edge).
+// the solid touches itself; where two sheets touch along an edge whose ends are joined, the
+// edge is split at its midpoint (one copy per sheet). GeometryError when the faces do not bound
+// a volume (an edge with an odd count, inconsistent directions, coincident faces).
 ExactSurface BuildSheets(const ExactArrays& faces);
 
 // True when a vertex of `s` is shared by more than one fan of faces (CGAL's corefinement
@@ -50,26 +53,16 @@ bool HasMultiFanVertex(const ExactSurface& s);
 // interval approximations, which equal values share once coordinates are flattened.
 std::vector<char> CoincidentVertices(const ExactSurface& s);
 
-// An operand (0: the first, 1: the second) that touches itself where the other's surface
-// passes, and where.
-struct PinchConflict {
-  int operand = 0;
-  ExactPoint where;
-};
-std::optional<PinchConflict> FindPinchConflict(const ExactSurface& a, const ExactSurface& b);
-// Throws the GeometryError that names the conflict.
-[[noreturn]] void RefusePinch(BooleanOp op, const PinchConflict& c);
+// True when `a` or `b` touches itself where the other's surface passes (TouchedPinch): CGAL's
+// corefine_and_compute_* cannot take that; boolean.cpp then corefines with CoincidentFeatures.
+bool PinchConflict(const ExactSurface& a, const ExactSurface& b);
 
-// The corefined result of `op` (CGAL's, or CorefineTouching's where CGAL refuses), before
-// flattening and coplanar merging (boolean.cpp). RefusePinch on a conflict.
-ExactSurface CorefineUnmerged(BooleanOp op, const Solid& a, const Solid& b);
-// Constructed coordinates replaced by exact leaves (boolean.cpp).
-void Flatten(ExactSurface& s);
-
-// op(a, b) where operand c.operand touches itself where the other's surface passes, computed
-// over that operand's shells (touching_boolean.cpp): a union adds them one at a time, a
-// difference or intersection joins the per-shell results. RefusePinch when the operand is one
-// shell, has a cavity, or the shells conflict again.
-Solid BooleanByComponents(BooleanOp op, const Solid& a, const Solid& b, const PinchConflict& c);
+// The coincident vertices of `s` (groups of copies at one position) and its edges at one
+// position (whether their ends are copies or shared), in the form PMP::corefine takes them
+// (named parameter non_manifold_feature_map): corefinement then makes one intersection node
+// per feature, shared by its copies (touching_boolean.cpp). The map refers to `s`'s current
+// vertices and edges: build it on the surface that is corefined, right before.
+using CoincidentFeatureMap = CGAL::Polygon_mesh_processing::Non_manifold_feature_map<ExactSurface>;
+CoincidentFeatureMap CoincidentFeatures(ExactSurface& s);
 
 }  // namespace gestalt::internal
