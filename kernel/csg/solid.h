@@ -74,9 +74,8 @@ class Solid {
 // exactly by CGAL's corefinement with Epeck; coplanar triangles of the result are merged into
 // as few as its planar faces need. Touching faces merge, solids that only touch intersect to
 // the empty solid; a result touching itself along an edge or in a vertex is a Solid with the
-// contact duplicated. GeometryError, naming the point, where an operand touches itself in one
-// shell exactly where the other's surface passes, or where a contact edge would be joined at
-// both ends (kernel/csg/README.md, "Touching in a point or along an edge").
+// contact duplicated (kernel/csg/README.md, "Touching in a point or along an edge"), and such
+// a Solid is an operand like any other.
 Solid Union(const Solid& a, const Solid& b);
 Solid Intersection(const Solid& a, const Solid& b);
 Solid Difference(const Solid& a, const Solid& b);
