@@ -88,6 +88,25 @@ void ExpectSameMesh(const Mesh& a, const Mesh& b) {
   EXPECT_EQ(a.faceIds, b.faceIds);
 }
 
+// Booleans through the touching path (kernel/csg/README.md, "Touching in a point or along an
+// edge"): one shell touching itself under a cutter, an edge contact joined at both ends (split
+// at its midpoint), tangent spheres cut through their contact point; each input optionally
+// relisted.
+std::vector<Solid> TouchingResults(bool relist) {
+  auto box = [&](const Vec3& lo, const Vec3& hi) {
+    const Mesh m = Box(hi - lo).Transformed(Transform::Translate(lo));
+    return Solid(relist ? Relisted(m) : m);
+  };
+  const Solid step = box({0, 0, 0}, {1, 1, 1}) + box({0, 0, 1}, {2, 2, 2}) + box({1, 1, 0}, {2, 2, 1});
+  const Solid pinched = box({0, 0, 0}, {2, 2, 3}) - box({1, 0, 1}, {2, 1, 2}) - box({0, 1, 1}, {1, 2, 2});
+  const Mesh sphere = OpenScadSphere(1.0, {.fn = 10});
+  const Solid a(relist ? Relisted(sphere) : sphere);
+  const Solid tangent = a + a.Transformed(Transform::Translate({2, 0, 0}));
+  return {step - box({0, 0, -1}, {2, 2, 0.5}), step + box({0.5, 0.5, -0.5}, {1.5, 1.5, 0.5}), pinched,
+          pinched & box({0.5, 0.5, 1.25}, {1.5, 1.5, 1.75}), tangent - box({1, -2, -2}, {4, 2, 2}),
+          tangent + box({0.5, -0.5, -0.5}, {1.5, 0.5, 0.5})};
+}
+
 TEST(CsgDeterminism, SphereMinusCylindersTwiceGivesTheSameMesh) {
   // Given the same difference evaluated twice, with unrelated allocations in between,
   // then both meshes are identical, triangle for triangle.
@@ -134,6 +153,22 @@ TEST(CsgDeterminism, SphereUnionSerialAndParallelGiveTheSameMesh) {
   const Mesh again = SphereGrid(2, 16, false).ToMesh();
   ExpectSameMesh(serial, parallel);
   ExpectSameMesh(serial, again);
+}
+
+TEST(CsgDeterminism, TouchingBooleansTwiceAndRelistedGiveTheSameMesh) {
+  // Given booleans whose operands or results touch themselves, evaluated twice (unrelated
+  // allocations in between) and with every input's vertices and triangles relisted, then the
+  // meshes are identical, coincident vertices included.
+  const std::vector<Solid> first = TouchingResults(false);
+  std::vector<std::vector<char>> noise;
+  for (int i = 0; i < 100; ++i) noise.emplace_back(std::size_t(2000 + 37 * i));
+  const std::vector<Solid> second = TouchingResults(false);
+  const std::vector<Solid> relisted = TouchingResults(true);
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    SCOPED_TRACE(k);
+    ExpectSameMesh(first[k].ToMesh(), second[k].ToMesh());
+    ExpectSameMesh(first[k].ToMesh(), relisted[k].ToMesh());
+  }
 }
 
 }  // namespace
