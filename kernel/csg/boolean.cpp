@@ -122,8 +122,7 @@ ExactSurface CorefineTouching(Op op, const Solid& a, const Solid& b) {
   ExactSurface sb = b.Exact()->surface;
   IdVisitor visitor = MakeVisitor(sa, sb);
   const CoincidentFeatureMap fa = CoincidentFeatures(sa), fb = CoincidentFeatures(sb);
-  PMP::corefine(sa, sb, CGAL::parameters::visitor(visitor).non_manifold_feature_map(fa).edge_is_constrained_map(IntersectionEdges(sa)),
-                CGAL::parameters::non_manifold_feature_map(fb).edge_is_constrained_map(IntersectionEdges(sb)));
+  PMP::corefine(sa, sb, CGAL::parameters::visitor(visitor).non_manifold_feature_map(fa), CGAL::parameters::non_manifold_feature_map(fb));
   return BuildSheets(SelectRegularizedFaces(op, sa, sb));
 }
 

@@ -2,9 +2,8 @@
 //
 // Used where CGAL's corefine_and_compute_* refuses because its output would not be a
 // 2-manifold (the operands touch along an edge or in a vertex): the surfaces are corefined
-// without output (PMP::corefine), so no face of one crosses the other's surface, and each patch
-// (faces connected across edges that corefinement did not mark as intersection edges: they lie
-// on one side) is classified by a point strictly inside one of its faces (its centroid, exact):
+// without output (PMP::corefine), so no face of one crosses the other's surface, and each face
+// is classified by a point strictly inside it (its centroid, exact):
 //   outside / inside the other solid (Side_of_triangle_mesh: exact ray parity with Epeck),
 //   or on its surface, then with the same or the opposite orientation as the other surface's
 //   face there (the face of the other surface that contains the centroid, found with an AABB
@@ -21,7 +20,6 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <algorithm>
-#include <numeric>
 #include <vector>
 
 #include "kernel/core/error.h"
@@ -77,27 +75,6 @@ class Classifier {
   std::vector<FaceIndex> hits_;
 };
 
-// Per face index: the root face of its patch (faces connected across edges not marked as
-// intersection edges); every face its own patch when the surface has no marks.
-std::vector<std::uint32_t> Patches(const ExactSurface& s) {
-  std::vector<std::uint32_t> parent(s.num_faces());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto [marked, hasMarks] = s.property_map<ExactSurface::Edge_index, bool>(kIntersectionProperty);
-  if (!hasMarks) return parent;
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (ExactSurface::Edge_index e : s.edges()) {
-    const ExactSurface::Halfedge_index h = s.halfedge(e), o = s.opposite(h);
-    if (marked[e] || s.is_border(h) || s.is_border(o)) continue;
-    const std::uint32_t a = find(s.face(h).idx()), b = find(s.face(o).idx());
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-  for (std::uint32_t& p : parent) p = find(p);
-  return parent;
-}
-
 bool Keep(BooleanOp op, bool first, Side side) {
   switch (op) {
     case BooleanOp::kUnion: return side == Side::kOutside || (first && side == Side::kOnSame);
@@ -115,12 +92,8 @@ void AppendKept(BooleanOp op, bool first, const ExactSurface& s, const ExactSurf
   auto [planes, hasPlanes] = s.property_map<FaceIndex, std::uint32_t>(kPlaneProperty);
   std::vector<std::uint32_t> index(s.num_vertices(), UINT32_MAX);
   const bool reverse = op == BooleanOp::kDifference && !first;
-  const std::vector<std::uint32_t> patch = Patches(s);
-  std::vector<signed char> kept(s.num_faces(), -1);  // per patch root: -1 not classified yet
   for (FaceIndex f : s.faces()) {
-    signed char& keep = kept[patch[f.idx()]];
-    if (keep < 0) keep = Keep(op, first, classify.Classify(s, f));
-    if (!keep) continue;
+    if (!Keep(op, first, classify.Classify(s, f))) continue;
     Triangle t;
     int k = 0;
     for (ExactSurface::Vertex_index v : CGAL::vertices_around_face(s.halfedge(f), s)) {

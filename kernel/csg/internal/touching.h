@@ -26,17 +26,7 @@ enum class BooleanOp { kUnion, kIntersection, kDifference };
 // (difference: the first operand's opposite ones). Faces of `b` kept by a difference are
 // reversed. Face ids and plane classes are carried as they are (the corefinement visitor
 // numbers b's classes after a's).
-// Faces of one patch (connected across edges that are not in IntersectionEdges, when the
-// surfaces carry that map) lie on one side, so one face per patch is classified, as CGAL's
-// own booleans do.
 ExactArrays SelectRegularizedFaces(BooleanOp op, const ExactSurface& a, const ExactSurface& b);
-
-// The edge map, added (all false) when missing, in which PMP::corefine marks the edges on
-// the intersection of the two surfaces (named parameter edge_is_constrained_map).
-inline constexpr const char* kIntersectionProperty = "e:gestalt_intersection";
-inline ExactSurface::Property_map<ExactSurface::Edge_index, bool> IntersectionEdges(ExactSurface& s) {
-  return s.add_property_map<ExactSurface::Edge_index, bool>(kIntersectionProperty, false).first;
-}
 
 // Where the surface `s`, which touches itself at its coincident vertices (`twin`, from
 // CoincidentVertices), is touched there by `other`'s surface: a coincident vertex on `other`'s
