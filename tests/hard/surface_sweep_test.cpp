@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -82,7 +83,9 @@ std::vector<Vec3> SidePoints(const Mesh& m) {
 // A tube of radius r about a path, measured both ways against the exact tube: a point's
 // distance from it is |dist(point, path) − r| (whatever the frames).
 void ExpectTubeWithinBound(const Nurbs<3>& path, double r, const SweepOptions& o, const char* what) {
+  const auto t0 = std::chrono::steady_clock::now();
   const Tessellated t = Sweep(Circle(Vec2(0, 0), r), path, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // dist(point, path): the exact closest point on the polynomial pieces next to the nearest of
   // 64 samples per piece (the path's pieces are polynomial: unit weights).
   std::vector<Bezier<3>> pieces;
@@ -127,8 +130,8 @@ void ExpectTubeWithinBound(const Nurbs<3>& path, double r, const SweepOptions& o
     }
   double surfaceToMesh = 0.0;
   for (double d : PointDistances(exact, t.mesh)) surfaceToMesh = std::max(surfaceToMesh, d);
-  std::printf("%-24s tol %.0e triangles %7zu bound %.3e mesh->surf %.3e surf->mesh %.3e\n", what, o.tolerance.chordal,
-              t.mesh.TriangleCount(), t.chordalError, meshToSurface, surfaceToMesh);
+  std::printf("%-24s tol %.0e triangles %7zu time %.3f s bound %.3e mesh->surf %.3e surf->mesh %.3e\n", what,
+              o.tolerance.chordal, t.mesh.TriangleCount(), seconds, t.chordalError, meshToSurface, surfaceToMesh);
   EXPECT_LE(t.chordalError, o.tolerance.chordal) << what;
   EXPECT_LE(meshToSurface, t.chordalError) << what;
   EXPECT_LE(surfaceToMesh, t.chordalError) << what;
@@ -181,7 +184,10 @@ TEST(SurfaceSweep, SquareAlongHelixAgainstAnalyticFrames) {
   auto frenetB = [&](double t) { return Vec3(Vec3(-std::sin(t), std::cos(t), kPitch).normalized().cross(frenetN(t))); };
   for (FrameMethod fm : {FrameMethod::kFrenet, FrameMethod::kRotationMinimizing}) {
     for (double tol : {1e-2, 1e-3}) {
-      const Tessellated t = Sweep(square, HelixPath(), {.tolerance = Tolerance::Chordal(tol), .frames = fm, .checkSelfIntersection = false});
+      const Nurbs<3> helix = HelixPath();
+      const auto t0 = std::chrono::steady_clock::now();
+      const Tessellated t = Sweep(square, helix, {.tolerance = Tolerance::Chordal(tol), .frames = fm, .checkSelfIntersection = false});
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const Mesh& m = t.mesh;
       const std::size_t n = 4, rings = m.positions.size() / n;
       ASSERT_EQ(rings * n, m.positions.size());
@@ -221,8 +227,8 @@ TEST(SurfaceSweep, SquareAlongHelixAgainstAnalyticFrames) {
         }
       double surfaceToMesh = 0.0;
       for (double x : PointDistances(exactPts, m)) surfaceToMesh = std::max(surfaceToMesh, x);
-      std::printf("square helix %-7s tol %.0e triangles %6zu bound %.3e parameter-wise %.3e surf->mesh %.3e\n",
-                  fm == FrameMethod::kFrenet ? "Frenet" : "RMF", tol, m.TriangleCount(), t.chordalError, dev, surfaceToMesh);
+      std::printf("square helix %-7s tol %.0e triangles %6zu time %.3f s bound %.3e parameter-wise %.3e surf->mesh %.3e\n",
+                  fm == FrameMethod::kFrenet ? "Frenet" : "RMF", tol, m.TriangleCount(), seconds, t.chordalError, dev, surfaceToMesh);
       EXPECT_LE(t.chordalError, tol);
       EXPECT_LE(dev, t.chordalError);
       EXPECT_LE(surfaceToMesh, t.chordalError);
