@@ -318,7 +318,9 @@ void BindSubdivision(py::module_& m) {
         py::arg("cage"), py::arg("tolerance") = Tolerance{}, py::kw_only(), py::arg("scheme") = "catmull_clark",
         py::arg("creases") = CreaseList{},
         (std::string("The limit surface tessellated by uniform refinement to the tolerance (a Tessellated;\n"
-                     "the chordal_error is a proven bound of the distance to the exact limit surface, both ways).\n") + kSchemeDoc).c_str());
+                     "the chordal_error is a proven bound of the distance to the exact limit surface, both ways;\n"
+                     "angle_error is measured, infinitely sharp crease edges left out, and met by refining further\n"
+                     "unless the bound is already within 1/64 of the chordal tolerance).\n") + kSchemeDoc).c_str());
 }
 
 }  // namespace

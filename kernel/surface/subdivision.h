@@ -7,8 +7,13 @@
 // diagonal) has a PROVEN two-sided bound <= tol.chordal against the exact limit surface;
 // chordalError reports that bound (parameter-wise over each level-L face, so it bounds the
 // distance both ways; the argument is in kernel/surface/internal/subdivision_bound.h and
-// docs/SURFACES.md). The refinement is uniform, not adaptive per region; the angle tolerance is
-// not used.
+// docs/SURFACES.md). The angle tolerance (tol.angle > 0) is met as patch meshes meet it:
+// angleError is MEASURED on the result, the largest angle between the normals of two triangles
+// sharing an edge, edges on an infinitely sharp crease of the cage left out (they stay sharp in
+// the limit); while it exceeds tol.angle the next level is taken, down to a level whose proven
+// bound is within eps::kAngleRefineFloor · tol.chordal (closer, a normal still turning by more is
+// at a singular point, as a fold; angleError then reports the miss). The refinement is uniform,
+// not adaptive per region, and capped at level 9.
 #pragma once
 
 #include <cstdint>

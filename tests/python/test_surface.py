@@ -161,6 +161,12 @@ def test_cube_refined_to_level_3_has_386_vertices():
     assert np.all(pos > 0) and np.all(pos < 1)
     limit = gestalt.subdivision_limit(cube, gestalt.Tolerance.chordal_only(1e-3))
     assert gestalt.validate(limit.mesh).valid_solid and limit.chordal_error <= 1e-3
+    # A 5 degree limit at a loose chordal tolerance: more triangles than the chord alone asks,
+    # and the reported angle (the largest between neighbouring facet normals) within it.
+    loose = gestalt.subdivision_limit(cube, gestalt.Tolerance.chordal_only(1e-2))
+    angled = gestalt.subdivision_limit(cube, gestalt.Tolerance(chordal=1e-2, angle=math.radians(5)))
+    assert angled.mesh.triangle_count > loose.mesh.triangle_count
+    assert 0 < angled.angle_error <= math.radians(5) < loose.angle_error
     with pytest.raises(gestalt.InvalidInput):
         gestalt.refine(cube, 1, scheme="loop")  # quads under Loop
 

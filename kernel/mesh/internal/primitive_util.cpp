@@ -99,7 +99,7 @@ int AngleSegments(double angle, const char* where) {
   return n;
 }
 
-double MaxNormalAngle(const Mesh& mesh) {
+double MaxNormalAngle(const Mesh& mesh, const std::vector<std::uint64_t>& featureEdges) {
   std::vector<Vec3> normals;
   normals.reserve(mesh.triangles.size());
   for (const Triangle& t : mesh.triangles) {
@@ -117,8 +117,7 @@ double MaxNormalAngle(const Mesh& mesh) {
   for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
     for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
-      sides.push_back({(std::uint64_t(a) << 32) | b, f});
+      sides.push_back({EdgeKey(t[k], t[(k + 1) % 3]), f});
     }
   }
   std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.edge < y.edge; });
@@ -127,6 +126,7 @@ double MaxNormalAngle(const Mesh& mesh) {
     if (sides[k].edge != sides[k + 1].edge) continue;
     const std::uint32_t f = sides[k].face, g = sides[k + 1].face;
     if (!mesh.faceIds.empty() && mesh.faceIds[f] != mesh.faceIds[g]) continue;
+    if (std::binary_search(featureEdges.begin(), featureEdges.end(), sides[k].edge)) continue;
     worst = std::max(worst, std::atan2(normals[f].cross(normals[g]).norm(), normals[f].dot(normals[g])));
   }
   return worst;

@@ -1,5 +1,10 @@
-// Helpers shared by the primitive tessellators (primitives.cpp, primitives_sphere.cpp).
+// Helpers shared by the primitive tessellators (primitives.cpp, primitives_sphere.cpp; the
+// measured angle also by kernel/surface/subdivision.cpp).
 #pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
 
 #include "kernel/core/tolerance.h"
 #include "kernel/mesh/mesh.h"
@@ -28,7 +33,13 @@ int AngleSegments(double angle, const char* where);
 // Largest angle (radians) between the normals of two triangles sharing an edge and carrying
 // the same faceId (edges between different faceIds are feature edges of the exact shape, not
 // tessellation error). Exact over the mesh, not sampled; uses atan2 so coplanar pairs give 0.
-double MaxNormalAngle(const Mesh& mesh);
+// `featureEdges` (sorted keys EdgeKey(a, b)) are left out as well.
+double MaxNormalAngle(const Mesh& mesh, const std::vector<std::uint64_t>& featureEdges = {});
+
+// The key of the undirected edge {a, b}: (lower << 32) | upper.
+inline std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+}
 
 // (cos, sin) of 2 pi i / n, reduced to the first octant so that the quarter points are exact
 // ((1, 0), (0, 1), ...) and points symmetric about the axes or the diagonals are exactly so.
