@@ -1,6 +1,6 @@
 // The Menger sponge by CSG: a cube minus the bars of every level (DESIGN.md, STYLE.md: the
-// genus is the invariant Manifold's tests assert: 1:5, 2:81, 3:1409, 4:26433). Level 4 is in
-// bench/csg_bench.cpp (too slow for the CI budget).
+// genus is the invariant Manifold's tests assert: 1:5, 2:81, 3:1409, 4:26433). Level 4 is its
+// own test (~75 s and 670 MB on a quiet machine here) so ctest runs it beside the others.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -41,22 +41,28 @@ CsgTree Sponge(int level) {
   return CsgTree::Difference(CsgTree::Leaf(cube), std::move(bars));
 }
 
+void ExpectSponge(int level, long genus) {
+  SCOPED_TRACE(level);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Solid s = Sponge(level).Evaluate();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Mesh& m = s.ToMesh();
+  const Topology topo = ComputeTopology(m);
+  EXPECT_EQ(topo.genus, genus);
+  EXPECT_EQ(topo.components, 1u);
+  EXPECT_TRUE(Validate(m).ValidSolid());
+  // 20 of 27 sub-cubes remain at each level.
+  EXPECT_DOUBLE_EQ(s.Volume(), std::pow(20.0, level));
+  std::printf("  Menger level %d: %zu triangles, %.3f s\n", level, m.TriangleCount(), seconds);
+}
+
 TEST(CsgMenger, GenusAndVolumeToLevel3) {
   const long genus[] = {0, 5, 81, 1409};
-  for (int level = 1; level <= 3; ++level) {
-    SCOPED_TRACE(level);
-    const auto t0 = std::chrono::steady_clock::now();
-    const Solid s = Sponge(level).Evaluate();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const Mesh& m = s.ToMesh();
-    const Topology topo = ComputeTopology(m);
-    EXPECT_EQ(topo.genus, genus[level]);
-    EXPECT_EQ(topo.components, 1u);
-    EXPECT_TRUE(Validate(m).ValidSolid());
-    // 20 of 27 sub-cubes remain at each level.
-    EXPECT_DOUBLE_EQ(s.Volume(), std::pow(20.0, level));
-    std::printf("  Menger level %d: %zu triangles, %.3f s\n", level, m.TriangleCount(), seconds);
-  }
+  for (int level = 1; level <= 3; ++level) ExpectSponge(level, genus[level]);
+}
+
+TEST(CsgMenger, GenusAndVolumeAtLevel4) {
+  ExpectSponge(4, 26433);
 }
 
 }  // namespace
