@@ -1,11 +1,14 @@
-"""FreeCAD's booleans (OpenCASCADE, exact B-rep) on issue 4's CSG benchmark parts, beside
-gestalt's bench_csg in the same run.
+"""Issue 4's CSG benchmark parts in one run by all three programs: FreeCAD's booleans
+(OpenCASCADE, exact B-rep, in this interpreter), gestalt (bench/csg_bench.cpp, run as a child)
+and, where `openscad` is installed, OpenSCAD 2021.01 (bench_csg --openscad runs it on the same
+parts: wall time of `openscad -o x.stl`, 120 s limit).
 
 Run with FreeCAD's interpreter:
   freecadcmd bench/freecad_csg.py
 Environment:
   GESTALT_CSG_BENCH   bench_csg to run for our figures (default build/bench/bench_csg); its
                       rows are matched to these cases by name; GESTALT_CSG_BENCH=none skips it
+  GESTALT_CSG_OPENSCAD=0  leaves OpenSCAD out (default: run it when `openscad` is on PATH)
   GESTALT_CSG_1000=1  adds the union of 1000 spheres (FreeCAD needs ~15 s; bench_csg --1000)
   GESTALT_CSG_RUNS    best of (default 1)
   GESTALT_CSG_MESH=1  also tessellates FreeCAD's result at the chordal error of OpenSCAD's $fn
@@ -18,6 +21,7 @@ radius 10 and height 2 with 48 box teeth, minus 6 holes and an axle hole).
 """
 import math
 import os
+import shutil
 import subprocess
 import time
 
@@ -28,6 +32,7 @@ V = FreeCAD.Vector
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BENCH = os.environ.get("GESTALT_CSG_BENCH", os.path.join(REPO, "build", "bench", "bench_csg"))
 RUNS = int(os.environ.get("GESTALT_CSG_RUNS", "1"))
+OPENSCAD = os.environ.get("GESTALT_CSG_OPENSCAD", "1") == "1" and shutil.which("openscad") is not None
 Z = V(0, 0, 1)
 
 
@@ -85,7 +90,7 @@ CASES += [("union of %d spheres, $fn=%d" % (n ** 3, fn), (lambda n=n: spheres(n)
           for n, fn in ((3, 16), (3, 32), (5, 16), (5, 32))]
 if os.environ.get("GESTALT_CSG_1000") == "1":
     CASES.append(("union of 1000 spheres, $fn=16", lambda: spheres(10), sagitta(1.0, 16)))
-CASES += [("Menger sponge, level 3", lambda: sponge(3), 0.01), ("gear, 48 teeth, 7 holes, $fn=64", gear, sagitta(1.5, 64))]
+CASES += [("Menger sponge, level 3", lambda: sponge(3), 0.01), ("gear, 48 teeth, 7 holes", gear, sagitta(1.5, 64))]
 
 
 def best(f):
@@ -98,29 +103,41 @@ def best(f):
 
 
 def ours():
-    """{case name: seconds} from one bench_csg run (its rows: | name | 0.123 s | ...)."""
+    """{case name: (gestalt seconds, OpenSCAD cell)} from one bench_csg run; its rows are
+    | name | 0.123 s | 0.120 s | triangles | peak MB | valid | openscad: "1.01 s  46 MB  3x",
+    "> 120 s (timeout), > 9x" or "-"."""
     if BENCH == "none" or not os.path.exists(BENCH):
         return {}
-    args = [BENCH] + (["--1000"] if os.environ.get("GESTALT_CSG_1000") == "1" else [])
+    args = [BENCH] + (["--1000"] if os.environ.get("GESTALT_CSG_1000") == "1" else []) + (["--openscad"] if OPENSCAD else [])
     text = subprocess.run(args, check=True, capture_output=True, text=True).stdout
     rows = {}
     for line in text.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) >= 2 and cells[1].endswith(" s"):
+        if len(cells) >= 7 and cells[1].endswith(" s"):
             try:
-                rows[cells[0]] = float(cells[1][:-2])
+                rows[cells[0]] = (float(cells[1][:-2]), cells[6])
             except ValueError:
                 pass
     return rows
 
 
+def openscad_seconds(cell):
+    """OpenSCAD's wall seconds from bench_csg's cell, or (limit, True) where it timed out."""
+    words = cell.split()
+    if not words or words[0] == "-":
+        return None, False
+    if words[0] == ">":
+        return float(words[1]), True
+    return float(words[0]), False
+
+
 def main():
     gestalt = ours()
-    print("FreeCAD %s (OpenCASCADE booleans on the exact B-rep), best of %d; gestalt: %s" % (
-        ".".join(FreeCAD.Version()[:3]), RUNS, BENCH if gestalt else "not run"))
-    print("| %-34s | %10s | %10s | %9s | %14s | %10s | %10s |" % (
-        "case", "boolean s", "+ mesh s", "triangles", "volume", "gestalt s", "freecad/us"))
-    print("|%s|" % "|".join("-" * w for w in (36, 12, 12, 11, 16, 12, 12)))
+    print("FreeCAD %s (OpenCASCADE booleans on the exact B-rep), best of %d; gestalt: %s; OpenSCAD: %s" % (
+        ".".join(FreeCAD.Version()[:3]), RUNS, BENCH if gestalt else "not run", "run by bench_csg" if OPENSCAD else "not run"))
+    print("| %-34s | %10s | %10s | %9s | %14s | %10s | %12s | %10s | %11s |" % (
+        "case", "freecad s", "+ mesh s", "triangles", "volume", "gestalt s", "openscad s", "freecad/us", "openscad/us"))
+    print("|%s|" % "|".join("-" * w for w in (36, 12, 12, 11, 16, 12, 14, 12, 13)))
     for name, build, chordal in CASES:
         t, shape = best(build)
         facets, mesh_s = [], float("nan")
@@ -128,12 +145,15 @@ def main():
             t0 = time.perf_counter()
             _, facets = shape.tessellate(chordal)
             mesh_s = time.perf_counter() - t0
-        ours_s = gestalt.get(name)
+        ours_s, scad_cell = gestalt.get(name, (None, "-"))
+        scad_s, timed_out = openscad_seconds(scad_cell)
+        more = "> " if timed_out else ""
+        scad = "%12s" % ("%s%.2f" % (more, scad_s) if scad_s else "-")
         ratio = "%10.1f" % (t / ours_s) if ours_s else "%10s" % "-"
-        print("| %-34s | %10.3f | %10.3f | %9d | %14.8f | %10s | %s |" % (
-            name, t, t + mesh_s, len(facets), shape.Volume, "%10.3f" % ours_s if ours_s else "-", ratio))
+        scad_ratio = "%11s" % ("%s%.1f" % (more, scad_s / ours_s) if ours_s and scad_s else "-")
+        print("| %-34s | %10.3f | %10.3f | %9d | %14.8f | %10s | %s | %s | %s |" % (
+            name, t, t + mesh_s, len(facets), shape.Volume, "%10.3f" % ours_s if ours_s else "-", scad, ratio, scad_ratio))
         print(flush=True, end="")
         assert shape.isValid(), name
-
 
 main()
