@@ -107,30 +107,27 @@ std::vector<Solid> TouchingResults(bool relist) {
           tangent + box({0.5, -0.5, -0.5}, {1.5, 0.5, 0.5})};
 }
 
-TEST(CsgDeterminism, SphereMinusCylindersTwiceGivesTheSameMesh) {
-  // Given the same difference evaluated twice, with unrelated allocations in between,
-  // then both meshes are identical, triangle for triangle.
-  const Mesh first = SphereMinusCylinders(32).ToMesh();
+// Given the same part evaluated twice, with unrelated allocations of `noiseBytes` and up in
+// between (other memory addresses), then both meshes are identical, triangle for triangle.
+template <typename Build>
+void ExpectTwiceTheSame(Build build, std::size_t noiseBytes) {
+  const Mesh first = build().ToMesh();
   std::vector<std::vector<char>> noise;
-  for (int i = 0; i < 100; ++i) noise.emplace_back(std::size_t(1000 + 37 * i));
-  const Mesh second = SphereMinusCylinders(32).ToMesh();
+  for (std::size_t i = 0; i < 100; ++i) noise.emplace_back(noiseBytes + 37 * i);
+  const Mesh second = build().ToMesh();
   ExpectSameMesh(first, second);
+}
+
+TEST(CsgDeterminism, SphereMinusCylindersTwiceGivesTheSameMesh) {
+  ExpectTwiceTheSame([] { return SphereMinusCylinders(32); }, 1000);
 }
 
 TEST(CsgDeterminism, PlateWithTeethAndHolesTwiceGivesTheSameMesh) {
-  const Mesh first = Plate().ToMesh();
-  std::vector<std::vector<char>> noise;
-  for (int i = 0; i < 100; ++i) noise.emplace_back(std::size_t(5000 + 37 * i));
-  const Mesh second = Plate().ToMesh();
-  ExpectSameMesh(first, second);
+  ExpectTwiceTheSame([] { return Plate(); }, 5000);
 }
 
 TEST(CsgDeterminism, WheelTwiceGivesTheSameMesh) {
-  const Mesh first = Wheel(16).ToMesh();
-  std::vector<std::vector<char>> noise;
-  for (int i = 0; i < 100; ++i) noise.emplace_back(std::size_t(3000 + 37 * i));
-  const Mesh second = Wheel(16).ToMesh();
-  ExpectSameMesh(first, second);
+  ExpectTwiceTheSame([] { return Wheel(16); }, 3000);
 }
 
 TEST(CsgDeterminism, TheResultDependsOnTheGeometryNotOnTheOrderOfTheInputTriangles) {
