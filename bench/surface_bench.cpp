@@ -9,8 +9,9 @@
 // torus: a 3 x 3 barycentric grid) to the exact surface: torus analytically, vase in the
 // meridian plane (closest point on the profile or the rim's cap), teapot by Newton from the point's
 // parameters in its cell to a surface point (an upper estimate of the distance: the distance to
-// one surface point), subdivision by MeasureLimitMesh (exact limit points 2 levels finer, 1 at
-// 1e-4, and the mesh points' distance to them joined into triangles).
+// one surface point), subdivision by MeasureLimitMesh (exact limit points 2 levels finer than
+// the mesh's triangle count's uniform level, 1 at 1e-4, and the mesh points' distance to them
+// joined into triangles).
 // Usage: bench_surface [teapot.bpt] [--subdivision-only]
 #include <chrono>
 #include <cmath>
@@ -223,16 +224,21 @@ int main(int argc, char** argv) {
     PolygonMesh cube;
     for (int i = 0; i < 8; ++i) cube.positions.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
     cube.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    // Stops at 1e-4 (level 8, 786k triangles): 1e-5 needs level 10 (12.6M triangles), and the
-    // reference two levels finer.
+    // Stops at 1e-4 (level 9, 3.1M triangles, its reference level 10, MeasureLimitMesh's
+    // finest): below it the reference would have to be finer still.
     Header("Catmull-Clark limit surface of the unit cube (uniform level from the tolerance; bound proven)");
     for (double tol : tols) {
       if (tol < 1e-4) break;
       Tessellated r;
       const double t = BestOf3([&] { r = SubdivisionLimit(cube, Tolerance::Chordal(tol)); });
-      const LimitDeviation d = MeasureLimitMesh(cube, r.mesh, tol < 1e-3 ? 1 : 2);
-      std::printf("%-9g %10zu %10.3f %11.3e %13.3e %13.3e\n  (level %d, measured/bound %.2f)\n", tol, r.mesh.TriangleCount(), t,
-                  r.chordalError, d.surfaceToMesh, d.meshToSurface, d.level,
+      // The reference: the level whose uniform mesh (12 · 4^L triangles) has at least the
+      // mesh's count, 2 levels finer (1 at 1e-4).
+      int level = 0;
+      while ((std::size_t{12} << (2 * level)) < r.mesh.TriangleCount()) ++level;
+      const int reference = level + (tol < 1e-3 ? 1 : 2);
+      const LimitDeviation d = MeasureLimitMesh(cube, r.mesh, reference);
+      std::printf("%-9g %10zu %10.3f %11.3e %13.3e %13.3e\n  (reference level %d, measured/bound %.2f)\n", tol, r.mesh.TriangleCount(), t,
+                  r.chordalError, d.surfaceToMesh, d.meshToSurface, reference,
                   std::max(d.surfaceToMesh, d.meshToSurface) / r.chordalError);
     }
   }

@@ -84,20 +84,16 @@ std::vector<LimitPoint> LimitPoints(const PolygonMesh& cage, int level, const Su
   return internal::LimitOfLastLevel(internal::BuildRefined(cage, level, options));
 }
 
-LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int finer, const SubdivisionOptions& options) {
-  LimitDeviation d;
-  for (d.level = 1; d.level <= 10; ++d.level) {
-    if (Refine(cage, d.level, options).positions.size() >= mesh.positions.size()) break;
-  }
-  if (finer < 1 || d.level + finer > 12) throw InvalidInput("MeasureLimitMesh: level + finer must be in 2..12");
-  const Refined r = internal::BuildRefined(cage, d.level + finer, options);
-  if (static_cast<std::size_t>(r.refiner->GetLevel(d.level).GetNumVertices()) != mesh.positions.size()) {
-    throw InvalidInput("MeasureLimitMesh: the mesh is not a limit mesh of the cage");
-  }
+LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int referenceLevel, const SubdivisionOptions& options) {
+  if (referenceLevel < 1 || referenceLevel > 10) throw InvalidInput("MeasureLimitMesh: referenceLevel must be in 1..10");
+  mesh.CheckIndices("MeasureLimitMesh");
+  if (mesh.Empty()) throw InvalidInput("MeasureLimitMesh: the mesh has no triangles");
+  const Refined r = internal::BuildRefined(cage, referenceLevel, options);
   const std::vector<LimitPoint> limit = internal::LimitOfLastLevel(r);
   std::vector<Vec3> exact(limit.size());
   for (std::size_t v = 0; v < limit.size(); ++v) exact[v] = limit[v].position;
-  const Mesh fineMesh = LevelMesh(r, d.level + finer, exact).Triangulated();
+  const Mesh reference = LevelMesh(r, referenceLevel, exact).Triangulated();
+  LimitDeviation d;
   for (double x : PointDistances(exact, mesh)) d.surfaceToMesh = std::max(d.surfaceToMesh, x);
   // Points on the mesh: a barycentric grid of 4 steps per edge on every triangle.
   std::vector<Vec3> onMesh;
@@ -107,7 +103,7 @@ LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int f
         const double a = i / 4.0, b = j / 4.0;
         onMesh.push_back((1 - a - b) * mesh.positions[t[0]] + a * mesh.positions[t[1]] + b * mesh.positions[t[2]]);
       }
-  for (double x : PointDistances(onMesh, fineMesh)) d.meshToSurface = std::max(d.meshToSurface, x);
+  for (double x : PointDistances(onMesh, reference)) d.meshToSurface = std::max(d.meshToSurface, x);
   return d;
 }
 

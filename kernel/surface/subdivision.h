@@ -58,19 +58,23 @@ struct LimitPoint {
 // The limit points of the vertices of the level-`level` mesh, in its vertex order.
 std::vector<LimitPoint> LimitPoints(const PolygonMesh& cage, int level, const SubdivisionOptions& options = {});
 
-// A limit mesh (SubdivisionLimit's: the vertices of some level L at their limit points, its
-// faces triangulated) measured against the exact limit surface both ways: surfaceToMesh the
-// largest distance of the exact limit points of the vertices `finer` levels below L from the
-// mesh; meshToSurface the largest distance of points on the mesh (a barycentric grid, 4 steps
-// per edge, on every triangle) from those exact limit points joined into triangles (that
-// reference's own deviation is of the order of 4^-finer of the mesh's). InvalidInput if the
-// mesh has not the vertex count of a level of the cage, or level + finer > 12.
+// Any mesh of the limit surface (SubdivisionLimit's, adaptive or not) measured against a
+// reference for the exact limit: the cage refined uniformly to `referenceLevel` with every
+// vertex at its exact limit point (OpenSubdiv's limit masks). surfaceToMesh: the largest
+// distance of those exact limit points from the mesh; meshToSurface: the largest distance of
+// points on the mesh (a barycentric grid, 4 steps per edge, on every triangle) from the limit
+// points joined into the level's triangulated faces. Both are measured, not proven, and only
+// as good as the reference: the limit points are samples (the surface between them is not
+// seen by surfaceToMesh), and the joined reference deviates from the limit by its own chordal
+// error, about 4^-k of that of a mesh whose finest cells are k levels coarser, so take the
+// reference a couple of levels finer than the mesh's finest cells. InvalidInput for a
+// referenceLevel outside 1..10, a mesh without triangles, or a cage Refine refuses.
 struct LimitDeviation {
-  int level = 0;
   double meshToSurface = 0.0;
   double surfaceToMesh = 0.0;
 };
-LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int finer, const SubdivisionOptions& options = {});
+LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int referenceLevel,
+                                const SubdivisionOptions& options = {});
 
 // The limit surface tessellated to a tolerance (see the file comment), with vertex normals.
 Tessellated SubdivisionLimit(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options = {});

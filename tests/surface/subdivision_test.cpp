@@ -13,16 +13,13 @@
 #include "kernel/mesh/validate.h"
 #include "kernel/surface/bicubic_patch.h"
 #include "kernel/surface/subdivision.h"
+#include "surface/subdivision_support.h"
 
 namespace gestalt {
 namespace {
 
-PolygonMesh Cube() {
-  PolygonMesh c;
-  for (int i = 0; i < 8; ++i) c.positions.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  c.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  return c;
-}
+using test::Cube;
+using test::FinestLevel;
 
 TEST(Subdivision, CubeLevel3Has386Vertices) {
   const PolygonMesh r = Refine(Cube(), 3);
@@ -87,40 +84,6 @@ TEST(Subdivision, LoopCreasesAndTolerance) {
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
 
-// A pentagonal prism: its two pentagons give valence-5 vertices after one step.
-PolygonMesh PentagonalPrism() {
-  PolygonMesh c;
-  for (int z = 0; z < 2; ++z)
-    for (int k = 0; k < 5; ++k) c.positions.emplace_back(std::cos(2 * M_PI * k / 5), std::sin(2 * M_PI * k / 5), 1.2 * z);
-  c.faces = {{4, 3, 2, 1, 0}, {5, 6, 7, 8, 9}};
-  for (std::uint32_t k = 0; k < 5; ++k) c.faces.push_back({k, (k + 1) % 5, 5 + (k + 1) % 5, 5 + k});
-  return c;
-}
-
-// A 4 x 4 grid of heights: an open sheet with boundary (valence-2 corners, valence-3 sides).
-PolygonMesh Sheet() {
-  PolygonMesh c;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) c.positions.emplace_back(i, j, 0.4 * std::sin(1.3 * i) * std::cos(0.9 * j));
-  for (std::uint32_t i = 0; i < 3; ++i)
-    for (std::uint32_t j = 0; j < 3; ++j) c.faces.push_back({4 * i + j, 4 * (i + 1) + j, 4 * (i + 1) + j + 1, 4 * i + j + 1});
-  return c;
-}
-
-PolygonMesh Octahedron() {
-  PolygonMesh c;
-  c.positions = {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
-  c.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  return c;
-}
-
-PolygonMesh Tetrahedron() {
-  PolygonMesh c;
-  c.positions = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
-  c.faces = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
-  return c;
-}
-
 struct Case {
   const char* name;
   PolygonMesh cage;
@@ -131,31 +94,50 @@ std::vector<Case> BoundCases() {
   SubdivisionOptions creased;  // the cube's top square infinitely sharp, one bottom edge semi-sharp
   creased.creases = {{4, 5, 10.0}, {5, 7, 10.0}, {7, 6, 10.0}, {6, 4, 10.0}, {0, 1, 1.5}};
   SubdivisionOptions loop{.scheme = SubdivisionScheme::kLoop};
-  return {{"cube", Cube(), {}},         {"pentagonal prism", PentagonalPrism(), {}}, {"sheet", Sheet(), {}},
-          {"creased cube", Cube(), creased}, {"Loop tetrahedron", Tetrahedron(), loop}, {"Loop octahedron", Octahedron(), loop}};
+  return {{"cube", Cube(), {}},
+          {"pentagonal prism", test::PentagonalPrism(), {}},
+          {"sheet", test::Sheet(), {}},
+          {"creased cube", Cube(), creased},
+          {"Loop tetrahedron", test::Tetrahedron(), loop},
+          {"Loop octahedron", test::Octahedron(), loop}};
 }
 
 TEST(SubdivisionBound, HoldsBothWaysAgainstTheExactLimit) {
   // Given cages with extraordinary vertices, boundaries, creases and Loop triangles, when the
   // limit is tessellated to a tolerance, then the exact limit surface (OpenSubdiv's limit
-  // points 3 levels finer, at their parameters in each face) is within the reported bound both
-  // ways, and the bound within the tolerance.
+  // points 2 levels finer than the mesh's finest cells, and the mesh's points to them joined
+  // into triangles) is within the reported bound both ways, and the bound within the tolerance.
   for (const Case& c : BoundCases()) {
     for (double tol : {3e-2, 3e-3}) {
-      const Tessellated t = SubdivisionLimit(c.cage, Tolerance::Chordal(tol), c.options);
-      const LimitDeviation d = MeasureLimitMesh(c.cage, t.mesh, 2, c.options);
-      std::printf("%-18s tol %.0e level %d triangles %7zu bound %.3e mesh->surf %.3e surf->mesh %.3e\n", c.name, tol, d.level,
-                  t.mesh.TriangleCount(), t.chordalError, d.meshToSurface, d.surfaceToMesh);
-      std::fflush(stdout);
-      EXPECT_LE(t.chordalError, tol) << c.name;
-      EXPECT_LE(d.meshToSurface, t.chordalError) << c.name;
-      EXPECT_LE(d.surfaceToMesh, t.chordalError) << c.name;
+      const test::MeasuredLimit m = test::ExpectBoundHoldsBothWays(c.name, c.cage, c.options, tol);
       // Not absurdly loose: the larger measured deviation is a sizeable part of the bound.
-      EXPECT_GE(std::max(d.meshToSurface, d.surfaceToMesh), 0.04 * t.chordalError) << c.name;
+      EXPECT_GE(std::max(m.d.meshToSurface, m.d.surfaceToMesh), 0.04 * m.t.chordalError) << c.name;
     }
   }
 }
 
+TEST(SubdivisionBound, MeasureLimitMeshRefusesBadInput) {
+  const Mesh m = SubdivisionLimit(Cube(), Tolerance::Chordal(3e-2)).mesh;
+  EXPECT_THROW(MeasureLimitMesh(Cube(), m, 0), InvalidInput);
+  EXPECT_THROW(MeasureLimitMesh(Cube(), m, 11), InvalidInput);
+  EXPECT_THROW(MeasureLimitMesh(Cube(), Mesh{}, 2), InvalidInput);
+  // Given the cage's own level-3 limit points as the mesh, when measured at reference level 3,
+  // then both distances vanish (the reference is that mesh).
+  PolygonMesh p = Refine(Cube(), 3);
+  const std::vector<LimitPoint> limit = LimitPoints(Cube(), 3);
+  for (std::size_t v = 0; v < limit.size(); ++v) p.positions[v] = limit[v].position;
+  const LimitDeviation same = MeasureLimitMesh(Cube(), p.Triangulated(), 3);
+  EXPECT_LT(std::max(same.meshToSurface, same.surfaceToMesh), 1e-12);
+  // Moved by delta along z, the distance is at most delta (a translation), and delta less the
+  // tilt of the top's centre, where the limit's normal is z by symmetry.
+  const double delta = 1e-2;
+  const Mesh moved = p.Triangulated().Transformed(Transform::Translate(Vec3(0, 0, delta)));
+  const LimitDeviation off = MeasureLimitMesh(Cube(), moved, 3);
+  for (double x : {off.meshToSurface, off.surfaceToMesh}) {
+    EXPECT_LE(x, delta * (1 + 1e-9));
+    EXPECT_GE(x, 0.99 * delta);
+  }
+}
 
 // The largest angle between the normals of two triangles sharing an edge, over the edges not
 // `excluded(a, b)`: every pair of triangles around an edge, from an edge -> triangles map.
@@ -183,99 +165,92 @@ double NeighbourNormalAngle(const Mesh& m) {
   return NeighbourNormalAngle(m, [](std::uint32_t, std::uint32_t) { return false; });
 }
 
-// The uniform level of a Catmull-Clark limit mesh of the cube: 6 · 4^L quads, 2 triangles each.
-int CubeLevel(const Mesh& m) {
-  int level = 0;
-  while (12u << (2 * level) < m.TriangleCount()) ++level;
-  EXPECT_EQ(12u << (2 * level), m.TriangleCount());
-  return level;
-}
-
-// The limit mesh of the cube at `level`, built from the public API (Refine's faces at
-// LimitPoints' positions): what SubdivisionLimit returns at that level.
-Mesh CubeLimitMesh(int level, const SubdivisionOptions& options = {}) {
-  PolygonMesh p = Refine(Cube(), level, options);
-  const std::vector<LimitPoint> limit = LimitPoints(Cube(), level, options);
-  for (std::size_t v = 0; v < limit.size(); ++v) p.positions[v] = limit[v].position;
-  return p.Triangulated();
-}
+// Limit meshes are uniform or adaptive: what is asserted here holds for either (the tolerance
+// met, more triangles for a tighter angle, the finest level present from FinestLevel).
 
 TEST(SubdivisionAngle, TightAngleLimitRefinesBeyondTheChordalLevel) {
   // Given the cube at a loose chordal tolerance, when the limit is tessellated with the angle
-  // limit off and at 30, 10 and 5 degrees, then the angle-free level is the chordal one, a tight
-  // limit forces deeper levels, the reported angleError is the largest neighbouring-normal angle
-  // measured over the output mesh and within the limit, and one level coarser misses it.
+  // limit off and at 30, 10 and 5 degrees, then each result meets the chordal tolerance, the
+  // reported angleError is the largest neighbouring-normal angle measured over the output mesh
+  // and within the limit, a limit the previous (looser) result misses takes strictly more
+  // triangles, one it meets no fewer, and the angle-free mesh misses 10 and 5 degrees (so the
+  // angle, not the chord, decided those).
   const double chordal = 1e-2;
   const Tessellated free = SubdivisionLimit(Cube(), Tolerance::Chordal(chordal));
-  const int chordalLevel = CubeLevel(free.mesh);
   EXPECT_LE(free.chordalError, chordal);
-  EXPECT_EQ(free.angleError, NeighbourNormalAngle(free.mesh));
-  std::printf("angle off  level %d triangles %6zu bound %.3e angleError %.2f deg\n", chordalLevel, free.mesh.TriangleCount(),
-              free.chordalError, free.angleError * 180 / M_PI);
-  int previous = chordalLevel;
+  EXPECT_NEAR(free.angleError, NeighbourNormalAngle(free.mesh), 1e-12);
+  std::printf("angle off  finest level %d triangles %6zu bound %.3e angleError %.2f deg\n", FinestLevel(Cube(), free.mesh),
+              free.mesh.TriangleCount(), free.chordalError, free.angleError * 180 / M_PI);
+  const Tessellated* previous = &free;
+  std::vector<Tessellated> results;
+  results.reserve(3);
   for (double degrees : {30.0, 10.0, 5.0}) {
     const Tolerance tol{chordal, degrees * M_PI / 180};
     const auto start = std::chrono::steady_clock::now();
-    const Tessellated t = SubdivisionLimit(Cube(), tol);
+    results.push_back(SubdivisionLimit(Cube(), tol));
+    const Tessellated& t = results.back();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const int level = CubeLevel(t.mesh);
-    std::printf("angle %2.0f   level %d triangles %6zu bound %.3e angleError %.2f deg  %.1f ms\n", degrees, level,
-                t.mesh.TriangleCount(), t.chordalError, t.angleError * 180 / M_PI, ms);
+    std::printf("angle %2.0f   finest level %d triangles %6zu bound %.3e angleError %.2f deg  %.1f ms\n", degrees,
+                FinestLevel(Cube(), t.mesh), t.mesh.TriangleCount(), t.chordalError, t.angleError * 180 / M_PI, ms);
     EXPECT_LE(t.chordalError, chordal);
     const double measured = NeighbourNormalAngle(t.mesh);
-    EXPECT_EQ(t.angleError, measured) << degrees;
+    EXPECT_NEAR(t.angleError, measured, 1e-12) << degrees;
     EXPECT_LE(measured, tol.angle) << degrees;
-    EXPECT_GE(level, previous) << degrees;
-    if (level > chordalLevel) {
-      EXPECT_GT(NeighbourNormalAngle(CubeLimitMesh(level - 1)), tol.angle) << degrees;
+    if (NeighbourNormalAngle(previous->mesh) > tol.angle) {
+      EXPECT_GT(t.mesh.TriangleCount(), previous->mesh.TriangleCount()) << degrees;
+    } else {
+      EXPECT_GE(t.mesh.TriangleCount(), previous->mesh.TriangleCount()) << degrees;
     }
-    previous = level;
+    if (degrees < 20) {
+      EXPECT_GT(NeighbourNormalAngle(free.mesh), tol.angle) << degrees;
+    }
+    previous = &t;
   }
-  EXPECT_GT(previous, chordalLevel);  // 5 degrees needs more than the chordal level
 }
 
 TEST(SubdivisionAngle, SharpCreaseEdgesAreLeftOut) {
   // Given the cube with its top square infinitely sharp (the facets across it stay ~90 degrees
-  // apart at every level), when the limit is tessellated with a 10 degree limit, then the level
-  // stops below the cap, angleError is the largest angle over the edges off the crease (the
-  // crease's limit lies in the top plane z = 1, which stays flat) and within the limit, while
-  // the crease itself is near a right angle.
+  // apart at every level), when the limit is tessellated with a 10 degree limit, then
+  // angleError is the largest angle over the edges off the crease (the crease's limit lies in
+  // the top plane z = 1, which stays flat) and within the limit, while the crease itself is
+  // near a right angle; the angle is met, not given up at the floor (the crease counted would
+  // refine its cells to the floor, as fine as the chordal tolerance eps::kAngleRefineFloor ·
+  // tol.chordal needs, or to the cap, level 9); and the angle forces more than the chord alone,
+  // whose mesh misses it off the crease.
   SubdivisionOptions creased;
   creased.creases = {{4, 5, 10.0}, {5, 7, 10.0}, {7, 6, 10.0}, {6, 4, 10.0}};
   const Tolerance tol{3e-2, 10 * M_PI / 180};
   const Tessellated t = SubdivisionLimit(Cube(), tol, creased);
-  const int level = CubeLevel(t.mesh);
-  // Met by the angle, not stopped by the floor (the crease counted would refine to it or the cap).
-  EXPECT_LT(level, 9);
-  EXPECT_GT(t.chordalError, eps::kAngleRefineFloor * tol.chordal);
-  auto onTop = [&](std::uint32_t a, std::uint32_t b) {
-    return std::abs(t.mesh.positions[a].z() - 1) < 1e-9 && std::abs(t.mesh.positions[b].z() - 1) < 1e-9;
+  const int finest = FinestLevel(Cube(), t.mesh, creased, 9);
+  const Tessellated atFloor = SubdivisionLimit(Cube(), Tolerance::Chordal(eps::kAngleRefineFloor * tol.chordal), creased);
+  const int floorLevel = FinestLevel(Cube(), atFloor.mesh, creased, 9);
+  EXPECT_LT(finest, floorLevel);
+  EXPECT_LT(finest, 9);
+  auto onTop = [](const Mesh& m) {
+    return [&m](std::uint32_t a, std::uint32_t b) {
+      return std::abs(m.positions[a].z() - 1) < 1e-9 && std::abs(m.positions[b].z() - 1) < 1e-9;
+    };
   };
-  const double offCrease = NeighbourNormalAngle(t.mesh, onTop);
-  EXPECT_EQ(t.angleError, offCrease);
+  const double offCrease = NeighbourNormalAngle(t.mesh, onTop(t.mesh));
+  EXPECT_NEAR(t.angleError, offCrease, 1e-12);
   EXPECT_LE(t.angleError, tol.angle);
   EXPECT_GT(NeighbourNormalAngle(t.mesh), M_PI / 3);
-  // The angle forces a deeper level than the chord alone, and one level coarser misses it.
   const Tessellated chordalOnly = SubdivisionLimit(Cube(), Tolerance::Chordal(tol.chordal), creased);
-  EXPECT_GT(level, CubeLevel(chordalOnly.mesh));
-  if (level > CubeLevel(chordalOnly.mesh)) {
-    const Mesh coarser = CubeLimitMesh(level - 1, creased);
-    auto onTopCoarser = [&](std::uint32_t a, std::uint32_t b) {
-      return std::abs(coarser.positions[a].z() - 1) < 1e-9 && std::abs(coarser.positions[b].z() - 1) < 1e-9;
-    };
-    EXPECT_GT(NeighbourNormalAngle(coarser, onTopCoarser), tol.angle);
-  }
-  std::printf("creased cube 10 deg level %d (chordal alone %d) triangles %zu angleError %.2f deg, crease %.1f deg\n", level,
-              CubeLevel(chordalOnly.mesh), t.mesh.TriangleCount(), t.angleError * 180 / M_PI,
-              NeighbourNormalAngle(t.mesh) * 180 / M_PI);
+  EXPECT_GT(NeighbourNormalAngle(chordalOnly.mesh, onTop(chordalOnly.mesh)), tol.angle);
+  EXPECT_GT(t.mesh.TriangleCount(), chordalOnly.mesh.TriangleCount());
+  std::printf("creased cube 10 deg finest level %d (chordal alone %d, at the floor %d) triangles %zu angleError %.2f deg, "
+              "crease %.1f deg\n",
+              finest, FinestLevel(Cube(), chordalOnly.mesh, creased), floorLevel, t.mesh.TriangleCount(),
+              t.angleError * 180 / M_PI, NeighbourNormalAngle(t.mesh) * 180 / M_PI);
 }
-
 
 TEST(SubdivisionAngle, AFoldStopsAtTheFloor) {
   // Given a sheet folded back on itself (its control rows symmetric about the middle, so the
   // limit retraces itself there and the facets across the fold face opposite ways at every
-  // level), when tessellated with a 10 degree limit, then refinement stops once the proven bound
-  // is within eps::kAngleRefineFloor of the tolerance and reports the angle it could not meet.
+  // level), when tessellated with a 10 degree limit, then refinement goes past what the chord
+  // needs but stops at the floor: no cell finer than the chordal tolerance
+  // eps::kAngleRefineFloor · tol.chordal needs, far from the cap (level 9); and it reports the
+  // angle it could not meet.
   PolygonMesh fold;
   const double x[] = {0.0, 1.0, 1.6, 1.0, 0.0}, z[] = {0.0, 0.4, 0.5, 0.4, 0.0};
   for (int i = 0; i < 5; ++i)
@@ -284,13 +259,16 @@ TEST(SubdivisionAngle, AFoldStopsAtTheFloor) {
     for (std::uint32_t j = 0; j < 3; ++j) fold.faces.push_back({4 * i + j, 4 * (i + 1) + j, 4 * (i + 1) + j + 1, 4 * i + j + 1});
   const Tolerance tol{1e-1, 10 * M_PI / 180};
   const Tessellated t = SubdivisionLimit(fold, tol);
-  int level = 0;  // 12 quads, 2 triangles each, times 4^level
-  while (24u << (2 * level) < t.mesh.TriangleCount()) ++level;
-  std::printf("fold 10 deg level %d triangles %zu bound %.3e angleError %.1f deg\n", level, t.mesh.TriangleCount(),
-              t.chordalError, t.angleError * 180 / M_PI);
-  EXPECT_LT(level, 9);
-  EXPECT_LE(t.chordalError, eps::kAngleRefineFloor * tol.chordal);
-  EXPECT_EQ(t.angleError, NeighbourNormalAngle(t.mesh));
+  const int finest = FinestLevel(fold, t.mesh, {}, 9);
+  const int chordLevel = FinestLevel(fold, SubdivisionLimit(fold, Tolerance::Chordal(tol.chordal)).mesh);
+  const int floorLevel = FinestLevel(fold, SubdivisionLimit(fold, Tolerance::Chordal(eps::kAngleRefineFloor * tol.chordal)).mesh);
+  std::printf("fold 10 deg finest level %d (chord %d, floor %d) triangles %zu bound %.3e angleError %.1f deg\n", finest,
+              chordLevel, floorLevel, t.mesh.TriangleCount(), t.chordalError, t.angleError * 180 / M_PI);
+  EXPECT_GT(finest, chordLevel);
+  EXPECT_LE(finest, floorLevel);
+  EXPECT_LT(finest, 9);
+  EXPECT_LE(t.chordalError, tol.chordal);
+  EXPECT_NEAR(t.angleError, NeighbourNormalAngle(t.mesh), 1e-12);
   EXPECT_GT(t.angleError, tol.angle);
 }
 
