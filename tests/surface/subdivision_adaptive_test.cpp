@@ -113,10 +113,11 @@ void ExpectNormalsAgreeWithTriangles(const Mesh& m, const std::string& what) {
 
 TEST(SubdivisionAdaptive, DISABLED_FlatRegionsGetFewTriangles) {
   // Given the bump sheet at 1e-3, when its limit is tessellated, then every triangle over a
-  // face away from the bump lies exactly in z = 0 and such a face has at most 8 triangles (2
-  // for one cell, a few more where a finer neighbour's edge points are fanned in), and the
-  // whole mesh has fewer than a quarter of the triangles of the uniform mesh at its finest
-  // level (2 · 100 · 4^L; the bump's 16 of the 100 faces need that level at most).
+  // face away from the bump lies exactly in z = 0; such a face has at most 8 triangles (2 for
+  // one cell; a fan where a finer cell touches a corner), one sharing an edge with the bump at
+  // most 3 + 2^L (one cell fanned from its centre to the finest edge points the bump's side can
+  // have, L the mesh's finest level); and the whole mesh has fewer than a quarter of the
+  // triangles of the uniform mesh at level L (2 · 100 · 4^L: the bump is 16 of the 100 faces).
   const PolygonMesh cage = BumpSheet();
   const Tessellated t = SubdivisionLimit(cage, Tolerance::Chordal(1e-3));
   int perFace[10][10] = {};
@@ -128,17 +129,23 @@ TEST(SubdivisionAdaptive, DISABLED_FlatRegionsGetFewTriangles) {
     ++perFace[i][j];
     for (std::uint32_t v : tri) offPlane += t.mesh.positions[v].z() != 0.0;
   }
-  int worst = 0;
+  int away = 0, beside = 0;  // the most triangles on a flat face away from / beside the bump
   for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j)
-      if (!BumpFace(i, j)) worst = std::max(worst, perFace[i][j]);
+    for (int j = 0; j < 10; ++j) {
+      if (BumpFace(i, j)) continue;
+      const bool besideBump = BumpFace(i - 1, j) || BumpFace(i + 1, j) || BumpFace(i, j - 1) || BumpFace(i, j + 1);
+      int& worst = besideBump ? beside : away;
+      worst = std::max(worst, perFace[i][j]);
+    }
   const int finest = FinestLevel(cage, t.mesh);
   const std::size_t uniform = std::size_t{200} << (2 * finest);
-  std::printf("bump sheet 1e-3: %zu triangles (uniform at the finest level %d: %zu), at most %d on a flat face, bound %.3e\n",
-              t.mesh.TriangleCount(), finest, uniform, worst, t.chordalError);
+  std::printf("bump sheet 1e-3: %zu triangles (uniform at the finest level %d: %zu), on a flat face at most %d (%d beside the "
+              "bump), bound %.3e\n",
+              t.mesh.TriangleCount(), finest, uniform, away, beside, t.chordalError);
   EXPECT_LE(t.chordalError, 1e-3);
   EXPECT_EQ(offPlane, 0u);
-  EXPECT_LE(worst, 8);
+  EXPECT_LE(away, 8);
+  EXPECT_LE(beside, 3 + (1 << finest));
   EXPECT_LT(4 * t.mesh.TriangleCount(), uniform);
 }
 
