@@ -49,8 +49,10 @@ add_library(gestalt_kernel STATIC
   surface/internal/caps.cpp
   surface/internal/cell_measure.cpp
   surface/internal/path_bounds.cpp
+  surface/internal/subdivision_adaptive.cpp
   surface/internal/subdivision_bound.cpp
   surface/internal/subdivision_refined.cpp
+  surface/internal/triangle_bezier.cpp
   scene/shape.cpp
   scene/scene.cpp
 )

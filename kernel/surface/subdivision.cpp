@@ -5,8 +5,7 @@
 
 #include "kernel/core/error.h"
 #include "kernel/mesh/hausdorff.h"
-#include "kernel/mesh/internal/primitive_util.h"
-#include "kernel/surface/internal/subdivision_bound.h"
+#include "kernel/surface/internal/subdivision_adaptive.h"
 #include "kernel/surface/internal/subdivision_refined.h"
 
 namespace gestalt {
@@ -31,20 +30,6 @@ PolygonMesh LevelMesh(const Refined& r, int level, const std::vector<Vec3>& posi
     m.faces.push_back(std::move(face));
   }
   return m;
-}
-
-// The edges of `level` on an infinitely sharp crease (OpenSubdiv keeps an infinite sharpness
-// through refinement, and such an edge stays sharp in the limit), as sorted EdgeKeys.
-std::vector<std::uint64_t> SharpEdges(const Refined& r, int level) {
-  const Far::TopologyLevel& t = r.refiner->GetLevel(level);
-  std::vector<std::uint64_t> keys;
-  for (int e = 0; e < t.GetNumEdges(); ++e) {
-    if (t.GetEdgeSharpness(e) < OpenSubdiv::Sdc::Crease::SHARPNESS_INFINITE) continue;
-    const Far::ConstIndexArray ev = t.GetEdgeVertices(e);
-    keys.push_back(internal::EdgeKey(static_cast<std::uint32_t>(ev[0]), static_cast<std::uint32_t>(ev[1])));
-  }
-  std::sort(keys.begin(), keys.end());
-  return keys;
 }
 
 }  // namespace
@@ -109,39 +94,7 @@ LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int r
 
 Tessellated SubdivisionLimit(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options) {
   CheckTolerance(tol, "SubdivisionLimit");
-  constexpr int kMaxLevel = 9;
-  for (int level = 1; level <= kMaxLevel; ++level) {
-    const Refined r = internal::BuildRefined(cage, level, options);
-    const std::vector<LimitPoint> limit = internal::LimitOfLastLevel(r);
-    std::vector<Vec3> pos(limit.size()), nrm(limit.size());
-    for (std::size_t v = 0; v < limit.size(); ++v) {
-      pos[v] = limit[v].position;
-      nrm[v] = limit[v].normal;
-    }
-    // Irregular pieces are subdivided until their hull figure is below tol/8; a level that
-    // misses the tolerance stops at its first face above it (the last level is measured whole).
-    const double bound = internal::SubdivisionLimitBound(r, level, pos, tol.chordal / 8.0,
-                                                         level == kMaxLevel ? 1e300 : tol.chordal);
-    if (bound > tol.chordal && level < kMaxLevel) continue;
-    Tessellated out;
-    out.mesh = LevelMesh(r, level, pos).Triangulated();
-    out.mesh.normals = nrm;
-    out.chordalError = bound;
-    // The angle, measured over the mesh with the sharp crease edges left out (features: no
-    // level brings their facets closer). It is pursued to the next level while the bound is
-    // above eps::kAngleRefineFloor of the tolerance; closer than that, a normal that still turns
-    // by more than tol.angle is at a singular point, where refinement would not meet it. The
-    // bound at tol/8 cannot tell (irregular pieces stop near tol/8), so the floor is tested with
-    // a bound at the floor's own scale, itself proven (reported when it decides).
-    out.angleError = internal::MaxNormalAngle(out.mesh, SharpEdges(r, level));
-    if (tol.angle <= 0 || out.angleError <= tol.angle || level == kMaxLevel) return out;
-    const double floor = eps::kAngleRefineFloor * tol.chordal;
-    const double nearBound = internal::SubdivisionLimitBound(r, level, pos, floor / 8.0, floor);
-    if (nearBound > floor) continue;
-    out.chordalError = std::min(bound, nearBound);
-    return out;
-  }
-  throw GeometryError("SubdivisionLimit: unreachable");
+  return internal::AdaptiveLimit(cage, tol, options);
 }
 
 }  // namespace gestalt

@@ -100,6 +100,13 @@ int AngleSegments(double angle, const char* where) {
 }
 
 double MaxNormalAngle(const Mesh& mesh, const std::vector<std::uint64_t>& featureEdges) {
+  double worst = 0.0;
+  ForEachNeighbourPair(mesh, featureEdges, [&](std::uint32_t, std::uint32_t, double a) { worst = std::max(worst, a); });
+  return worst;
+}
+
+void ForEachNeighbourPair(const Mesh& mesh, const std::vector<std::uint64_t>& featureEdges,
+                          const std::function<void(std::uint32_t, std::uint32_t, double)>& fn) {
   std::vector<Vec3> normals;
   normals.reserve(mesh.triangles.size());
   for (const Triangle& t : mesh.triangles) {
@@ -121,15 +128,13 @@ double MaxNormalAngle(const Mesh& mesh, const std::vector<std::uint64_t>& featur
     }
   }
   std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.edge < y.edge; });
-  double worst = 0.0;
   for (std::size_t k = 0; k + 1 < sides.size(); ++k) {
     if (sides[k].edge != sides[k + 1].edge) continue;
     const std::uint32_t f = sides[k].face, g = sides[k + 1].face;
     if (!mesh.faceIds.empty() && mesh.faceIds[f] != mesh.faceIds[g]) continue;
     if (std::binary_search(featureEdges.begin(), featureEdges.end(), sides[k].edge)) continue;
-    worst = std::max(worst, std::atan2(normals[f].cross(normals[g]).norm(), normals[f].dot(normals[g])));
+    fn(f, g, std::atan2(normals[f].cross(normals[g]).norm(), normals[f].dot(normals[g])));
   }
-  return worst;
 }
 
 void CheckTriangleCount(double triangles, const char* where) {

@@ -1,9 +1,10 @@
 // Helpers shared by the primitive tessellators (primitives.cpp, primitives_sphere.cpp; the
-// measured angle also by kernel/surface/subdivision.cpp).
+// measured angle also by the subdivision limit).
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "kernel/core/tolerance.h"
@@ -35,6 +36,10 @@ int AngleSegments(double angle, const char* where);
 // tessellation error). Exact over the mesh, not sampled; uses atan2 so coplanar pairs give 0.
 // `featureEdges` (sorted keys EdgeKey(a, b)) are left out as well.
 double MaxNormalAngle(const Mesh& mesh, const std::vector<std::uint64_t>& featureEdges = {});
+
+// Calls fn(f, g, angle) for every pair of triangles f, g that MaxNormalAngle measures.
+void ForEachNeighbourPair(const Mesh& mesh, const std::vector<std::uint64_t>& featureEdges,
+                          const std::function<void(std::uint32_t, std::uint32_t, double)>& fn);
 
 // The key of the undirected edge {a, b}: (lower << 32) | upper.
 inline std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) {

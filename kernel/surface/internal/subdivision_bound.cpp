@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "kernel/core/error.h"
 #include "kernel/surface/bezier_surface.h"
@@ -19,15 +20,7 @@ using Coord = std::array<int, 2>;
 constexpr int kMaxExtraDepth = 16;
 constexpr int kNodeBudget = 4096;  // irregular pieces subdivided per level-L face
 
-// A level of some refiner (the global one or a local one-step refinement of a ring).
-struct Context {
-  const Far::TopologyRefiner* refiner;
-  int level;
-  const std::vector<OsdPoint>* pos;
-  const Far::TopologyLevel& T() const { return refiner->GetLevel(level); }
-  const Vec3& P(int v) const { return (*pos)[static_cast<std::size_t>(v)].p; }
-  bool Loop() const { return refiner->GetSchemeType() == Sdc::SCHEME_LOOP; }
-};
+using Context = LevelView;
 
 // The mesh's interpolant over the level-L face: bilinear (quad) or linear (triangle) in the
 // face's parameters; corners at (0,0), (1,0), (1,1), (0,1) resp. (0,0), (1,0), (0,1).
@@ -294,6 +287,30 @@ const Eigen::Matrix<double, 15, 12>& LoopBezierMatrix() {
   return matrix;
 }
 
+// The bicubic Bézier form of a regular Catmull–Clark face's 4 x 4 B-spline points (uniform
+// cubic B-spline to Bézier, per direction).
+BezierSurface CatmarkBezier(const std::array<std::array<Vec3, 4>, 4>& net) {
+  static constexpr double kM[4][4] = {{1 / 6.0, 4 / 6.0, 1 / 6.0, 0}, {0, 4 / 6.0, 2 / 6.0, 0},
+                                      {0, 2 / 6.0, 4 / 6.0, 0},       {0, 1 / 6.0, 4 / 6.0, 1 / 6.0}};
+  std::vector<Vec3> pts(16, Vec3::Zero());
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) pts[static_cast<std::size_t>(i * 4 + j)] += kM[i][a] * kM[j][b] * net[a][b];
+  return BezierSurface(3, 3, std::move(pts));
+}
+
+std::array<Vec3, 15> LoopBezier(const Context& c, const std::array<int, 12>& idx) {
+  const Eigen::Matrix<double, 15, 12>& m = LoopBezierMatrix();
+  std::array<Vec3, 15> out;
+  for (int k = 0; k < 15; ++k) {
+    Vec3 b = Vec3::Zero();
+    for (int i = 0; i < 12; ++i) b += m(k, i) * c.P(idx[static_cast<std::size_t>(i)]);
+    out[static_cast<std::size_t>(k)] = b;
+  }
+  return out;
+}
+
 // Whether a parameter lies on a side of the level-L face's domain (exact: parameters are dyadic).
 bool OnSide(const Vec2& p, bool triangle) {
   if (triangle) return p.x() == 0.0 || p.y() == 0.0 || p.x() + p.y() == 1.0;
@@ -336,12 +353,11 @@ struct Bounder {
     if (c.Loop()) {
       std::array<int, 12> idx{};
       if (LoopNet(c, g, ring, &idx)) {
-        const Eigen::Matrix<double, 15, 12>& m = LoopBezierMatrix();
+        const std::array<Vec3, 15> bez = LoopBezier(c, idx);
         const std::vector<Coord> dom = QuarticDomain();
         double worst = 0.0;
         for (int k = 0; k < 15; ++k) {
-          Vec3 b = Vec3::Zero();
-          for (int i = 0; i < 12; ++i) b += m(k, i) * c.P(idx[static_cast<std::size_t>(i)]);
+          const Vec3& b = bez[static_cast<std::size_t>(k)];
           const double s = dom[static_cast<std::size_t>(k)][0] / 4.0, t = dom[static_cast<std::size_t>(k)][1] / 4.0;
           worst = std::max(worst, (b - target.At(q[0] + s * (q[1] - q[0]) + t * (q[2] - q[0]))).norm());
         }
@@ -350,14 +366,6 @@ struct Bounder {
     } else {
       std::array<std::array<Vec3, 4>, 4> net;
       if (CatmarkNet(c, g, ring, &net)) {
-        // Uniform cubic B-spline to Bézier, per direction.
-        static constexpr double kM[4][4] = {{1 / 6.0, 4 / 6.0, 1 / 6.0, 0}, {0, 4 / 6.0, 2 / 6.0, 0},
-                                            {0, 2 / 6.0, 4 / 6.0, 0},       {0, 1 / 6.0, 4 / 6.0, 1 / 6.0}};
-        std::vector<Vec3> pts(16, Vec3::Zero());
-        for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 4; ++j)
-            for (int a = 0; a < 4; ++a)
-              for (int b = 0; b < 4; ++b) pts[static_cast<std::size_t>(i * 4 + j)] += kM[i][a] * kM[j][b] * net[a][b];
         const Vec3 corner[2][2] = {{target.At(q[0]), target.At(q[3])}, {target.At(q[1]), target.At(q[2])}};
         // L_f∘φ is biquadratic; it differs from the bilinear interpolant of its corner values
         // only by twist·(φu φv − its interpolant), at most |twist|/4 (|∂sφu|·|∂sφv| +
@@ -366,7 +374,7 @@ struct Bounder {
         const Vec2 ds0 = q[1] - q[0], ds1 = q[2] - q[3], dt0 = q[3] - q[0], dt1 = q[2] - q[1];
         const double distortion = (target.x[0] - target.x[1] + target.x[2] - target.x[3]).norm() / 4.0 *
                                   (span(ds0.x(), ds1.x()) * span(ds0.y(), ds1.y()) + span(dt0.x(), dt1.x()) * span(dt0.y(), dt1.y()));
-        return DeviationFromBilinear(BezierSurface(3, 3, std::move(pts)), corner) + distortion;
+        return DeviationFromBilinear(CatmarkBezier(net), corner) + distortion;
       }
     }
     // Irregular: S over g is in the hull of the ring; L_f∘φ over g is in L_f of the box of q
@@ -385,37 +393,9 @@ struct Bounder {
         for (const Vec2& x : far) hull = std::max(hull, (c.P(fv[i]) - target.At(x)).norm());
     }
     if (hull <= fine || depth >= kMaxExtraDepth || --budget <= 0) return hull;
-    // Subdivide g once, from its ring alone (the children's limit depends on nothing else).
-    PolygonMesh local;
-    SubdivisionOptions opts{.scheme = c.Loop() ? SubdivisionScheme::kLoop : SubdivisionScheme::kCatmullClark};
-    std::vector<int> vmap;
-    auto localIndex = [&](int v) {
-      auto it = std::find(vmap.begin(), vmap.end(), v);
-      if (it != vmap.end()) return static_cast<std::uint32_t>(it - vmap.begin());
-      vmap.push_back(v);
-      local.positions.push_back(c.P(v));
-      return static_cast<std::uint32_t>(vmap.size() - 1);
-    };
-    for (int f : ring) {
-      const Far::ConstIndexArray fv = c.T().GetFaceVertices(f);
-      const Far::ConstIndexArray fe = c.T().GetFaceEdges(f);
-      std::vector<std::uint32_t> face;
-      for (int i = 0; i < fv.size(); ++i) face.push_back(localIndex(fv[i]));
-      local.faces.push_back(face);
-      for (int i = 0; i < fe.size(); ++i) {
-        const float sharp = c.T().GetEdgeSharpness(fe[i]);
-        if (sharp <= 0.0f || c.T().IsEdgeBoundary(fe[i])) continue;
-        const Far::ConstIndexArray ev = c.T().GetEdgeVertices(fe[i]);
-        const Crease cr{localIndex(ev[0]), localIndex(ev[1]), static_cast<double>(sharp)};
-        const bool seen = std::any_of(opts.creases.begin(), opts.creases.end(), [&](const Crease& o) {
-          return std::minmax(o.a, o.b) == std::minmax(cr.a, cr.b);
-        });
-        if (!seen) opts.creases.push_back(cr);
-      }
-    }
     Refined r;
     try {
-      r = BuildRefined(local, 1, opts);
+      r = RefineRing(c, g);
     } catch (const InvalidInput&) {
       return hull;  // OpenSubdiv refused the ring (non-manifold): the hull figure stands
     }
@@ -466,24 +446,60 @@ struct Bounder {
 
 }  // namespace
 
-double SubdivisionLimitBound(const Refined& r, int level, const std::vector<Vec3>& limit, double fine, double stopAbove) {
-  const Context c{r.refiner.get(), level, &r.levels[static_cast<std::size_t>(level)]};
-  const Far::TopologyLevel& t = c.T();
-  double worst = 0.0;
-  for (int f = 0; f < t.GetNumFaces(); ++f) {
-    const Far::ConstIndexArray fv = t.GetFaceVertices(f);
-    Target target;
-    target.n = fv.size();
-    for (int k = 0; k < fv.size(); ++k) target.x[static_cast<std::size_t>(k)] = limit[static_cast<std::size_t>(fv[k])];
-    const std::vector<Vec2> params = fv.size() == 3 ? std::vector<Vec2>{Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)}
-                                                    : std::vector<Vec2>{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
-    Bounder b{target, fine};
-    double bound = b.Piece(c, f, params, params, 0);
-    if (fv.size() == 4) bound += (target.x[0] - target.x[1] + target.x[2] - target.x[3]).norm() / 4.0;
-    worst = std::max(worst, bound);
-    if (worst > stopAbove) return worst;
+Refined RefineRing(const LevelView& c, int g) {
+  const std::vector<int> ring = RingFaces(c.T(), g);
+  PolygonMesh local;
+  SubdivisionOptions opts{.scheme = c.Loop() ? SubdivisionScheme::kLoop : SubdivisionScheme::kCatmullClark};
+  std::vector<int> vmap;
+  auto localIndex = [&](int v) {
+    auto it = std::find(vmap.begin(), vmap.end(), v);
+    if (it != vmap.end()) return static_cast<std::uint32_t>(it - vmap.begin());
+    vmap.push_back(v);
+    local.positions.push_back(c.P(v));
+    return static_cast<std::uint32_t>(vmap.size() - 1);
+  };
+  for (int f : ring) {
+    const Far::ConstIndexArray fv = c.T().GetFaceVertices(f);
+    const Far::ConstIndexArray fe = c.T().GetFaceEdges(f);
+    std::vector<std::uint32_t> face;
+    for (int i = 0; i < fv.size(); ++i) face.push_back(localIndex(fv[i]));
+    local.faces.push_back(face);
+    for (int i = 0; i < fe.size(); ++i) {
+      const float sharp = c.T().GetEdgeSharpness(fe[i]);
+      if (sharp <= 0.0f || c.T().IsEdgeBoundary(fe[i])) continue;
+      const Far::ConstIndexArray ev = c.T().GetEdgeVertices(fe[i]);
+      const Crease cr{localIndex(ev[0]), localIndex(ev[1]), static_cast<double>(sharp)};
+      const bool seen = std::any_of(opts.creases.begin(), opts.creases.end(), [&](const Crease& o) {
+        return std::minmax(o.a, o.b) == std::minmax(cr.a, cr.b);
+      });
+      if (!seen) opts.creases.push_back(cr);
+    }
   }
-  return worst;
+  return BuildRefined(local, 1, opts);
+}
+
+std::optional<BezierSurface> CatmarkPatch(const LevelView& c, int g) {
+  std::array<std::array<Vec3, 4>, 4> net;
+  if (!CatmarkNet(c, g, RingFaces(c.T(), g), &net)) return std::nullopt;
+  return CatmarkBezier(net);
+}
+
+std::optional<std::array<Vec3, 15>> LoopPatch(const LevelView& c, int g) {
+  std::array<int, 12> idx{};
+  if (!LoopNet(c, g, RingFaces(c.T(), g), &idx)) return std::nullopt;
+  return LoopBezier(c, idx);
+}
+
+double FaceBound(const LevelView& c, int g, const std::array<Vec3, 4>& corners, double fine) {
+  Target target;
+  target.n = c.T().GetFaceVertices(g).size();
+  target.x = corners;
+  const std::vector<Vec2> params = target.n == 3 ? std::vector<Vec2>{Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)}
+                                                 : std::vector<Vec2>{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
+  Bounder b{target, fine};
+  double bound = b.Piece(c, g, params, params, 0);
+  if (target.n == 4) bound += (corners[0] - corners[1] + corners[2] - corners[3]).norm() / 4.0;
+  return bound;
 }
 
 }  // namespace gestalt::internal

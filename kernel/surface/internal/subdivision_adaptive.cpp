@@ -1,0 +1,631 @@
+#include "kernel/surface/internal/subdivision_adaptive.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+
+#include "kernel/core/error.h"
+#include "kernel/mesh/internal/primitive_util.h"
+#include "kernel/surface/internal/cell_measure.h"
+#include "kernel/surface/internal/subdivision_bound.h"
+#include "kernel/surface/internal/triangle_bezier.h"
+
+namespace gestalt::internal {
+namespace {
+
+namespace Sdc = OpenSubdiv::Sdc;
+
+constexpr int kBits = 20;  // cell parameters are integers in units of 2^-kBits of the base face
+constexpr std::int32_t kOne = std::int32_t{1} << kBits;
+constexpr int kMaxDepth = 14;
+constexpr std::size_t kMaxNodes = std::size_t{1} << 25;
+
+using IPt = std::array<std::int32_t, 2>;
+
+Vec2 ToVec(const IPt& p) { return Vec2(p[0], p[1]) / static_cast<double>(kOne); }
+IPt ToInt(const Vec2& p) {
+  return {static_cast<std::int32_t>(std::lround(p.x() * kOne)), static_cast<std::int32_t>(std::lround(p.y() * kOne))};
+}
+
+struct Node {
+  int face = 0;   // base face
+  int n = 4;      // corners: 4 (Catmull–Clark) or 3 (Loop)
+  int depth = 0;
+  std::array<IPt, 4> p{};          // corner parameters in the base face, counter-clockwise
+  std::array<LimitPoint, 4> c{};   // the exact limit at the corners
+  // Regular: the polynomial piece (its parameters along corner 0 -> 1 and 0 -> 3 resp. 0 -> 2).
+  std::optional<BezierSurface> cc;
+  std::optional<TriangleBezier> tri;
+  // Irregular: face g of `level` of a refinement (null: the global one).
+  std::shared_ptr<const Refined> ref;
+  int level = 0, g = 0;
+  int child = -1;       // first of 4 consecutive children, once made
+  bool split = false;   // children replace the cell in the mesh
+  bool stuck = false;   // an irregular cell OpenSubdiv cannot refine on its own
+  double bound = -1.0;  // proven bound of the standard triangulation (lazy)
+  double floorBound = -1.0;
+  double finalBound = 0.0;  // with the fan's term
+  bool fan = false;
+  bool diagonal02 = true;   // a quad's standard triangulation: along corner 0 - 2 (else 1 - 3)
+};
+
+// Where a point of the surface lives: a base vertex, a base edge (parameter along it from its
+// first vertex) or a base face (its parameter) — the same key from every face that holds it.
+struct VKey {
+  std::uint32_t kind = 0, id = 0;
+  std::int32_t a = 0, b = 0;
+  bool operator==(const VKey& o) const { return kind == o.kind && id == o.id && a == o.a && b == o.b; }
+};
+struct VKeyHash {
+  std::size_t operator()(const VKey& k) const {
+    std::uint64_t h = (std::uint64_t{k.kind} << 32 | k.id) * 0x9E3779B97F4A7C15ull;
+    h ^= (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)) << 32 | static_cast<std::uint32_t>(k.b)) + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+    return static_cast<std::size_t>(h ^ (h >> 33));
+  }
+};
+
+// A side's line: a base edge (kind 0) or a line of constant coordinate inside a base face.
+struct Line {
+  VKey key;             // kind 0: base edge id; kind 1 + family: face id, a = the constant
+  std::int32_t t0, t1;  // the side's ends along the line
+};
+
+struct Entry {
+  std::int32_t t;
+  int node, corner;
+};
+
+class Builder {
+ public:
+  Builder(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options) : tol_(tol) {
+    loop_ = options.scheme == SubdivisionScheme::kLoop;
+    bool quads = true;
+    for (const auto& f : cage.faces) quads = quads && f.size() == 4;
+    base_ = loop_ || quads ? 0 : 1;
+    global_ = BuildRefined(cage, base_, options);
+    baseLimit_ = LimitOfLastLevel(global_);
+    const Far::TopologyLevel& t = Base();
+    for (int f = 0; f < t.GetNumFaces(); ++f) {
+      const Far::ConstIndexArray fv = t.GetFaceVertices(f);
+      Node root;
+      root.face = f;
+      root.n = fv.size();
+      root.p = root.n == 3 ? std::array<IPt, 4>{IPt{0, 0}, IPt{kOne, 0}, IPt{0, kOne}, IPt{0, 0}}
+                           : std::array<IPt, 4>{IPt{0, 0}, IPt{kOne, 0}, IPt{kOne, kOne}, IPt{0, kOne}};
+      for (int k = 0; k < root.n; ++k) root.c[static_cast<std::size_t>(k)] = baseLimit_[static_cast<std::size_t>(fv[k])];
+      root.level = base_;
+      root.g = f;
+      Classify(root);
+      nodes_.push_back(std::move(root));
+    }
+  }
+
+  Tessellated Run() {
+    const int roots = Base().GetNumFaces();
+    std::vector<int> work(static_cast<std::size_t>(roots));
+    for (int f = 0; f < roots; ++f) work[static_cast<std::size_t>(f)] = f;
+    for (;;) {
+      RefineAll(work);
+      work.clear();
+      if (Transitions(&work)) continue;
+      Tessellated out = Emit();
+      if (tol_.angle <= 0.0 || out.angleError <= tol_.angle) return out;
+      if (!AngleSplits(out, &work)) return out;
+    }
+  }
+
+ private:
+  const Far::TopologyLevel& Base() const { return global_.refiner->GetLevel(base_); }
+
+  LevelView View(const Node& n) const {
+    if (!n.ref) return {global_.refiner.get(), base_, &global_.levels[static_cast<std::size_t>(base_)]};
+    return {n.ref->refiner.get(), n.level, &n.ref->levels[static_cast<std::size_t>(n.level)]};
+  }
+
+  void Classify(Node& n) const {
+    const LevelView v = View(n);
+    if (loop_) {
+      if (std::optional<std::array<Vec3, 15>> b = LoopPatch(v, n.g)) n.tri = TriangleBezier{4, std::vector<Vec3>(b->begin(), b->end())};
+    } else {
+      n.cc = CatmarkPatch(v, n.g);
+    }
+  }
+
+  static LimitPoint FromDerivatives(const Vec3& x, const Vec3& du, const Vec3& dv, const Vec3& fallback) {
+    const Vec3 nrm = du.cross(dv);
+    return {x, nrm.norm() > 0.0 ? Vec3(nrm.normalized()) : fallback};
+  }
+
+  // The limit at a parameter of a regular cell (its polynomial).
+  LimitPoint Polynomial(const Node& n, const IPt& z) const {
+    const Vec2 d = ToVec(z) - ToVec(n.p[0]), e1 = ToVec(n.p[1]) - ToVec(n.p[0]);
+    const Vec2 e2 = ToVec(n.p[n.n == 3 ? 2 : 3]) - ToVec(n.p[0]);
+    const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    const Vec2 st((d.x() * e2.y() - d.y() * e2.x()) / det, (e1.x() * d.y() - e1.y() * d.x()) / det);
+    Vec3 x, du, dv;
+    if (n.cc) {
+      n.cc->FirstDerivatives(st.x(), st.y(), x, du, dv);
+    } else {
+      n.tri->Evaluate(st, &x, &du, &dv);
+    }
+    return FromDerivatives(x, du, dv, n.c[0].normal);
+  }
+
+  // Makes the four children of cell i (false if it cannot be refined).
+  bool MakeChildren(int i) {
+    if (nodes_[static_cast<std::size_t>(i)].child >= 0) return true;
+    if (nodes_[static_cast<std::size_t>(i)].stuck) return false;
+    if (nodes_.size() + 4 > kMaxNodes) {
+      throw GeometryError("SubdivisionLimit: more than " + std::to_string(kMaxNodes) + " cells would be needed for chordal tolerance " +
+                          std::to_string(tol_.chordal));
+    }
+    std::vector<Node> kids;
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    auto kid = [&](const std::vector<std::array<int, 2>>& half) {  // corners in halves of the local parameters
+      Node k;
+      k.face = n.face;
+      k.n = n.n;
+      k.depth = n.depth + 1;
+      const IPt o = n.p[0], e1 = {n.p[1][0] - o[0], n.p[1][1] - o[1]};
+      const IPt& q = n.p[n.n == 3 ? 2 : 3];
+      const IPt e2 = {q[0] - o[0], q[1] - o[1]};
+      for (int c = 0; c < n.n; ++c) {
+        const int s = half[static_cast<std::size_t>(c)][0], t = half[static_cast<std::size_t>(c)][1];
+        k.p[static_cast<std::size_t>(c)] = {o[0] + (s * e1[0] + t * e2[0]) / 2, o[1] + (s * e1[1] + t * e2[1]) / 2};
+        int same = -1;
+        for (int m = 0; m < n.n; ++m)
+          if (n.p[static_cast<std::size_t>(m)] == k.p[static_cast<std::size_t>(c)]) same = m;
+        k.c[static_cast<std::size_t>(c)] = same >= 0 ? n.c[static_cast<std::size_t>(same)] : Polynomial(n, k.p[static_cast<std::size_t>(c)]);
+      }
+      const Vec2 q0(half[0][0] / 2.0, half[0][1] / 2.0), q1(half[1][0] / 2.0, half[1][1] / 2.0);
+      if (n.cc) {
+        const Vec2 q2(half[2][0] / 2.0, half[2][1] / 2.0);
+        k.cc = n.cc->SubPatch(std::min(q0.x(), q2.x()), std::max(q0.x(), q2.x()), std::min(q0.y(), q2.y()), std::max(q0.y(), q2.y()));
+      } else {
+        k.tri = n.tri->Sub(q0, q1, Vec2(half[2][0] / 2.0, half[2][1] / 2.0));
+      }
+      kids.push_back(std::move(k));
+    };
+    if (n.cc) {
+      static constexpr int kLower[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      for (const auto& [s, t] : kLower) kid({{s, t}, {s + 1, t}, {s + 1, t + 1}, {s, t + 1}});
+    } else if (n.tri) {
+      kid({{0, 0}, {1, 0}, {0, 1}});
+      kid({{1, 0}, {2, 0}, {1, 1}});
+      kid({{0, 1}, {1, 1}, {0, 2}});
+      kid({{1, 0}, {1, 1}, {0, 1}});
+    } else {
+      std::shared_ptr<const Refined> ring;
+      try {
+        ring = std::make_shared<const Refined>(RefineRing(View(n), n.g));
+      } catch (const InvalidInput&) {
+        nodes_[static_cast<std::size_t>(i)].stuck = true;
+        return false;
+      }
+      const std::vector<LimitPoint> limit = LimitOfLastLevel(*ring);
+      std::vector<Vec2> corners;
+      for (int c = 0; c < n.n; ++c) corners.push_back(ToVec(n.p[static_cast<std::size_t>(c)]));
+      std::vector<std::pair<int, Vec2>> vp;
+      ChildVertexParameters(*ring->refiner, 0, 0, corners, &vp);
+      const Far::ConstIndexArray faces = ring->refiner->GetLevel(0).GetFaceChildFaces(0);
+      for (int f = 0; f < faces.size(); ++f) {
+        const Far::ConstIndexArray kv = ring->refiner->GetLevel(1).GetFaceVertices(faces[f]);
+        Node k;
+        k.face = n.face;
+        k.n = n.n;
+        k.depth = n.depth + 1;
+        k.ref = ring;
+        k.level = 1;
+        k.g = faces[f];
+        for (int c = 0; c < kv.size(); ++c) {
+          for (const auto& [v, x] : vp)
+            if (v == kv[c]) k.p[static_cast<std::size_t>(c)] = ToInt(x);
+          k.c[static_cast<std::size_t>(c)] = limit[static_cast<std::size_t>(kv[c])];
+        }
+        Classify(k);
+        kids.push_back(std::move(k));
+      }
+    }
+    nodes_[static_cast<std::size_t>(i)].child = static_cast<int>(nodes_.size());
+    for (Node& k : kids) nodes_.push_back(std::move(k));
+    return true;
+  }
+
+  std::array<Vec3, 4> Corners(const Node& n) const {
+    std::array<Vec3, 4> x;
+    for (int k = 0; k < 4; ++k) x[static_cast<std::size_t>(k)] = n.c[static_cast<std::size_t>(k < n.n ? k : 0)].position;
+    return x;
+  }
+
+  double BoundAt(const Node& n, double fine) const {
+    const std::array<Vec3, 4> x = Corners(n);
+    if (n.cc) {
+      const Vec3 corner[2][2] = {{x[0], x[3]}, {x[1], x[2]}};
+      return DeviationFromBilinear(*n.cc, corner) + (x[0] - x[1] + x[2] - x[3]).norm() / 4.0;
+    }
+    if (n.tri) {
+      double worst = 0.0;
+      for (int a = 0; a <= 4; ++a)
+        for (int b = 0; a + b <= 4; ++b) {
+          const Vec3 lin = (1.0 - (a + b) / 4.0) * x[0] + a / 4.0 * x[1] + b / 4.0 * x[2];
+          worst = std::max(worst, (n.tri->coef[static_cast<std::size_t>(TriangleBezier::Index(4, a, b))] - lin).norm());
+        }
+      return worst;
+    }
+    return FaceBound(View(n), n.g, x, fine);
+  }
+
+  double Bound(int i) {
+    Node& n = nodes_[static_cast<std::size_t>(i)];
+    if (n.bound < 0.0) n.bound = BoundAt(n, tol_.chordal / 8.0);
+    return n.bound;
+  }
+
+  bool Split(int i) {
+    if (nodes_[static_cast<std::size_t>(i)].depth >= kMaxDepth || !MakeChildren(i)) return false;
+    Node& n = nodes_[static_cast<std::size_t>(i)];
+    n.split = true;
+    n.cc.reset();  // only leaves evaluate their polynomial
+    n.tri.reset();
+    return true;
+  }
+
+  // Splits every cell reachable from `work` while its bound exceeds the tolerance.
+  void RefineAll(std::vector<int> work) {
+    while (!work.empty()) {
+      const int i = work.back();
+      work.pop_back();
+      Node& n = nodes_[static_cast<std::size_t>(i)];
+      if (n.split) {
+        for (int k = 0; k < 4; ++k) work.push_back(n.child + k);
+        continue;
+      }
+      if (Bound(i) > tol_.chordal && Split(i)) {
+        const int first = nodes_[static_cast<std::size_t>(i)].child;
+        for (int k = 0; k < 4; ++k) work.push_back(first + k);
+      }
+    }
+  }
+
+  void Leaves(std::vector<int>* out) const {
+    out->clear();
+    std::vector<int> stack;
+    for (int f = Base().GetNumFaces() - 1; f >= 0; --f) stack.push_back(f);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const Node& n = nodes_[static_cast<std::size_t>(i)];
+      if (!n.split) {
+        out->push_back(i);
+        continue;
+      }
+      for (int k = 3; k >= 0; --k) stack.push_back(n.child + k);
+    }
+  }
+
+  // The base edge of side s of base face f, and whether it runs along the side.
+  std::pair<int, bool> BaseEdge(int f, int s) const {
+    const Far::ConstIndexArray fv = Base().GetFaceVertices(f);
+    const int a = fv[s], b = fv[(s + 1) % fv.size()];
+    const int e = Base().FindEdge(a, b);
+    return {e, Base().GetEdgeVertices(e)[0] == a};
+  }
+
+  VKey EdgeKey(int f, int s, std::int32_t alongSide) const {
+    const auto [e, forward] = BaseEdge(f, s);
+    return {0, static_cast<std::uint32_t>(e), forward ? alongSide : kOne - alongSide, 0};
+  }
+
+  // The base side a point of base face f lies on and its parameter along it, or -1.
+  int BaseSide(const IPt& z, std::int32_t* along) const {
+    if (loop_) {
+      if (z[1] == 0) return *along = z[0], 0;
+      if (z[0] + z[1] == kOne) return *along = z[1], 1;
+      if (z[0] == 0) return *along = kOne - z[1], 2;
+      return -1;
+    }
+    if (z[1] == 0) return *along = z[0], 0;
+    if (z[0] == kOne) return *along = z[1], 1;
+    if (z[1] == kOne) return *along = kOne - z[0], 2;
+    if (z[0] == 0) return *along = kOne - z[1], 3;
+    return -1;
+  }
+
+  VKey PointKey(int f, const IPt& z) const {
+    const Far::ConstIndexArray fv = Base().GetFaceVertices(f);
+    std::int32_t along = 0;
+    const int s = BaseSide(z, &along);
+    if (s < 0) return {2, static_cast<std::uint32_t>(f), z[0], z[1]};
+    if (along == 0) return {1, static_cast<std::uint32_t>(fv[s]), 0, 0};
+    if (along == kOne) return {1, static_cast<std::uint32_t>(fv[(s + 1) % fv.size()]), 0, 0};
+    return EdgeKey(f, s, along);
+  }
+
+  // The line of side k of a cell (corner k to corner k + 1).
+  Line SideLine(const Node& n, int k) const {
+    const IPt& a = n.p[static_cast<std::size_t>(k)];
+    const IPt& b = n.p[static_cast<std::size_t>((k + 1) % n.n)];
+    // Both ends on one base side (a corner of the base face lies on two: try each).
+    for (int s = 0; s < n.n; ++s) {
+      std::int32_t u = 0, v = 0;
+      if (OnBaseSide(a, s, &u) && OnBaseSide(b, s, &v)) {
+        const VKey ka = EdgeKey(n.face, s, u), kb = EdgeKey(n.face, s, v);
+        return {{0, ka.id, 0, 0}, ka.a, kb.a};
+      }
+    }
+    const std::uint32_t f = static_cast<std::uint32_t>(n.face);
+    if (a[1] == b[1]) return {{1, f, a[1], 0}, a[0], b[0]};
+    if (loop_ && a[0] + a[1] == b[0] + b[1]) return {{2, f, a[0] + a[1], 0}, a[1], b[1]};
+    return {{3, f, a[0], 0}, a[1], b[1]};
+  }
+
+  bool OnBaseSide(const IPt& z, int s, std::int32_t* along) const {
+    if (loop_) {
+      switch (s) {
+        case 0: return z[1] == 0 && (*along = z[0], true);
+        case 1: return z[0] + z[1] == kOne && (*along = z[1], true);
+        default: return z[0] == 0 && (*along = kOne - z[1], true);
+      }
+    }
+    switch (s) {
+      case 0: return z[1] == 0 && (*along = z[0], true);
+      case 1: return z[0] == kOne && (*along = z[1], true);
+      case 2: return z[1] == kOne && (*along = kOne - z[0], true);
+      default: return z[0] == 0 && (*along = kOne - z[1], true);
+    }
+  }
+
+  // The limit at a parameter inside cell i: a corner, the cell's polynomial, or a child's.
+  LimitPoint PointLimit(int i, const IPt& z) {
+    for (;;) {
+      const Node& n = nodes_[static_cast<std::size_t>(i)];
+      for (int k = 0; k < n.n; ++k)
+        if (n.p[static_cast<std::size_t>(k)] == z) return n.c[static_cast<std::size_t>(k)];
+      if (n.cc || n.tri) return Polynomial(n, z);
+      if (!MakeChildren(i)) throw GeometryError("SubdivisionLimit: the limit near a non-manifold vertex cannot be evaluated");
+      const int first = nodes_[static_cast<std::size_t>(i)].child;
+      int next = -1;
+      for (int k = 0; k < 4 && next < 0; ++k)
+        if (Contains(nodes_[static_cast<std::size_t>(first + k)], z)) next = first + k;
+      if (next < 0) throw GeometryError("SubdivisionLimit: a parameter lies in no child cell");
+      i = next;
+    }
+  }
+
+  static bool Contains(const Node& n, const IPt& z) {
+    for (int k = 0; k < n.n; ++k) {
+      const IPt& a = n.p[static_cast<std::size_t>(k)];
+      const IPt& b = n.p[static_cast<std::size_t>((k + 1) % n.n)];
+      const std::int64_t cross = std::int64_t{b[0] - a[0]} * (z[1] - a[1]) - std::int64_t{b[1] - a[1]} * (z[0] - a[0]);
+      if (cross < 0) return false;
+    }
+    return true;
+  }
+
+  static IPt FanPoint(const Node& n) {
+    if (n.n == 4) return {(n.p[0][0] + n.p[2][0]) / 2, (n.p[0][1] + n.p[2][1]) / 2};
+    // Loop: the domain point (1/4, 1/4), a vertex two levels finer.
+    return {n.p[0][0] + (n.p[1][0] - n.p[0][0] + n.p[2][0] - n.p[0][0]) / 4, n.p[0][1] + (n.p[1][1] - n.p[0][1] + n.p[2][1] - n.p[0][1]) / 4};
+  }
+
+  using Lines = std::unordered_map<VKey, std::vector<Entry>, VKeyHash>;
+
+  Lines BuildLines(const std::vector<int>& leaves) const {
+    Lines lines;
+    for (int i : leaves) {
+      const Node& n = nodes_[static_cast<std::size_t>(i)];
+      for (int k = 0; k < n.n; ++k) {
+        const Line l = SideLine(n, k);
+        std::vector<Entry>& v = lines[l.key];
+        v.push_back({l.t0, i, k});
+        v.push_back({l.t1, i, (k + 1) % n.n});
+      }
+    }
+    for (auto& [key, v] : lines) {
+      std::sort(v.begin(), v.end(), [](const Entry& x, const Entry& y) { return x.t < y.t || (x.t == y.t && x.node < y.node); });
+      v.erase(std::unique(v.begin(), v.end(), [](const Entry& x, const Entry& y) { return x.t == y.t; }), v.end());
+    }
+    return lines;
+  }
+
+  // The vertices strictly inside side k of cell n, from corner k towards corner k + 1.
+  std::vector<Entry> Inside(const Lines& lines, const Node& n, int k) const {
+    const Line l = SideLine(n, k);
+    const std::vector<Entry>& v = lines.at(l.key);
+    const std::int32_t lo = std::min(l.t0, l.t1), hi = std::max(l.t0, l.t1);
+    auto first = std::upper_bound(v.begin(), v.end(), lo, [](std::int32_t t, const Entry& e) { return t < e.t; });
+    std::vector<Entry> out;
+    for (auto it = first; it != v.end() && it->t < hi; ++it) out.push_back(*it);
+    if (l.t0 > l.t1) std::reverse(out.begin(), out.end());
+    // Store the fraction along the side in t (from corner k).
+    for (Entry& e : out) e.t = std::abs(e.t - l.t0);
+    return out;
+  }
+
+  // Cells with a finer neighbour get their fan and its bound; those that then miss the tolerance
+  // split (returned in `work`). True if any split.
+  bool Transitions(std::vector<int>* work) {
+    std::vector<int> leaves;
+    Leaves(&leaves);
+    const Lines lines = BuildLines(leaves);
+    bool any = false;
+    for (int i : leaves) {
+      const double beta = Bound(i);
+      double delta = 0.0;
+      bool extra = false;
+      {
+        const Node& n = nodes_[static_cast<std::size_t>(i)];
+        for (int k = 0; k < n.n; ++k) {
+          const Vec3& a = n.c[static_cast<std::size_t>(k)].position;
+          const Vec3& b = n.c[static_cast<std::size_t>((k + 1) % n.n)].position;
+          const IPt& pa = n.p[static_cast<std::size_t>(k)];
+          const IPt& pb = n.p[static_cast<std::size_t>((k + 1) % n.n)];
+          const double len = std::max(std::abs(pb[0] - pa[0]), std::abs(pb[1] - pa[1]));
+          for (const Entry& e : Inside(lines, n, k)) {
+            extra = true;
+            const Vec3& x = nodes_[static_cast<std::size_t>(e.node)].c[static_cast<std::size_t>(e.corner)].position;
+            const double s = e.t / len;
+            delta = std::max(delta, (x - ((1 - s) * a + s * b)).norm());
+          }
+        }
+      }
+      Node* n = &nodes_[static_cast<std::size_t>(i)];
+      n->fan = extra;
+      n->finalBound = beta;
+      if (!extra) continue;
+      const IPt z = FanPoint(*n);
+      const Vec3 sz = PointLimit(i, z).position;
+      n = &nodes_[static_cast<std::size_t>(i)];
+      const std::array<Vec3, 4> x = Corners(*n);
+      if (n->n == 4) {
+        const double d02 = (sz - 0.5 * (x[0] + x[2])).norm(), d13 = (sz - 0.5 * (x[1] + x[3])).norm();
+        n->diagonal02 = d02 <= d13;
+        delta = std::max(delta, std::min(d02, d13));
+      } else {
+        delta = std::max(delta, (sz - (0.5 * x[0] + 0.25 * x[1] + 0.25 * x[2])).norm());
+      }
+      n->finalBound = beta + delta;
+      if (n->finalBound > tol_.chordal && Split(i)) {
+        any = true;
+        work->push_back(i);
+      }
+    }
+    return any;
+  }
+
+  bool AngleSplits(const Tessellated& t, std::vector<int>* work) {
+    const double floor = eps::kAngleRefineFloor * tol_.chordal;
+    std::vector<std::uint64_t> feature = SharpMeshEdges(t.mesh);
+    std::vector<int> cells;
+    ForEachNeighbourPair(t.mesh, feature, [&](std::uint32_t f, std::uint32_t g, double angle) {
+      if (angle <= tol_.angle) return;
+      cells.push_back(triangleCell_[f]);
+      cells.push_back(triangleCell_[g]);
+    });
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    bool any = false;
+    for (int i : cells) {
+      Node& n = nodes_[static_cast<std::size_t>(i)];
+      if (n.floorBound < 0.0) n.floorBound = n.cc || n.tri ? Bound(i) : BoundAt(n, floor / 8.0);
+      if (nodes_[static_cast<std::size_t>(i)].floorBound <= floor) continue;
+      if (Split(i)) {
+        any = true;
+        work->push_back(i);
+      }
+    }
+    return any;
+  }
+
+  // Mesh edges on an infinitely sharp crease of the base level (both ends on it), sorted.
+  std::vector<std::uint64_t> SharpMeshEdges(const Mesh& m) const {
+    auto onEdge = [&](const VKey& k, int e) {
+      if (k.kind == 0) return static_cast<int>(k.id) == e;
+      if (k.kind != 1) return false;
+      const Far::ConstIndexArray ev = Base().GetEdgeVertices(e);
+      return static_cast<int>(k.id) == ev[0] || static_cast<int>(k.id) == ev[1];
+    };
+    auto sharp = [&](int e) { return Base().GetEdgeSharpness(e) >= Sdc::Crease::SHARPNESS_INFINITE; };
+    std::vector<std::uint64_t> out;
+    for (const Triangle& tr : m.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const VKey& a = vertexKeys_[tr[k]];
+        const VKey& b = vertexKeys_[tr[(k + 1) % 3]];
+        int e = -1;
+        if (a.kind == 0) e = static_cast<int>(a.id);
+        else if (b.kind == 0) e = static_cast<int>(b.id);
+        else if (a.kind == 1 && b.kind == 1) e = Base().FindEdge(static_cast<int>(a.id), static_cast<int>(b.id));
+        if (e >= 0 && sharp(e) && onEdge(a, e) && onEdge(b, e)) out.push_back(internal::EdgeKey(tr[k], tr[(k + 1) % 3]));
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  std::uint32_t Vertex(const VKey& key, const LimitPoint& x, Mesh* m) {
+    auto [it, fresh] = vertices_.emplace(key, static_cast<std::uint32_t>(m->positions.size()));
+    if (fresh) {
+      m->positions.push_back(x.position);
+      m->normals.push_back(x.normal);
+      vertexKeys_.push_back(key);
+    } else {
+      weldSlack_ = std::max(weldSlack_, (m->positions[it->second] - x.position).norm());
+    }
+    return it->second;
+  }
+
+  Tessellated Emit() {
+    std::vector<int> leaves;
+    Leaves(&leaves);
+    const Lines lines = BuildLines(leaves);
+    Tessellated out;
+    Mesh& m = out.mesh;
+    vertices_.clear();
+    vertexKeys_.clear();
+    triangleCell_.clear();
+    weldSlack_ = 0.0;
+    double bound = 0.0;
+    for (int i : leaves) {
+      // The fan's centre first: PointLimit may grow the pool.
+      const LimitPoint centre = nodes_[static_cast<std::size_t>(i)].fan ? PointLimit(i, FanPoint(nodes_[static_cast<std::size_t>(i)])) : LimitPoint{};
+      const Node& n = nodes_[static_cast<std::size_t>(i)];
+      bound = std::max(bound, n.finalBound);
+      std::array<std::uint32_t, 4> v{};
+      for (int k = 0; k < n.n; ++k) v[static_cast<std::size_t>(k)] = Vertex(PointKey(n.face, n.p[static_cast<std::size_t>(k)]), n.c[static_cast<std::size_t>(k)], &m);
+      auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        m.triangles.push_back({a, b, c});
+        triangleCell_.push_back(i);
+      };
+      if (!n.fan) {
+        if (n.n == 3) {
+          tri(v[0], v[1], v[2]);
+        } else if ((m.positions[v[0]] - m.positions[v[2]]).squaredNorm() <= (m.positions[v[1]] - m.positions[v[3]]).squaredNorm()) {
+          tri(v[0], v[1], v[2]);
+          tri(v[0], v[2], v[3]);
+        } else {
+          tri(v[0], v[1], v[3]);
+          tri(v[1], v[2], v[3]);
+        }
+        continue;
+      }
+      std::vector<std::uint32_t> ring;
+      for (int k = 0; k < n.n; ++k) {
+        ring.push_back(v[static_cast<std::size_t>(k)]);
+        for (const Entry& e : Inside(lines, n, k)) {
+          const Node& o = nodes_[static_cast<std::size_t>(e.node)];
+          ring.push_back(Vertex(PointKey(o.face, o.p[static_cast<std::size_t>(e.corner)]), o.c[static_cast<std::size_t>(e.corner)], &m));
+        }
+      }
+      const std::uint32_t z = Vertex(PointKey(n.face, FanPoint(n)), centre, &m);
+      for (std::size_t k = 0; k < ring.size(); ++k) tri(z, ring[k], ring[(k + 1) % ring.size()]);
+    }
+    out.chordalError = bound + weldSlack_;
+    out.angleError = MaxNormalAngle(m, SharpMeshEdges(m));
+    return out;
+  }
+
+  Tolerance tol_;
+  bool loop_ = false;
+  int base_ = 0;
+  Refined global_;
+  std::vector<LimitPoint> baseLimit_;
+  std::vector<Node> nodes_;
+  std::unordered_map<VKey, std::uint32_t, VKeyHash> vertices_;
+  std::vector<VKey> vertexKeys_;
+  std::vector<int> triangleCell_;
+  double weldSlack_ = 0.0;
+};
+
+}  // namespace
+
+Tessellated AdaptiveLimit(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options) {
+  return Builder(cage, tol, options).Run();
+}
+
+}  // namespace gestalt::internal
