@@ -51,7 +51,6 @@ struct Node {
   double floorBound = -1.0;
   double finalBound = 0.0;  // with the fan's term
   bool fan = false;
-  bool diagonal02 = true;   // a quad's standard triangulation: along corner 0 - 2 (else 1 - 3)
 };
 
 // Where a point of the surface lives: a base vertex, a base edge (parameter along it from its
@@ -70,14 +69,16 @@ struct VKeyHash {
   }
 };
 
-// A side's line: a base edge (kind 0) or a line of constant coordinate inside a base face.
-struct Line {
-  VKey key;             // kind 0: base edge id; kind 1 + family: face id, a = the constant
-  std::int32_t t0, t1;  // the side's ends along the line
+// A segment of a base face's domain (a cell's side, or its image in the face across a base edge).
+struct Segment {
+  int face;
+  IPt a, b;
 };
 
-struct Entry {
-  std::int32_t t;
+// A vertex strictly inside a cell's side: corner `corner` of leaf `node`, at fraction s from
+// the side's first corner.
+struct Extra {
+  double s;
   int node, corner;
 };
 
@@ -107,15 +108,15 @@ class Builder {
   }
 
   Tessellated Run() {
-    const int roots = Base().GetNumFaces();
-    std::vector<int> work(static_cast<std::size_t>(roots));
-    for (int f = 0; f < roots; ++f) work[static_cast<std::size_t>(f)] = f;
+    std::vector<int> work(static_cast<std::size_t>(Base().GetNumFaces()));
+    for (std::size_t f = 0; f < work.size(); ++f) work[f] = static_cast<int>(f);
+    RefineAll(work);
+    Leaves(&work);
     for (;;) {
-      RefineAll(work);
-      work.clear();
-      if (Transitions(&work)) continue;
+      Settle(work);
       Tessellated out = Emit();
       if (tol_.angle <= 0.0 || out.angleError <= tol_.angle) return out;
+      work.clear();
       if (!AngleSplits(out, &work)) return out;
     }
   }
@@ -271,6 +272,7 @@ class Builder {
     if (nodes_[static_cast<std::size_t>(i)].depth >= kMaxDepth || !MakeChildren(i)) return false;
     Node& n = nodes_[static_cast<std::size_t>(i)];
     n.split = true;
+    splitLog_.push_back(i);
     n.cc.reset();  // only leaves evaluate their polynomial
     n.tri.reset();
     return true;
@@ -287,8 +289,7 @@ class Builder {
         continue;
       }
       if (Bound(i) > tol_.chordal && Split(i)) {
-        const int first = nodes_[static_cast<std::size_t>(i)].child;
-        for (int k = 0; k < 4; ++k) work.push_back(first + k);
+        for (int k = 0; k < 4; ++k) work.push_back(nodes_[static_cast<std::size_t>(i)].child + k);
       }
     }
   }
@@ -347,24 +348,6 @@ class Builder {
     return EdgeKey(f, s, along);
   }
 
-  // The line of side k of a cell (corner k to corner k + 1).
-  Line SideLine(const Node& n, int k) const {
-    const IPt& a = n.p[static_cast<std::size_t>(k)];
-    const IPt& b = n.p[static_cast<std::size_t>((k + 1) % n.n)];
-    // Both ends on one base side (a corner of the base face lies on two: try each).
-    for (int s = 0; s < n.n; ++s) {
-      std::int32_t u = 0, v = 0;
-      if (OnBaseSide(a, s, &u) && OnBaseSide(b, s, &v)) {
-        const VKey ka = EdgeKey(n.face, s, u), kb = EdgeKey(n.face, s, v);
-        return {{0, ka.id, 0, 0}, ka.a, kb.a};
-      }
-    }
-    const std::uint32_t f = static_cast<std::uint32_t>(n.face);
-    if (a[1] == b[1]) return {{1, f, a[1], 0}, a[0], b[0]};
-    if (loop_ && a[0] + a[1] == b[0] + b[1]) return {{2, f, a[0] + a[1], 0}, a[1], b[1]};
-    return {{3, f, a[0], 0}, a[1], b[1]};
-  }
-
   bool OnBaseSide(const IPt& z, int s, std::int32_t* along) const {
     if (loop_) {
       switch (s) {
@@ -414,48 +397,133 @@ class Builder {
     return {n.p[0][0] + (n.p[1][0] - n.p[0][0] + n.p[2][0] - n.p[0][0]) / 4, n.p[0][1] + (n.p[1][1] - n.p[0][1] + n.p[2][1] - n.p[0][1]) / 4};
   }
 
-  using Lines = std::unordered_map<VKey, std::vector<Entry>, VKeyHash>;
-
-  Lines BuildLines(const std::vector<int>& leaves) const {
-    Lines lines;
-    for (int i : leaves) {
-      const Node& n = nodes_[static_cast<std::size_t>(i)];
-      for (int k = 0; k < n.n; ++k) {
-        const Line l = SideLine(n, k);
-        std::vector<Entry>& v = lines[l.key];
-        v.push_back({l.t0, i, k});
-        v.push_back({l.t1, i, (k + 1) % n.n});
+  // The point of base side s at parameter `along` (from corner s).
+  IPt OnSidePoint(int s, std::int32_t along) const {
+    if (loop_) {
+      switch (s) {
+        case 0: return {along, 0};
+        case 1: return {kOne - along, along};
+        default: return {0, kOne - along};
       }
     }
-    for (auto& [key, v] : lines) {
-      std::sort(v.begin(), v.end(), [](const Entry& x, const Entry& y) { return x.t < y.t || (x.t == y.t && x.node < y.node); });
-      v.erase(std::unique(v.begin(), v.end(), [](const Entry& x, const Entry& y) { return x.t == y.t; }), v.end());
+    switch (s) {
+      case 0: return {along, 0};
+      case 1: return {kOne, along};
+      case 2: return {kOne - along, kOne};
+      default: return {0, kOne - along};
     }
-    return lines;
   }
 
-  // The vertices strictly inside side k of cell n, from corner k towards corner k + 1.
-  std::vector<Entry> Inside(const Lines& lines, const Node& n, int k) const {
-    const Line l = SideLine(n, k);
-    const std::vector<Entry>& v = lines.at(l.key);
-    const std::int32_t lo = std::min(l.t0, l.t1), hi = std::max(l.t0, l.t1);
-    auto first = std::upper_bound(v.begin(), v.end(), lo, [](std::int32_t t, const Entry& e) { return t < e.t; });
-    std::vector<Entry> out;
-    for (auto it = first; it != v.end() && it->t < hi; ++it) out.push_back(*it);
-    if (l.t0 > l.t1) std::reverse(out.begin(), out.end());
-    // Store the fraction along the side in t (from corner k).
-    for (Entry& e : out) e.t = std::abs(e.t - l.t0);
+  // Side k of cell n as segments of the domains it borders on the other side: its own face's
+  // (an interior side), or each other base face sharing the base edge it lies on.
+  std::vector<Segment> Across(const Node& n, int k) const {
+    const IPt& a = n.p[static_cast<std::size_t>(k)];
+    const IPt& b = n.p[static_cast<std::size_t>((k + 1) % n.n)];
+    for (int s = 0; s < n.n; ++s) {
+      std::int32_t u = 0, v = 0;
+      if (!OnBaseSide(a, s, &u) || !OnBaseSide(b, s, &v)) continue;
+      const auto [e, forward] = BaseEdge(n.face, s);
+      std::vector<Segment> out;
+      const Far::ConstIndexArray ef = Base().GetEdgeFaces(e);
+      for (int i = 0; i < ef.size(); ++i) {
+        if (ef[i] == n.face) continue;
+        const Far::ConstIndexArray fe = Base().GetFaceEdges(ef[i]);
+        for (int s2 = 0; s2 < fe.size(); ++s2) {
+          if (BaseEdge(ef[i], s2).first != e) continue;
+          const bool forward2 = BaseEdge(ef[i], s2).second;
+          auto map = [&](std::int32_t w) {
+            const std::int32_t t = forward ? w : kOne - w;
+            return OnSidePoint(s2, forward2 ? t : kOne - t);
+          };
+          out.push_back({ef[i], map(u), map(v)});
+        }
+      }
+      return out;
+    }
+    return {{n.face, a, b}};
+  }
+
+  // A point just to the right of the segment's midpoint (outside the cell whose side it is;
+  // inside the face across a base edge): strictly inside a cell of every depth up to 14.
+  static IPt Probe(const Segment& g) {
+    const std::int32_t dx = g.b[0] - g.a[0], dy = g.b[1] - g.a[1];
+    auto sgn = [](std::int32_t x) { return (x > 0) - (x < 0); };
+    return {(g.a[0] + g.b[0]) / 2 + sgn(dy), (g.a[1] + g.b[1]) / 2 - sgn(dx)};
+  }
+
+  // The cell of base face f holding point z, at most `depth` deep (a leaf if shallower).
+  int Locate(int f, const IPt& z, int depth) const {
+    int i = f;
+    while (nodes_[static_cast<std::size_t>(i)].split && nodes_[static_cast<std::size_t>(i)].depth < depth) {
+      const int first = nodes_[static_cast<std::size_t>(i)].child;
+      int next = first;
+      for (int k = 0; k < 4; ++k)
+        if (Contains(nodes_[static_cast<std::size_t>(first + k)], z)) next = first + k;
+      i = next;
+    }
+    return i;
+  }
+
+  // Where z lies on segment g: -1 off it, else its fraction along it.
+  static double Along(const Segment& g, const IPt& z) {
+    const std::int64_t dx = g.b[0] - g.a[0], dy = g.b[1] - g.a[1], zx = z[0] - g.a[0], zy = z[1] - g.a[1];
+    if (dx * zy - dy * zx != 0) return -1.0;
+    const std::int64_t dot = dx * zx + dy * zy, len = dx * dx + dy * dy;
+    if (dot < 0 || dot > len) return -1.0;
+    return static_cast<double>(dot) / static_cast<double>(len);
+  }
+
+  // The vertices strictly inside side k of leaf i (leaf corners of finer cells across it),
+  // ordered from corner k to corner k + 1.
+  std::vector<Extra> Extras(int i, int k) const {
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    std::vector<Extra> out;
+    for (const Segment& g : Across(n, k)) {
+      const int across = Locate(g.face, Probe(g), n.depth);
+      std::vector<int> stack;
+      if (nodes_[static_cast<std::size_t>(across)].split) stack.push_back(across);
+      while (!stack.empty()) {
+        const Node& m = nodes_[static_cast<std::size_t>(stack.back())];
+        const int mi = stack.back();
+        stack.pop_back();
+        bool touches = false;
+        for (int c = 0; c < m.n; ++c) {
+          const double s = Along(g, m.p[static_cast<std::size_t>(c)]);
+          if (s < 0.0) continue;
+          touches = true;
+          if (!m.split && s > 0.0 && s < 1.0) out.push_back({s, mi, c});
+        }
+        if (touches && m.split)
+          for (int c = 0; c < 4; ++c) stack.push_back(m.child + c);
+      }
+    }
+    std::sort(out.begin(), out.end(), [](const Extra& x, const Extra& y) { return x.s < y.s || (x.s == y.s && x.node < y.node); });
+    out.erase(std::unique(out.begin(), out.end(), [](const Extra& x, const Extra& y) { return x.s == y.s; }), out.end());
     return out;
   }
 
-  // Cells with a finer neighbour get their fan and its bound; those that then miss the tolerance
-  // split (returned in `work`). True if any split.
-  bool Transitions(std::vector<int>* work) {
-    std::vector<int> leaves;
-    Leaves(&leaves);
-    const Lines lines = BuildLines(leaves);
-    bool any = false;
-    for (int i : leaves) {
+  // The leaves whose sides a split of cell i may have given new vertices: its children (and
+  // their descendants) and the leaves across its sides that are not finer than it.
+  void Affected(int i, std::vector<int>* work) const {
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    for (int c = 0; c < 4; ++c) work->push_back(n.child + c);
+    for (int k = 0; k < n.n; ++k)
+      for (const Segment& g : Across(n, k)) {
+        const int j = Locate(g.face, Probe(g), n.depth);
+        if (!nodes_[static_cast<std::size_t>(j)].split) work->push_back(j);
+      }
+  }
+
+  // Gives every leaf in `work` (and every leaf a split affects, transitively) its fan and its
+  // bound; a leaf whose fan misses the tolerance splits.
+  void Settle(std::vector<int> work) {
+    while (!work.empty()) {
+      const int i = work.back();
+      work.pop_back();
+      if (nodes_[static_cast<std::size_t>(i)].split) {
+        for (int c = 0; c < 4; ++c) work.push_back(nodes_[static_cast<std::size_t>(i)].child + c);
+        continue;
+      }
       const double beta = Bound(i);
       double delta = 0.0;
       bool extra = false;
@@ -464,39 +532,32 @@ class Builder {
         for (int k = 0; k < n.n; ++k) {
           const Vec3& a = n.c[static_cast<std::size_t>(k)].position;
           const Vec3& b = n.c[static_cast<std::size_t>((k + 1) % n.n)].position;
-          const IPt& pa = n.p[static_cast<std::size_t>(k)];
-          const IPt& pb = n.p[static_cast<std::size_t>((k + 1) % n.n)];
-          const double len = std::max(std::abs(pb[0] - pa[0]), std::abs(pb[1] - pa[1]));
-          for (const Entry& e : Inside(lines, n, k)) {
+          for (const Extra& e : Extras(i, k)) {
             extra = true;
             const Vec3& x = nodes_[static_cast<std::size_t>(e.node)].c[static_cast<std::size_t>(e.corner)].position;
-            const double s = e.t / len;
-            delta = std::max(delta, (x - ((1 - s) * a + s * b)).norm());
+            delta = std::max(delta, (x - ((1 - e.s) * a + e.s * b)).norm());
           }
         }
       }
-      Node* n = &nodes_[static_cast<std::size_t>(i)];
-      n->fan = extra;
-      n->finalBound = beta;
+      nodes_[static_cast<std::size_t>(i)].fan = extra;
+      nodes_[static_cast<std::size_t>(i)].finalBound = beta;
       if (!extra) continue;
-      const IPt z = FanPoint(*n);
-      const Vec3 sz = PointLimit(i, z).position;
-      n = &nodes_[static_cast<std::size_t>(i)];
-      const std::array<Vec3, 4> x = Corners(*n);
-      if (n->n == 4) {
+      const Vec3 sz = PointLimit(i, FanPoint(nodes_[static_cast<std::size_t>(i)])).position;
+      Node& n = nodes_[static_cast<std::size_t>(i)];
+      const std::array<Vec3, 4> x = Corners(n);
+      if (n.n == 4) {
         const double d02 = (sz - 0.5 * (x[0] + x[2])).norm(), d13 = (sz - 0.5 * (x[1] + x[3])).norm();
-        n->diagonal02 = d02 <= d13;
         delta = std::max(delta, std::min(d02, d13));
       } else {
         delta = std::max(delta, (sz - (0.5 * x[0] + 0.25 * x[1] + 0.25 * x[2])).norm());
       }
-      n->finalBound = beta + delta;
-      if (n->finalBound > tol_.chordal && Split(i)) {
-        any = true;
-        work->push_back(i);
-      }
+      n.finalBound = beta + delta;
+      if (n.finalBound <= tol_.chordal || !Split(i)) continue;
+      splitLog_.clear();
+      RefineAll({i});
+      Affected(i, &work);
+      for (int j : splitLog_) Affected(j, &work);
     }
-    return any;
   }
 
   bool AngleSplits(const Tessellated& t, std::vector<int>* work) {
@@ -515,10 +576,12 @@ class Builder {
       Node& n = nodes_[static_cast<std::size_t>(i)];
       if (n.floorBound < 0.0) n.floorBound = n.cc || n.tri ? Bound(i) : BoundAt(n, floor / 8.0);
       if (nodes_[static_cast<std::size_t>(i)].floorBound <= floor) continue;
-      if (Split(i)) {
-        any = true;
-        work->push_back(i);
-      }
+      splitLog_.clear();
+      if (!Split(i)) continue;
+      any = true;
+      RefineAll({i});
+      Affected(i, work);
+      for (int j : splitLog_) Affected(j, work);
     }
     return any;
   }
@@ -563,7 +626,6 @@ class Builder {
   Tessellated Emit() {
     std::vector<int> leaves;
     Leaves(&leaves);
-    const Lines lines = BuildLines(leaves);
     Tessellated out;
     Mesh& m = out.mesh;
     vertices_.clear();
@@ -597,7 +659,7 @@ class Builder {
       std::vector<std::uint32_t> ring;
       for (int k = 0; k < n.n; ++k) {
         ring.push_back(v[static_cast<std::size_t>(k)]);
-        for (const Entry& e : Inside(lines, n, k)) {
+        for (const Extra& e : Extras(i, k)) {
           const Node& o = nodes_[static_cast<std::size_t>(e.node)];
           ring.push_back(Vertex(PointKey(o.face, o.p[static_cast<std::size_t>(e.corner)]), o.c[static_cast<std::size_t>(e.corner)], &m));
         }
@@ -620,6 +682,7 @@ class Builder {
   std::vector<VKey> vertexKeys_;
   std::vector<int> triangleCell_;
   double weldSlack_ = 0.0;
+  std::vector<int> splitLog_;  // cells split since it was cleared
 };
 
 }  // namespace
