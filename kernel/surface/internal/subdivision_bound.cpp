@@ -38,9 +38,9 @@ bool IsCreaseEdge(const Far::TopologyLevel& t, int e) { return t.IsEdgeBoundary(
 
 enum class Corner { kSmooth, kCrease, kIrregular };
 
-// A corner is regular when it is smooth with the regular valence, or (Catmull–Clark) on a
-// boundary or infinitely sharp crease with exactly two crease edges and the regular valence on
-// either side; semi-sharp edges and vertex sharpness make it irregular.
+// A corner is regular when it is smooth with the regular valence, or on a boundary or
+// infinitely sharp crease with exactly two crease edges and the regular valence on either side;
+// semi-sharp edges and vertex sharpness make it irregular.
 Corner Classify(const Far::TopologyLevel& t, int v, bool loop, std::array<int, 2>* creaseEnds) {
   if (t.IsVertexNonManifold(v) || t.GetVertexSharpness(v) > 0.0f) return Corner::kIrregular;
   const Far::ConstIndexArray ve = t.GetVertexEdges(v);
@@ -59,8 +59,9 @@ Corner Classify(const Far::TopologyLevel& t, int v, bool loop, std::array<int, 2
   const Sdc::Crease::Rule rule = t.GetVertexRule(v);
   const int regular = loop ? 6 : 4;
   if (creases == 0) return !boundary && ve.size() == regular && rule == Sdc::Crease::RULE_SMOOTH ? Corner::kSmooth : Corner::kIrregular;
-  if (loop || creases != 2 || rule != Sdc::Crease::RULE_CREASE) return Corner::kIrregular;
+  if (creases != 2 || rule != Sdc::Crease::RULE_CREASE) return Corner::kIrregular;
   const int faces = t.GetVertexFaces(v).size();
+  if (loop) return (boundary ? ve.size() == 4 && faces == 3 : ve.size() == 6 && faces == 6) ? Corner::kCrease : Corner::kIrregular;
   return (boundary ? ve.size() == 3 && faces == 2 : ve.size() == 4 && faces == 4) ? Corner::kCrease : Corner::kIrregular;
 }
 
@@ -189,17 +190,64 @@ bool CatmarkNet(const Context& c, int g, const std::vector<int>& ring, std::arra
 constexpr Coord kLoopRing[12] = {{{-1, 0}}, {{-1, 1}}, {{-1, 2}}, {{0, -1}}, {{0, 0}}, {{0, 1}},
                                  {{0, 2}},  {{1, -1}}, {{1, 0}},  {{1, 1}},  {{2, -1}}, {{2, 0}}};
 
-bool LoopNet(const Context& c, int g, const std::vector<int>& ring, std::array<int, 12>* idx) {
+// The 12 points of a regular Loop triangle (kLoopRing order), and the mesh vertex of each (-1
+// for a phantom). Across a boundary or infinitely sharp crease (straight through its corners)
+// the missing lattice points are phantoms, the mirror P = A + B − C of the ring point C across
+// the crease edge AB: the regular rules on the extended lattice then give the crease rules
+// ((1, 6, 1) / 8 at a crease vertex, the midpoint on a crease edge), so the box spline of the
+// extended ring is the limit on g's side of the crease.
+bool LoopNet(const Context& c, int g, const std::vector<int>& ring, std::array<Vec3, 12>* pts, std::array<int, 12>* idx) {
   std::vector<std::pair<int, std::array<int, 2>>> creaseCorners;
   if (!RegularCorners(c, g, &creaseCorners)) return false;
   std::vector<std::pair<int, Coord>> coords;
-  if (!LatticeCoords(c.T(), g, ring, &coords) || coords.size() != 12) return false;
-  for (const auto& [v, x] : coords) {
+  if (!LatticeCoords(c.T(), g, ring, &coords)) return false;
+  idx->fill(-1);
+  std::array<bool, 12> have{};
+  auto slotOf = [](const Coord& x) {
     const Coord* slot = std::find(std::begin(kLoopRing), std::end(kLoopRing), x);
-    if (slot == std::end(kLoopRing)) return false;
-    (*idx)[static_cast<std::size_t>(slot - kLoopRing)] = v;
+    return slot == std::end(kLoopRing) ? -1 : static_cast<int>(slot - kLoopRing);
+  };
+  for (const auto& [v, x] : coords) {
+    const int k = slotOf(x);
+    if (k < 0) return false;
+    (*idx)[static_cast<std::size_t>(k)] = v;
+    (*pts)[static_cast<std::size_t>(k)] = c.P(v);
+    have[static_cast<std::size_t>(k)] = true;
   }
-  return true;
+  auto coordOf = [&](int v) -> const Coord* {
+    for (const auto& [w, x] : coords)
+      if (w == v) return &x;
+    return nullptr;
+  };
+  for (const auto& [v, ends] : creaseCorners) {  // the crease passes straight through the corner
+    const Coord *x = coordOf(v), *e0 = coordOf(ends[0]), *e1 = coordOf(ends[1]);
+    if (!e0 || !e1 || (*e0)[0] + (*e1)[0] != 2 * (*x)[0] || (*e0)[1] + (*e1)[1] != 2 * (*x)[1]) return false;
+  }
+  auto adjacent = [](const Coord& a, const Coord& b) {
+    const int dx = b[0] - a[0], dy = b[1] - a[1];
+    return (std::abs(dx) + std::abs(dy) == 1) || (dx == -dy && std::abs(dx) == 1);
+  };
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (int m = 0; m < 12; ++m) {
+      if (have[static_cast<std::size_t>(m)]) continue;
+      const Coord x = kLoopRing[m];
+      for (int a = 0; a < 12 && !have[static_cast<std::size_t>(m)]; ++a)
+        for (int b = a + 1; b < 12 && !have[static_cast<std::size_t>(m)]; ++b) {
+          const int va = (*idx)[static_cast<std::size_t>(a)], vb = (*idx)[static_cast<std::size_t>(b)];
+          const Coord pa = kLoopRing[a], pb = kLoopRing[b];
+          if (va < 0 || vb < 0 || !adjacent(pa, pb) || !adjacent(pa, x) || !adjacent(pb, x)) continue;
+          const int e = c.T().FindEdge(va, vb);
+          if (e < 0 || !IsCreaseEdge(c.T(), e)) continue;
+          const int mc = slotOf({pa[0] + pb[0] - x[0], pa[1] + pb[1] - x[1]});
+          if (mc < 0 || !have[static_cast<std::size_t>(mc)]) continue;
+          (*pts)[static_cast<std::size_t>(m)] = (*pts)[static_cast<std::size_t>(a)] + (*pts)[static_cast<std::size_t>(b)] - (*pts)[static_cast<std::size_t>(mc)];
+          have[static_cast<std::size_t>(m)] = true;
+          progress = true;
+        }
+    }
+  }
+  return std::all_of(have.begin(), have.end(), [](bool h) { return h; });
 }
 
 // Domain points (a/4, b/4) of the quartic triangular Bézier net, a along corner 0 -> 1, b
@@ -239,7 +287,8 @@ const Eigen::Matrix<double, 15, 12>& LoopBezierMatrix() {
     const Refined r = BuildRefined(lattice, 2, {.scheme = SubdivisionScheme::kLoop});
     const Context c0{r.refiner.get(), 0, &r.levels[0]};
     std::array<int, 12> ring{};
-    if (!LoopNet(c0, 0, RingFaces(c0.T(), 0), &ring)) throw GeometryError("Subdivision: the regular Loop lattice is not regular");
+    std::array<Vec3, 12> pts;
+    if (!LoopNet(c0, 0, RingFaces(c0.T(), 0), &pts, &ring) || *std::min_element(ring.begin(), ring.end()) < 0) throw GeometryError("Subdivision: the regular Loop lattice is not regular");
     std::vector<std::vector<Ring12>> data(3);
     data[0].resize(lattice.positions.size());
     for (std::size_t k = 0; k < 12; ++k) data[0][static_cast<std::size_t>(ring[k])].w[k] = 1.0;
@@ -300,12 +349,12 @@ BezierSurface CatmarkBezier(const std::array<std::array<Vec3, 4>, 4>& net) {
   return BezierSurface(3, 3, std::move(pts));
 }
 
-std::array<Vec3, 15> LoopBezier(const Context& c, const std::array<int, 12>& idx) {
+std::array<Vec3, 15> LoopBezier(const std::array<Vec3, 12>& pts) {
   const Eigen::Matrix<double, 15, 12>& m = LoopBezierMatrix();
   std::array<Vec3, 15> out;
   for (int k = 0; k < 15; ++k) {
     Vec3 b = Vec3::Zero();
-    for (int i = 0; i < 12; ++i) b += m(k, i) * c.P(idx[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 12; ++i) b += m(k, i) * pts[static_cast<std::size_t>(i)];
     out[static_cast<std::size_t>(k)] = b;
   }
   return out;
@@ -352,8 +401,9 @@ struct Bounder {
     const std::vector<int> ring = RingFaces(c.T(), g);
     if (c.Loop()) {
       std::array<int, 12> idx{};
-      if (LoopNet(c, g, ring, &idx)) {
-        const std::array<Vec3, 15> bez = LoopBezier(c, idx);
+      std::array<Vec3, 12> pts;
+      if (LoopNet(c, g, ring, &pts, &idx)) {
+        const std::array<Vec3, 15> bez = LoopBezier(pts);
         const std::vector<Coord> dom = QuarticDomain();
         double worst = 0.0;
         for (int k = 0; k < 15; ++k) {
@@ -486,8 +536,9 @@ std::optional<BezierSurface> CatmarkPatch(const LevelView& c, int g) {
 
 std::optional<std::array<Vec3, 15>> LoopPatch(const LevelView& c, int g) {
   std::array<int, 12> idx{};
-  if (!LoopNet(c, g, RingFaces(c.T(), g), &idx)) return std::nullopt;
-  return LoopBezier(c, idx);
+  std::array<Vec3, 12> pts;
+  if (!LoopNet(c, g, RingFaces(c.T(), g), &pts, &idx)) return std::nullopt;
+  return LoopBezier(pts);
 }
 
 double FaceBound(const LevelView& c, int g, const std::array<Vec3, 4>& corners, double fine) {
