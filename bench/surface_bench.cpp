@@ -224,13 +224,16 @@ int main(int argc, char** argv) {
     PolygonMesh cube;
     for (int i = 0; i < 8; ++i) cube.positions.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
     cube.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    // Stops at 1e-4 (level 9, 3.1M triangles, its reference level 10, MeasureLimitMesh's
-    // finest): below it the reference would have to be finer still.
-    Header("Catmull-Clark limit surface of the unit cube (uniform level from the tolerance; bound proven)");
+    // Measured down to 1e-4 (its reference level 9, 3.1M triangles); at 1e-5 the bound only
+    // (the reference would need level 11, beyond this machine's memory).
+    Header("Catmull-Clark limit surface of the unit cube (adaptive cells; bound proven)");
     for (double tol : tols) {
-      if (tol < 1e-4) break;
       Tessellated r;
-      const double t = BestOf3([&] { r = SubdivisionLimit(cube, Tolerance::Chordal(tol)); });
+      const double t = timed(tol, [&] { r = SubdivisionLimit(cube, Tolerance::Chordal(tol)); });
+      if (tol < 1e-4) {
+        std::printf("%-9g %10zu %10.3f %11.3e %13s %13s\n", tol, r.mesh.TriangleCount(), t, r.chordalError, "-", "-");
+        continue;
+      }
       // The reference: the level whose uniform mesh (12 · 4^L triangles) has at least the
       // mesh's count, 2 levels finer (1 at 1e-4).
       int level = 0;

@@ -2,18 +2,19 @@
 // Catmull–Clark (any polygons, quads after one step) and Loop (triangles), with semi-sharp
 // creases, uniform refinement and limit-surface evaluation (positions and normals).
 //
-// Tolerance: SubdivisionLimit refines uniformly to the smallest level L whose limit mesh (the
-// level-L faces with their vertices moved to their limit points, quads split along the shorter
-// diagonal) has a PROVEN two-sided bound <= tol.chordal against the exact limit surface;
-// chordalError reports that bound (parameter-wise over each level-L face, so it bounds the
+// Tolerance: SubdivisionLimit tessellates ADAPTIVELY (internal/subdivision_adaptive.h): each
+// base face is a tree of cells (each a face of some refinement level, its corners at their exact
+// limit points), split only where the cell's PROVEN two-sided bound against the exact limit
+// surface exceeds tol.chordal; cells next to finer ones are fanned to the finer vertices on their
+// sides (crack-free: shared vertices are computed once) with the fan's extra deviation added to
+// their bound. chordalError reports the largest bound (parameter-wise per cell, so it bounds the
 // distance both ways; the argument is in kernel/surface/internal/subdivision_bound.h and
-// docs/SURFACES.md). The angle tolerance (tol.angle > 0) is met as patch meshes meet it:
-// angleError is MEASURED on the result, the largest angle between the normals of two triangles
-// sharing an edge, edges on an infinitely sharp crease of the cage left out (they stay sharp in
-// the limit); while it exceeds tol.angle the next level is taken, down to a level whose proven
-// bound is within eps::kAngleRefineFloor · tol.chordal (closer, a normal still turning by more is
-// at a singular point, as a fold; angleError then reports the miss). The refinement is uniform,
-// not adaptive per region, and capped at level 9.
+// docs/SURFACES.md). The angle tolerance (tol.angle > 0): while two triangles sharing an edge
+// differ by more than tol.angle (edges on an infinitely sharp crease of the cage left out: they
+// stay sharp in the limit), their cells split, down to cells whose proven bound is within
+// eps::kAngleRefineFloor · tol.chordal (closer, a normal still turning by more is at a singular
+// point, as a fold; angleError, MEASURED on the result, then reports the miss). Cells are at
+// most 14 levels below their base face.
 #pragma once
 
 #include <cstdint>

@@ -145,6 +145,21 @@ bool RegularCorners(const Context& c, int g, std::vector<std::pair<int, std::arr
   return true;
 }
 
+// Whether the crease through each crease corner passes straight through it in the lattice.
+bool CreasesStraight(const std::vector<std::pair<int, Coord>>& coords,
+                     const std::vector<std::pair<int, std::array<int, 2>>>& creaseCorners) {
+  auto coordOf = [&](int v) -> const Coord* {
+    for (const auto& [w, x] : coords)
+      if (w == v) return &x;
+    return nullptr;
+  };
+  for (const auto& [v, ends] : creaseCorners) {
+    const Coord *x = coordOf(v), *e0 = coordOf(ends[0]), *e1 = coordOf(ends[1]);
+    if (!e0 || !e1 || (*e0)[0] + (*e1)[0] != 2 * (*x)[0] || (*e0)[1] + (*e1)[1] != 2 * (*x)[1]) return false;
+  }
+  return true;
+}
+
 // The 4 x 4 B-spline control points of a regular Catmull–Clark face (net[i][j] at lattice
 // (i − 1, j − 1)), phantom rows / columns extrapolated across boundaries and sharp creases.
 bool CatmarkNet(const Context& c, int g, const std::vector<int>& ring, std::array<std::array<Vec3, 4>, 4>* net) {
@@ -158,15 +173,7 @@ bool CatmarkNet(const Context& c, int g, const std::vector<int>& ring, std::arra
     have[x[0] + 1][x[1] + 1] = true;
     (*net)[static_cast<std::size_t>(x[0] + 1)][static_cast<std::size_t>(x[1] + 1)] = c.P(v);
   }
-  auto coordOf = [&](int v) -> const Coord* {
-    for (const auto& [w, x] : coords)
-      if (w == v) return &x;
-    return nullptr;
-  };
-  for (const auto& [v, ends] : creaseCorners) {  // the crease passes straight through the corner
-    const Coord *x = coordOf(v), *e0 = coordOf(ends[0]), *e1 = coordOf(ends[1]);
-    if (!e0 || !e1 || (*e0)[0] + (*e1)[0] != 2 * (*x)[0] || (*e0)[1] + (*e1)[1] != 2 * (*x)[1]) return false;
-  }
+  if (!CreasesStraight(coords, creaseCorners)) return false;
   const bool row0 = !have[1][0] || !have[2][0], row3 = !have[1][3] || !have[2][3];
   const bool col0 = !have[0][1] || !have[0][2], col3 = !have[3][1] || !have[3][2];
   for (int i = 0; i < 4; ++i)
@@ -214,15 +221,7 @@ bool LoopNet(const Context& c, int g, const std::vector<int>& ring, std::array<V
     (*pts)[static_cast<std::size_t>(k)] = c.P(v);
     have[static_cast<std::size_t>(k)] = true;
   }
-  auto coordOf = [&](int v) -> const Coord* {
-    for (const auto& [w, x] : coords)
-      if (w == v) return &x;
-    return nullptr;
-  };
-  for (const auto& [v, ends] : creaseCorners) {  // the crease passes straight through the corner
-    const Coord *x = coordOf(v), *e0 = coordOf(ends[0]), *e1 = coordOf(ends[1]);
-    if (!e0 || !e1 || (*e0)[0] + (*e1)[0] != 2 * (*x)[0] || (*e0)[1] + (*e1)[1] != 2 * (*x)[1]) return false;
-  }
+  if (!CreasesStraight(coords, creaseCorners)) return false;
   auto adjacent = [](const Coord& a, const Coord& b) {
     const int dx = b[0] - a[0], dy = b[1] - a[1];
     return (std::abs(dx) + std::abs(dy) == 1) || (dx == -dy && std::abs(dx) == 1);

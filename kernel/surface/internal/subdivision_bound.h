@@ -1,5 +1,5 @@
-// The proven two-sided bound of a subdivision limit mesh (the level-L faces with their vertices
-// at their limit points) from the exact limit surface. The argument is in docs/SURFACES.md
+// The proven two-sided bound of one cell of a subdivision limit mesh (a face f of some level L,
+// its corners at their limit points) from the exact limit surface. The argument is in docs/SURFACES.md
 // ("Subdivision limit: the bound"); in short, per level-L face f with the mesh's interpolant
 // T_f of its corners (a quad's two triangles, a triangle itself) and its parameter domain:
 //  * quads: |S − T_f| <= |S − L_f| + |twist|/4 parameter-wise, L_f the bilinear interpolant;
