@@ -53,6 +53,10 @@ add_library(gestalt_kernel STATIC
   surface/internal/subdivision_bound.cpp
   surface/internal/subdivision_refined.cpp
   surface/internal/triangle_bezier.cpp
+  procedural/terrain.cpp
+  procedural/internal/terrain_block.cpp
+  procedural/lsystem.cpp
+  procedural/turtle.cpp
   scene/shape.cpp
   scene/scene.cpp
 )

@@ -36,6 +36,7 @@ add_test(NAME cli_tests COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovide
 set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE:gestalt>")
 add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
 gestalt_gtest(test_hausdorff mesh/hausdorff_test.cpp)
+gestalt_gtest(test_procedural procedural/terrain_test.cpp procedural/lsystem_test.cpp procedural/turtle_test.cpp)
 gestalt_gtest(test_io
   io/round_trip_test.cpp
   io/stl_test.cpp
