@@ -88,6 +88,7 @@ void BindCsg(py::module_& m);    // python/bind_csg.cpp
 void BindCurve(py::module_& m);    // python/bind_curve.cpp
 void BindSurface(py::module_& m);  // python/bind_surface.cpp (after BindCurve: uses its classes)
 void BindCubic(py::module_& m);    // python/bind_cubic.cpp (after BindSurface: returns BezierSurface)
+void BindProcedural(py::module_& m);  // python/bind_procedural.cpp
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -111,4 +112,5 @@ PYBIND11_MODULE(gestalt, m) {
   BindCurve(m);
   BindSurface(m);
   BindCubic(m);
+  BindProcedural(m);
 }
