@@ -49,6 +49,8 @@ add_library(gestalt_kernel STATIC
   surface/internal/caps.cpp
   surface/internal/cell_measure.cpp
   surface/internal/path_bounds.cpp
+  surface/internal/path_curvature.cpp
+  surface/internal/rmf_turn.cpp
   surface/internal/subdivision_adaptive.cpp
   surface/internal/subdivision_bound.cpp
   surface/internal/subdivision_refined.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "kernel/core/error.h"
@@ -11,6 +12,8 @@
 #include "kernel/mesh/validate.h"
 #include "kernel/surface/internal/caps.h"
 #include "kernel/surface/internal/path_bounds.h"
+#include "kernel/surface/internal/path_curvature.h"
+#include "kernel/surface/internal/rmf_turn.h"
 
 namespace gestalt {
 namespace {
@@ -137,17 +140,21 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
   for (std::size_t k = 0; k < tp.size(); ++k) reach = std::max({reach, profile.Evaluate(tp[k]).norm(),
                                                                  o.endProfile ? o.endProfile->Evaluate(tp[k]).norm() : 0.0});
   reach *= maxScale;
-  // Local self-intersection: the profile must stay inside the path's radius of curvature.
+  // Local self-intersection: the profile must stay inside the path's radius of curvature
+  // (proven per interval, internal/path_curvature.h).
   std::vector<double> up = Tessellate(path, Tolerance{half, o.tolerance.angle}).parameters;
-  for (int k = 0; k <= 512; ++k) {
-    const double u = pa + (pb - pa) * k / 512.0;
-    const Vec3 d1 = path.Derivative(u, 1), d2 = path.Derivative(u, 2);
-    const double kappa = d1.cross(d2).norm() / std::pow(d1.norm(), 3);
-    if (kappa * reach >= 1.0) {
-      throw GeometryError("Sweep: the result would self-intersect: the profile reaches " + std::to_string(reach) +
-                          " from the path, but the path bends with radius " + std::to_string(1.0 / kappa) +
-                          " at parameter " + std::to_string(u));
-    }
+  const std::vector<Nurbs<3>::Piece> pieces = path.BezierPieces();
+  std::optional<internal::CurvatureExcess> bend;
+  try {
+    bend = internal::FindCurvatureAtLeast(path, pieces, 1.0 / reach);
+  } catch (const GeometryError& e) {
+    throw GeometryError("Sweep: refused: whether the profile (reaching " + std::to_string(reach) +
+                        " from the path) stays inside the path's radius of curvature is undecided: " + e.what());
+  }
+  if (bend) {
+    throw GeometryError("Sweep: the result would self-intersect: the profile reaches " + std::to_string(reach) +
+                        " from the path, but the path bends with radius " + std::to_string(1.0 / bend->curvature) +
+                        " at parameter " + std::to_string(bend->parameter));
   }
   // The output frames at the path samples: Frenet, or rotation-minimizing (double reflection)
   // with a closed path's mismatch spread linearly in u; `rmf` keeps them before the spread.
@@ -178,7 +185,6 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
   };
   // The proven bound of the mesh's side cells over [up[i], up[i+1]] (the argument is in
   // sweep.h): the trajectories' sag h²/8 max|Q''| plus the cells' twist / 4.
-  const std::vector<Nurbs<3>::Piece> pieces = path.BezierPieces();
   const double dScale = (o.endScale - o.startScale) / (pb - pa);
   auto intervalBound = [&](const std::vector<double>& u, const std::vector<Frame>& fr, std::size_t i) {
     const double h = u[i + 1] - u[i];
@@ -195,20 +201,12 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
       omega = tau * d.d[1];
       omega1 = dTau * d.d[1] + tau * d.d[2];
     } else {
-      // The RMF transported from the frame at u[i] (8 double-reflection steps) misses the next
-      // output frame by gamma; the exact frame turns by gamma linearly over the interval.
-      Frame f = rmf[i];
-      for (int s = 1; s <= 8; ++s) f = [&] {
-        Frame g;
-        const double us = u[i] + h * s / 8.0;
-        g.origin = path.Evaluate(us);
-        g.tangent = Tangent(path, us);
-        g.normal = ReflectStep(f.origin, f.tangent, f.normal, g.origin, g.tangent);
-        return g;
-      }();
-      const Frame& n = rmf[i + 1];
-      const double gamma = std::atan2(f.normal.cross(n.normal).dot(n.tangent), f.normal.dot(n.normal));
-      omega = std::abs(gamma) / h + std::abs(mismatch) / (pb - pa);
+      // The RMF transported from the frame at u[i] misses the next output frame by gamma
+      // (computed within the proven turn.error, internal/rmf_turn.h); the exact frame turns by
+      // gamma linearly over the interval (so omega' = 0).
+      const internal::RmfTurn turn = internal::TransportedTurn([&](double s) { return Tangent(path, s); }, u[i], u[i + 1],
+                                                               rmf[i].normal, rmf[i + 1].normal, k1, k2);
+      omega = (std::abs(turn.gamma) + turn.error) / h + std::abs(mismatch) / (pb - pa);
     }
     const double rot = k1 + omega;                                           // |N'|, |B'|
     const double bend = k2 + k1 * k1 + 2 * omega * k1 + omega * omega + omega1;  // |N''|, |B''|

@@ -1,6 +1,6 @@
 // Hard case: sweeps along paths with inflection points and torsion. Rotation-minimizing frames
 // show no flip (the frame twist between samples stays small); Frenet frames flip by ~π at the
-// inflection of the same path.
+// inflection of the same path. A near-cusp between two curvature samples is refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,12 +8,15 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
+#include "kernel/core/error.h"
 #include "kernel/curve/closest_point.h"
 #include "kernel/curve/conic.h"
 #include "kernel/curve/interpolate.h"
 #include "kernel/mesh/hausdorff.h"
 #include "kernel/mesh/validate.h"
+#include "kernel/surface/internal/path_curvature.h"
 #include "kernel/surface/sweep.h"
 
 namespace gestalt {
@@ -233,6 +236,36 @@ TEST(SurfaceSweep, SquareAlongHelixAgainstAnalyticFrames) {
       EXPECT_LE(dev, t.chordalError);
       EXPECT_LE(surfaceToMesh, t.chordalError);
     }
+  }
+}
+
+TEST(SurfaceSweep, NearCuspBetweenCurvatureSamplesIsRefused) {
+  // Given the cubic O(t) = (ε δ + δ³/3, A δ²/2, 0), δ = t − t*, a near-cusp: O' = (ε + δ², A δ)
+  // nearly vanishes at t*, where the curvature is A / ε² = 1e17, falling like 1 / (A² |δ|) away
+  // from it; t* lies midway between two of the 513 parameters k/512 the local check used to
+  // sample, where the curvature is ~10 (radius ~0.1 > the profile's 0.05: that check accepted).
+  // When swept (without the global test), then the proven curvature test refuses it, at t*.
+  const double eps = 1e-8, A = 10.0, ts = 256.5 / 512, reach = 0.05;
+  auto o = [&](double t) { const double d = t - ts; return Vec3(eps * d + d * d * d / 3, A * d * d / 2, 0); };
+  auto o1 = [&](double t) { const double d = t - ts; return Vec3(eps + d * d, A * d, 0); };
+  const Nurbs<3> path = Nurbs<3>::FromBSpline(BSpline<3>::Clamped(3, {o(0), o(0) + o1(0) / 3, o(1) - o1(1) / 3, o(1)}));
+  ASSERT_LT((path.Evaluate(0.3) - o(0.3)).norm(), 1e-14);
+  double sampled = 0.0;
+  for (int k = 0; k <= 512; ++k) {
+    const Vec3 d1 = path.Derivative(k / 512.0, 1), d2 = path.Derivative(k / 512.0, 2);
+    sampled = std::max(sampled, d1.cross(d2).norm() / std::pow(d1.norm(), 3));
+  }
+  std::printf("near-cusp: largest sampled curvature x reach %.3f\n", sampled * reach);
+  EXPECT_LT(sampled * reach, 1.0);  // the old sampled check accepted this path
+  const auto found = internal::FindCurvatureAtLeast(path, path.BezierPieces(), 1.0 / reach);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_LT(std::abs(found->parameter - ts), 1.0 / 1024);
+  EXPECT_GE(found->curvature * reach, 1.0);
+  try {
+    Sweep(Circle(Vec2(0, 0), reach), path, {.tolerance = Tolerance::Chordal(1e-2), .checkSelfIntersection = false});
+    ADD_FAILURE() << "the near-cusp was accepted";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("at parameter 0.50"), std::string::npos) << e.what();
   }
 }
 
