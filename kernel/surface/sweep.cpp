@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
@@ -144,17 +145,22 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
   // (proven per interval, internal/path_curvature.h).
   std::vector<double> up = Tessellate(path, Tolerance{half, o.tolerance.angle}).parameters;
   const std::vector<Nurbs<3>::Piece> pieces = path.BezierPieces();
+  auto num = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", x);
+    return std::string(b);
+  };
   std::optional<internal::CurvatureExcess> bend;
   try {
     bend = internal::FindCurvatureAtLeast(path, pieces, 1.0 / reach);
   } catch (const GeometryError& e) {
-    throw GeometryError("Sweep: refused: whether the profile (reaching " + std::to_string(reach) +
+    throw GeometryError("Sweep: refused: whether the profile (reaching " + num(reach) +
                         " from the path) stays inside the path's radius of curvature is undecided: " + e.what());
   }
   if (bend) {
-    throw GeometryError("Sweep: the result would self-intersect: the profile reaches " + std::to_string(reach) +
-                        " from the path, but the path bends with radius " + std::to_string(1.0 / bend->curvature) +
-                        " at parameter " + std::to_string(bend->parameter));
+    throw GeometryError("Sweep: the result would self-intersect: the profile reaches " + num(reach) +
+                        " from the path, but the path bends with radius " + num(1.0 / bend->curvature) + " at parameter " +
+                        num(bend->parameter));
   }
   // The output frames at the path samples: Frenet, or rotation-minimizing (double reflection)
   // with a closed path's mismatch spread linearly in u; `rmf` keeps them before the spread.

@@ -10,9 +10,11 @@
 // with the frames of the output: Frenet frames of the path (where the curvature is not zero),
 // or on each path interval [u_i, u_i+1] the rotation-minimizing frame transported from the
 // output frame at u_i (the ODE N' = −(N·T')T), turned about the tangent linearly in u by the
-// small angle that meets the output frame at u_i+1 (double reflection is the RMF to O(h^4);
-// that angle is found with 8 double-reflection steps over the interval) and, on a closed path,
-// by the closing mismatch spread linearly in u.
+// small angle gamma that meets the output frame at u_i+1 and, on a closed path, by the closing
+// mismatch spread linearly in u. gamma is computed by a chain of 8 smallest rotations of the
+// tangent over the interval, within a proven error (internal/rmf_turn.h: the chain's twist
+// against the RMF, integrated, is at most k1 k2 δ³ / (6 (1 + cos k1 δ)) per sub-step δ = h/8,
+// k1 >= |T'|, k2 >= |T''|), and enters the bound as |gamma| + that error.
 // The bound (PROVEN, parameter-wise per side cell, so both ways): with S_p the surface of the
 // profile polyline and L the bilinear interpolant of a cell's corners,
 //   |S − T| <= |S − S_p| + |S_p − L| + |L − T| <= maxScale·profileBound + max_k sag_k + |twist|/4,
@@ -21,13 +23,17 @@
 // trajectories' chord errors), and max|Q''| from proven interval bounds of the path's
 // derivatives (internal/path_bounds.h: |O^(k)| for k <= 4, min|O'|, min|O' x O''|), giving
 // |T'| <= |O''|/|O'|, |T''|, and the frame's turn rate ω about T relative to an RMF (Frenet: the
-// torsion times the speed, and its derivative; RMF: the per-interval angle / h plus the spread
-// mismatch rate): |N'| <= |T'| + ω, |N''| <= |T''| + |T'|² + 2ω|T'| + ω² + |ω'|. Every knot of the
+// torsion times the speed, and its derivative; RMF: (|gamma| + its error) / h plus the spread
+// mismatch rate, ω' = 0 as both turns are linear in u): |N'| <= |T'| + ω, |N''| <= |T''| + |T'|² + 2ω|T'| + ω² + |ω'|. Every knot of the
 // path is a sample; intervals whose bound exceeds tol/2 are halved (30 passes at most). Where
 // the Frenet frame is undefined (zero curvature) the bound is infinite and reported as such.
-// Self-intersection: refused with GeometryError when the profile reaches farther from the path
-// than the path's smallest radius of curvature (a local fold), and, when checkSelfIntersection
-// is set, when the exact triangle-triangle test of Validate finds any intersection (a global one).
+// Self-intersection: refused with GeometryError when the profile reaches as far from the path as
+// the path's smallest radius of curvature (a local fold; proven, internal/path_curvature.h: per
+// interval of a path piece an upper bound of the curvature from the derivative bounds, intervals
+// reaching 1/reach halved until a midpoint's exact curvature reaches it, which is refused with
+// its parameter, or every bound is below it; still undecided after 65536 intervals is refused
+// too), and, when checkSelfIntersection is set, when the exact triangle-triangle test of
+// Validate finds any intersection (a global one).
 #pragma once
 
 #include <optional>

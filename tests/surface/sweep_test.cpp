@@ -105,8 +105,11 @@ TEST(PathCurvature, ProvenAgainstTheExactCurvature) {
   EXPECT_LE(found->parameter, 1.0);
   const Nurbs<3> line = Line(Vec3(0, 0, 0), Vec3(1, 2, 3));
   EXPECT_FALSE(internal::FindCurvatureAtLeast(line, line.BezierPieces(), 1e-9).has_value());
-  // Neither settled within the cap: refused, never accepted.
+  // Neither settled within the cap: refused, never accepted; a profile exactly at the radius of
+  // curvature is refused either way (found by rounding, or undecided).
   EXPECT_THROW(internal::FindCurvatureAtLeast(arc, arc.BezierPieces(), 0.5 * (1 + 1e-3), 4), GeometryError);
+  EXPECT_THROW(Sweep(Circle(Vec2(0, 0), 2.0), arc, {.tolerance = Tolerance::Chordal(1e-2), .checkSelfIntersection = false}),
+               GeometryError);
 }
 
 }  // namespace

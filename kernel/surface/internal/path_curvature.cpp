@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
+#include <cstdio>
 #include <utility>
 
 #include "kernel/core/error.h"
@@ -27,9 +27,12 @@ std::optional<CurvatureExcess> FindCurvatureAtLeast(const Nurbs<3>& path, const 
     const double crossMax = std::min(d.d[1] * d.d[2], cross + 0.5 * (b - a) * d.d[1] * d.d[3]);
     if (crossMax < limit * d.speedMin * d.speedMin * d.speedMin) continue;  // proven below on [a, b]
     if (count >= maxIntervals || !(a < mid && mid < b)) {
-      throw GeometryError("the path's curvature could not be proven below " + std::to_string(limit) +
-                          " nor found to reach it after " + std::to_string(count + 1) +
-                          " intervals (it comes within rounding of the limit near parameter " + std::to_string(mid) + ")");
+      char what[200];
+    std::snprintf(what, sizeof what,
+                  "the path's curvature could not be proven below %.6g nor found to reach it in %d intervals (it comes "
+                  "within rounding of the limit near parameter %.9g)",
+                  limit, count + 1, mid);
+    throw GeometryError(what);
     }
     stack.emplace_back(mid, b);
     stack.emplace_back(a, mid);
