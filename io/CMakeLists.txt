@@ -5,6 +5,7 @@ add_library(gestalt_io STATIC
   ply.cpp
   ply_header.cpp
   stl.cpp
+  draco.cpp
   svg_writer.cpp
   png_writer.cpp
   render_file.cpp
@@ -16,4 +17,4 @@ add_library(gestalt_io STATIC
   read_input.cpp
 )
 target_link_libraries(gestalt_io PUBLIC gestalt_kernel gestalt_render)
-target_link_libraries(gestalt_io PRIVATE PNG::PNG)
+target_link_libraries(gestalt_io PRIVATE PNG::PNG draco::draco Eigen3::Eigen)

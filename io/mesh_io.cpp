@@ -3,21 +3,25 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "io/internal/byte_stream.h"
 #include "io/internal/mesh_formats.h"
+#include "io/internal/number_text.h"
 #include "kernel/core/error.h"
 
 namespace gestalt {
 namespace {
 
-Mesh Read(internal::ByteStream& in, MeshFormat format) {
+// `baseDir`: the directory of the file read (glTF external buffers); empty for memory.
+Mesh Read(internal::ByteStream& in, MeshFormat format, [[maybe_unused]] const std::string& baseDir) {
   if (in.Size() == 0) in.FailAt(0, "empty file");
   switch (format) {
     case MeshFormat::kStl: return internal::ReadStl(in);
     case MeshFormat::kObj: return internal::ReadObj(in);
     case MeshFormat::kPly: return internal::ReadPly(in);
     case MeshFormat::kOff: return internal::ReadOff(in);
+    case MeshFormat::kDraco: return internal::ReadDraco(in);
   }
   throw InvalidInput("ReadMesh: unknown MeshFormat value " + std::to_string(static_cast<int>(format)));
 }
@@ -26,6 +30,10 @@ Mesh Read(internal::ByteStream& in, MeshFormat format) {
 void CheckWritable(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options) {
   mesh.CheckIndices("WriteMesh");
   if (format == MeshFormat::kStl) internal::CheckStlWritable(mesh, options.binary);
+  if (format == MeshFormat::kDraco) {
+    internal::CheckDracoOptions(options.dracoPositionBits, options.dracoNormalBits);
+    internal::CheckFloat32Range(mesh, "Draco");
+  }
 }
 
 void Write(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, internal::ByteSink& out) {
@@ -34,11 +42,31 @@ void Write(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
     case MeshFormat::kObj: internal::WriteObj(mesh, out); break;
     case MeshFormat::kPly: internal::WritePly(mesh, options.binary, out); break;
     case MeshFormat::kOff: internal::WriteOff(mesh, out); break;
+    case MeshFormat::kDraco: internal::WriteDraco(mesh, options.dracoPositionBits, options.dracoNormalBits, out); break;
   }
   out.Finish();
 }
 
 }  // namespace
+
+namespace internal {
+
+void CheckFloat32Range(const Mesh& mesh, const std::string& format) {
+  auto check = [&](const std::vector<Vec3>& points, const char* what) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        if (std::isfinite(static_cast<float>(points[i][c]))) continue;
+        char number[kMaxDoubleChars];
+        throw InvalidInput("WriteMesh: " + std::string(what) + " " + std::to_string(i) + " has coordinate " +
+                           std::string(number, WriteDouble(number, points[i][c])) + ", beyond the float32 range of " + format);
+      }
+    }
+  };
+  check(mesh.positions, "vertex");
+  check(mesh.normals, "normal");
+}
+
+}  // namespace internal
 
 MeshFormat MeshFormatFromPath(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -50,18 +78,21 @@ MeshFormat MeshFormatFromPath(const std::string& path) {
   if (ext == "obj") return MeshFormat::kObj;
   if (ext == "ply") return MeshFormat::kPly;
   if (ext == "off") return MeshFormat::kOff;
-  throw InvalidInput("unknown mesh file extension in '" + path + "' (expected .stl, .obj, .ply or .off)");
+  if (ext == "drc") return MeshFormat::kDraco;
+  throw InvalidInput("unknown mesh file extension in '" + path +
+                     "' (expected .stl, .obj, .ply, .off, .3mf, .gltf, .glb or .drc)");
 }
 
 Mesh ReadMesh(const std::string& path) {
   const MeshFormat format = MeshFormatFromPath(path);
   internal::ByteStream in(path);
-  return Read(in, format);
+  const std::size_t slash = path.find_last_of('/');
+  return Read(in, format, slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1));
 }
 
 Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name) {
   internal::ByteStream in(bytes, name);
-  return Read(in, format);
+  return Read(in, format, "");
 }
 
 void WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options) {

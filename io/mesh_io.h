@@ -1,4 +1,4 @@
-// Mesh files: STL (binary and ASCII), OBJ, PLY (binary and ASCII), OFF.
+// Mesh files: STL (binary and ASCII), OBJ, PLY (binary and ASCII), OFF and Draco (.drc).
 //
 // The format follows from the file's extension (case-insensitive). Readers never trust a
 // count in a header: a file that claims more elements than its size can hold, a truncated
@@ -7,7 +7,8 @@
 // is exact; binary STL stores float32 by definition, so it is exact for float-representable
 // coordinates and rounds others to the nearest float (a coordinate beyond float range is
 // refused). Text formats write the shortest decimal that reads back to the same double, so
-// their round trips are exact too.
+// their round trips are exact too. Draco quantizes positions (MeshWriteOptions) and reorders
+// vertices and triangles; it carries normals too. README.md says what each format keeps.
 #pragma once
 
 #include <string>
@@ -17,10 +18,15 @@
 
 namespace gestalt {
 
-enum class MeshFormat { kStl, kObj, kPly, kOff };
+enum class MeshFormat { kStl, kObj, kPly, kOff, kDraco };
 
 struct MeshWriteOptions {
   bool binary = true;  // STL and PLY: binary (default) or ASCII; OBJ and OFF are always text
+  // Draco: quantization bits for positions, 1..30, or 0 for none (float32 kept exactly). With
+  // b bits each coordinate is within half a step, (largest bounding-box side) / (2^b - 1) / 2,
+  // of its float32 value.
+  int dracoPositionBits = 14;
+  int dracoNormalBits = 10;  // Draco: quantization bits for normals, 1..30 (0: none)
 };
 
 // The format for a path's extension; throws InvalidInput for an unknown extension.

@@ -221,17 +221,7 @@ void CheckStlWritable(const Mesh& mesh, bool binary) {
   if (mesh.triangles.size() > UINT32_MAX) {
     throw InvalidInput("WriteMesh: STL holds at most 2^32-1 triangles, the mesh has " + std::to_string(mesh.triangles.size()));
   }
-  if (!binary) return;
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    for (int c = 0; c < 3; ++c) {
-      if (!std::isfinite(static_cast<float>(mesh.positions[i][c]))) {
-        char number[kMaxDoubleChars];
-        const std::string value(number, WriteDouble(number, mesh.positions[i][c]));
-        throw InvalidInput("WriteMesh: vertex " + std::to_string(i) + " has coordinate " + value +
-                           ", beyond the float32 range of binary STL (write ASCII STL instead)");
-      }
-    }
-  }
+  if (binary) CheckFloat32Range(mesh, "binary STL (write ASCII STL instead)");
 }
 
 void WriteStl(const Mesh& mesh, bool binary, ByteSink& out) {

@@ -1,4 +1,4 @@
-// Bindings of io/mesh_io.h: mesh files (STL, OBJ, PLY, OFF).
+// Bindings of io/mesh_io.h: mesh files (STL, OBJ, PLY, OFF, Draco).
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
@@ -20,7 +20,8 @@ MeshFormat ParseFormat(std::string name) {
   if (name == "obj") return MeshFormat::kObj;
   if (name == "ply") return MeshFormat::kPly;
   if (name == "off") return MeshFormat::kOff;
-  throw InvalidInput("mesh format: unknown format '" + name + "' (expected stl, obj, ply or off)");
+  if (name == "drc") return MeshFormat::kDraco;
+  throw InvalidInput("mesh format: unknown format '" + name + "' (expected stl, obj, ply, off or drc)");
 }
 
 const char* FormatName(MeshFormat f) {
@@ -29,9 +30,23 @@ const char* FormatName(MeshFormat f) {
     case MeshFormat::kObj: return "obj";
     case MeshFormat::kPly: return "ply";
     case MeshFormat::kOff: return "off";
+    case MeshFormat::kDraco: return "drc";
   }
   return "?";
 }
+
+MeshWriteOptions WriteOptions(bool binary, int dracoPositionBits, int dracoNormalBits) {
+  MeshWriteOptions o;
+  o.binary = binary;
+  o.dracoPositionBits = dracoPositionBits;
+  o.dracoNormalBits = dracoNormalBits;
+  return o;
+}
+
+constexpr const char* kWriteOptionsDoc =
+    "binary applies to STL and PLY (OBJ and OFF are text). draco_position_bits (1..30, or 0 for\n"
+    "float32 kept exactly) and draco_normal_bits quantize Draco files: each coordinate lands within\n"
+    "half a step, (largest bounding-box side) / (2^bits - 1) / 2, of its float32 value.";
 
 }  // namespace
 
@@ -43,19 +58,20 @@ void BindIo(py::module_& m) {
         },
         py::arg("path"),
         "Reads a mesh file (str or os.PathLike); the format follows from the extension (.stl, .obj,\n"
-        ".ply, .off). STL vertices with equal positions are welded. A broken file raises ParseError\n"
+        ".ply, .off, .drc). Several objects in one file are merged into one mesh. STL vertices\n"
+        "with equal positions are welded. A broken file raises ParseError\n"
         "naming the file and the line or byte offset.");
   m.def("write_mesh",
-        [](const Mesh& mesh, const std::filesystem::path& path, bool binary) {
+        [](const Mesh& mesh, const std::filesystem::path& path, bool binary, int positionBits, int normalBits) {
           Checked(mesh, "write_mesh");
-          MeshWriteOptions o;
-          o.binary = binary;
+          const MeshWriteOptions o = WriteOptions(binary, positionBits, normalBits);
           py::gil_scoped_release release;
           WriteMesh(mesh, path.string(), o);
         },
-        py::arg("mesh"), py::arg("path"), py::arg("binary") = true,
-        "Writes a mesh; the format follows from the extension. binary applies to STL and PLY (OBJ\n"
-        "and OFF are text). Text formats write the shortest decimals that read back exactly.");
+        py::arg("mesh"), py::arg("path"), py::arg("binary") = true, py::arg("draco_position_bits") = 14,
+        py::arg("draco_normal_bits") = 10,
+        (std::string("Writes a mesh; the format follows from the extension. Text formats write the\n"
+                     "shortest decimals that read back exactly. ") + kWriteOptionsDoc).c_str());
   m.def("read_mesh_from_bytes",
         [](const py::bytes& data, const std::string& format, const std::string& name) {
           const std::string_view bytes = data;
@@ -64,12 +80,12 @@ void BindIo(py::module_& m) {
           return ReadMeshFromMemory(bytes, f, name);
         },
         py::arg("data"), py::arg("format"), py::arg("name") = "<bytes>",
-        "Reads a mesh from bytes in `format` ('stl', 'obj', 'ply' or 'off'); `name` is used in errors.");
+        "Reads a mesh from bytes in `format` ('stl', 'obj', 'ply', 'off' or 'drc'); `name` is used in\n"
+        "errors.");
   m.def("write_mesh_to_bytes",
-        [](const Mesh& mesh, const std::string& format, bool binary) {
+        [](const Mesh& mesh, const std::string& format, bool binary, int positionBits, int normalBits) {
           Checked(mesh, "write_mesh_to_bytes");
-          MeshWriteOptions o;
-          o.binary = binary;
+          const MeshWriteOptions o = WriteOptions(binary, positionBits, normalBits);
           std::string out;
           {
             const MeshFormat f = ParseFormat(format);
@@ -78,11 +94,12 @@ void BindIo(py::module_& m) {
           }
           return py::bytes(out);
         },
-        py::arg("mesh"), py::arg("format"), py::arg("binary") = true,
-        "The bytes of the file write_mesh would write in `format`.");
+        py::arg("mesh"), py::arg("format"), py::arg("binary") = true, py::arg("draco_position_bits") = 14,
+        py::arg("draco_normal_bits") = 10, "The bytes of the file write_mesh would write in `format`.");
   m.def("mesh_format_from_path",
         [](const std::filesystem::path& path) { return FormatName(MeshFormatFromPath(path.string())); },
-        py::arg("path"), "'stl', 'obj', 'ply' or 'off' for a path's extension; InvalidInput for another.");
+        py::arg("path"),
+        "'stl', 'obj', 'ply', 'off' or 'drc' for a path's extension; InvalidInput for another.");
 }
 
 }  // namespace gestalt::python

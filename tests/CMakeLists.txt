@@ -45,6 +45,7 @@ gestalt_gtest(test_io
   io/ply_test.cpp
   io/fuzz_test.cpp
   io/atomic_write_test.cpp
+  io/draco_test.cpp
 )
 
 # ---- Python: the module's pytest suite and the Python wheel example ------------------------

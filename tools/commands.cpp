@@ -25,6 +25,15 @@ double ParsePositive(const std::string& flag, const std::string& text) {
   return v;
 }
 
+int ParseBits(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || v < 0 || v > 30) {
+    throw UsageError(flag + " needs a whole number of bits from 0 to 30, got '" + text + "'");
+  }
+  return static_cast<int>(v);
+}
+
 }  // namespace
 
 bool Parsed::Has(const std::string& name) const {
@@ -92,19 +101,22 @@ int Info(const Args& args) {
 }
 
 int Convert(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T]\n"
-                      "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off; IN may also be an\n"
+  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T] [--draco-bits B]\n"
+                      "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off .drc; IN may also be an\n"
                       "OpenSCAD .csg file, evaluated with OpenSCAD's $fn/$fa/$fs tessellation, or with gestalt's own\n"
                       "within chordal tolerance T when --tolerance is given).\n"
-                      "STL and PLY are written binary unless --ascii is given.\n"))
+                      "STL and PLY are written binary unless --ascii is given. Draco quantizes positions to B bits\n"
+                      "(default 14; 0 keeps float32 exactly): within half of (largest bounding-box side) / (2^B - 1).\n"))
     return 0;
-  const Parsed p = Parse(args, {"--ascii"}, {"--tolerance"});
+  const Parsed p = Parse(args, {"--ascii"}, {"--tolerance", "--draco-bits"});
   ExpectPositional(p, 2, "an input and an output file");
   MeshFormatFromPath(p.positional[1]);  // refuse an unknown output format before reading
   InputOptions input;
   if (p.Has("--tolerance")) input.tolerance = ParsePositive("--tolerance", p.Value("--tolerance"));
   const Mesh mesh = ReadAnyMesh(p.positional[0], input);
-  WriteMesh(mesh, p.positional[1], {.binary = !p.Has("--ascii")});
+  MeshWriteOptions output{.binary = !p.Has("--ascii")};
+  if (p.Has("--draco-bits")) output.dracoPositionBits = ParseBits("--draco-bits", p.Value("--draco-bits"));
+  WriteMesh(mesh, p.positional[1], output);
   return 0;
 }
 

@@ -16,6 +16,11 @@ Mesh ReadStl(ByteStream& in);
 Mesh ReadObj(ByteStream& in);
 Mesh ReadPly(ByteStream& in);
 Mesh ReadOff(ByteStream& in);
+Mesh ReadDraco(ByteStream& in);
+
+// Throws InvalidInput naming the vertex when a position or normal is beyond float32's range,
+// which `format` (e.g. "glTF") stores.
+void CheckFloat32Range(const Mesh& mesh, const std::string& format);
 
 // Throws InvalidInput when a mesh that passed CheckIndices cannot be written as STL (more
 // than 2^32-1 triangles; binary: a coordinate beyond float32's range).
@@ -26,6 +31,9 @@ void WriteStl(const Mesh& mesh, bool binary, ByteSink& out);
 void WriteObj(const Mesh& mesh, ByteSink& out);
 void WritePly(const Mesh& mesh, bool binary, ByteSink& out);
 void WriteOff(const Mesh& mesh, ByteSink& out);
+// Throws InvalidInput for quantization bits out of range (checked before a file is touched).
+void CheckDracoOptions(int positionBits, int normalBits);
+void WriteDraco(const Mesh& mesh, int positionBits, int normalBits, ByteSink& out);
 
 // Collects polygons as triangle fans (corner 0 with each following edge). faceIds are filled
 // only once a polygon with more than 3 corners appears: then every triangle gets the index of

@@ -107,3 +107,29 @@ def test_writing_a_mesh_with_bad_indices_raises_invalid_input(tmp_path):
     m.triangles[3, 1] = 100
     with pytest.raises(gestalt.InvalidInput, match="refers to vertex 100"):
         gestalt.write_mesh(m, tmp_path / "bad.stl")
+
+
+def nearest_original(m, back):
+    """For each vertex of `back`, the index of the nearest vertex of `m` (Draco reorders)."""
+    d = ((back.positions[:, None, :] - m.positions[None, :, :]) ** 2).sum(axis=2)
+    return d.argmin(axis=1)
+
+
+@pytest.mark.parametrize("bits", [0, 8, 14])
+def test_draco_position_error_within_half_a_quantization_step(tmp_path, bits):
+    m = sample_mesh()
+    path = tmp_path / "m.drc"
+    gestalt.write_mesh(m, path, draco_position_bits=bits)
+    back = gestalt.read_mesh(path)
+    assert back.triangle_count == m.triangle_count and back.vertex_count == m.vertex_count
+    f32 = m.positions.astype(np.float32).astype(np.float64)
+    err = np.abs(back.positions - f32[nearest_original(m, back)]).max()
+    if bits == 0:
+        assert err == 0.0
+    else:
+        side = (f32.max(axis=0) - f32.min(axis=0)).max()
+        assert err <= side / (2**bits - 1) / 2 + 1e-6
+    with pytest.raises(gestalt.InvalidInput, match="dracoPositionBits"):
+        gestalt.write_mesh_to_bytes(m, "drc", draco_position_bits=40)
+    with pytest.raises(gestalt.ParseError, match="junk.drc"):
+        gestalt.read_mesh_from_bytes(b"DRACO garbage", "drc", "junk.drc")

@@ -71,6 +71,19 @@ def test_convert_round_trips_through_every_format(cube, tmp_path, ext, ascii):
     assert info["vertices"] == 8 and info["triangles"] == 12 and info["volume"] == 1.0 and info["genus"] == 0
 
 
+def test_convert_to_draco_lossless_and_quantized(cube, tmp_path):
+    out = tmp_path / "cube.drc"
+    assert run("convert", str(cube), str(out), "--draco-bits", "0").returncode == 0
+    info = json.loads(run("info", str(out), "--json").stdout)
+    assert info["vertices"] == 8 and info["triangles"] == 12 and info["volume"] == 1.0
+    coarse = tmp_path / "coarse.drc"
+    assert run("convert", str(cube), str(coarse), "--draco-bits", "4").returncode == 0
+    # 0 and 1 are on the 4-bit grid over [0, 1]: corners stay within float rounding.
+    assert json.loads(run("info", str(coarse), "--json").stdout)["volume"] == pytest.approx(1.0, abs=1e-6)
+    r = run("convert", str(cube), str(tmp_path / "bad.drc"), "--draco-bits", "31")
+    assert r.returncode != 0 and "--draco-bits" in r.stderr
+
+
 def test_check_accepts_a_valid_solid_and_lists_problems_otherwise(cube, tmp_path):
     assert run("check", str(cube)).returncode == 0
     open_cube = tmp_path / "open.off"
