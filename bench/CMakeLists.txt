@@ -25,3 +25,6 @@ target_compile_definitions(bench_surface PRIVATE GESTALT_SHARED_DATA="${PROJECT_
 # Curve evaluators per second; the sphere by revolution beside the sphere primitive.
 add_executable(bench_curve_eval curve_eval_bench.cpp)
 target_link_libraries(bench_curve_eval PRIVATE gestalt_kernel)
+# Procedural models: terrain triangles / time / bound against tolerance; L-system speed.
+add_executable(bench_procedural procedural_bench.cpp)
+target_link_libraries(bench_procedural PRIVATE gestalt_kernel)

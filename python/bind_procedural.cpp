@@ -120,7 +120,11 @@ void BindTerrain(py::module_& m) {
             return t.TessellateLevel({ToVec2(lo), ToVec2(hi)}, level, MeshOptions(solid, base));
           },
           py::arg("lo"), py::arg("hi"), py::arg("level"), py::kw_only(), py::arg("solid") = false,
-          py::arg("base") = py::none(), "As tessellate, at a given level.");
+          py::arg("base") = py::none(), "As tessellate, at a given level.")
+      .def("measure_deviation", &FractalTerrain::MeasureDeviation, py::arg("coarse"), py::arg("fine_level"),
+           "The exact largest height difference between a TerrainTessellated of this terrain and the finer\n"
+           "level fine_level over its lattice range (measured at every fine lattice point; both are linear\n"
+           "on the fine triangles): what chordal_error bounds from above.");
 }
 
 void BindLSystem(py::module_& m) {

@@ -2,6 +2,7 @@
 // are in terrain.h).
 #include "kernel/procedural/terrain.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -134,13 +135,39 @@ TerrainTessellated FractalTerrain::TessellateLevel(const TerrainRegion& region, 
   out.cellsY = static_cast<int>(std::max(cellsY, 1.0));
   const HeightGrid grid = Heights(level, out.i0, out.j0, out.cellsX + 1, out.cellsY + 1);
   out.mesh = internal::TerrainSurface(grid, options_.origin, h);
-  out.angleError = internal::MaxNormalAngle(out.mesh);
+  out.angleError = internal::TerrainMaxNormalAngle(out.mesh, out.cellsX + 1, out.cellsY + 1);
   if (meshOptions.solid) {
     const double base = std::isnan(meshOptions.base) ? BaseDefault() : meshOptions.base;
     internal::CloseTerrainBlock(out.mesh, grid, base);
   }
   out.chordalError = RemainingBound(level) + RoundingAllowance();
   return out;
+}
+
+double FractalTerrain::MeasureDeviation(const TerrainTessellated& coarse, int fineLevel) const {
+  const int d = fineLevel - coarse.level;
+  if (d < 0 || d > 28) throw InvalidInput("FractalTerrain::MeasureDeviation: fineLevel must be in [level, level + 28]");
+  const std::int64_t s = std::int64_t{1} << d;
+  const std::int64_t fx = coarse.cellsX * s + 1, fy = coarse.cellsY * s + 1;
+  if (fx * fy > kMaxGridPoints) throw InvalidInput("FractalTerrain::MeasureDeviation: more than 2^28 fine points");
+  const HeightGrid fine = Heights(fineLevel, coarse.i0 * s, coarse.j0 * s, int(fx), int(fy));
+  const int nx = coarse.cellsX + 1;
+  const auto z = [&](std::int64_t a, std::int64_t b) {
+    return coarse.mesh.positions[static_cast<std::size_t>(std::min<std::int64_t>(b, coarse.cellsY) * nx +
+                                                          std::min<std::int64_t>(a, coarse.cellsX))].z();
+  };
+  double worst = 0.0;
+  for (std::int64_t J = 0; J < fy; ++J) {
+    for (std::int64_t I = 0; I < fx; ++I) {
+      const std::int64_t a = I / s, b = J / s;
+      const double u = double(I - a * s) / double(s), v = double(J - b * s) / double(s);
+      // The coarse cell's triangle holding (u, v): below or above its diagonal.
+      const double zc = u >= v ? z(a, b) + u * (z(a + 1, b) - z(a, b)) + v * (z(a + 1, b + 1) - z(a + 1, b))
+                               : z(a, b) + u * (z(a + 1, b + 1) - z(a, b + 1)) + v * (z(a, b + 1) - z(a, b));
+      worst = std::max(worst, std::abs(fine.heights[static_cast<std::size_t>(J * fx + I)] - zc));
+    }
+  }
+  return worst;
 }
 
 }  // namespace gestalt

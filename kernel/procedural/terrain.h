@@ -113,6 +113,13 @@ class FractalTerrain {
   TerrainTessellated TessellateLevel(const TerrainRegion& region, int level,
                                      const TerrainMeshOptions& meshOptions = {}) const;
 
+  // The largest height difference between `coarse` (a result of this terrain) and the level
+  // `fineLevel` >= coarse.level over the same lattice range, at every fine lattice point: both
+  // are linear on the fine triangles, so this is the exact largest difference (a measurement
+  // from below of what chordalError bounds from above). Throws InvalidInput for a finer level
+  // than the coarse one's or above 2^28 fine points.
+  double MeasureDeviation(const TerrainTessellated& coarse, int fineLevel) const;
+
  private:
   double RoundingAllowance() const;
   TerrainOptions options_;

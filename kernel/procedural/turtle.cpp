@@ -67,6 +67,7 @@ TurtlePath InterpretTurtle(std::string_view word, const TurtleOptions& options) 
   const Vec2 cs = CosSinDeg(options.angleDeg), csNeg(cs.x(), -cs.y()), turnAround(-1.0, 0.0);
   std::vector<State> stack;
   TurtlePath out;
+  out.segments.reserve(static_cast<std::size_t>(std::count(word.begin(), word.end(), 'F') + std::count(word.begin(), word.end(), 'G')));
   std::vector<Vec3> run;
   const auto flush = [&] {
     if (run.size() >= 2) out.polylines.push_back(std::move(run));

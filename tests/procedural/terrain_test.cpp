@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "kernel/core/error.h"
+#include "kernel/mesh/internal/primitive_util.h"
 #include "kernel/mesh/measures.h"
 #include "kernel/mesh/validate.h"
 
@@ -100,6 +101,7 @@ TEST(Terrain, MeshAtTheChosenLevelIsWithinTheReportedBoundOfTheFinestLevel) {
       double partial = 0.0;
       for (int k = m.level + 1; k <= K; ++k) partial += t.DisplacementBound(k);
       EXPECT_LE(worst, m.chordalError) << "H " << h << " tol " << tol;
+      EXPECT_EQ(t.MeasureDeviation(m, K), worst);
       EXPECT_LE(worst, partial * (1 + 1e-12));
       EXPECT_GT(worst, 0.1 * partial) << "the bound should not be vacuous here";
     }
@@ -124,6 +126,9 @@ TEST(Terrain, CoversTheRegionWithLatticeCells) {
   EXPECT_EQ(m.cellsX, 5);
   EXPECT_EQ(m.cellsY, 7);
   EXPECT_EQ(m.mesh.TriangleCount(), 2u * 5 * 7);
+  // The grid's own neighbour walk measures what the general edge-map measure does.
+  EXPECT_NEAR(m.angleError, internal::MaxNormalAngle(m.mesh), 1e-15);
+  EXPECT_GT(m.angleError, 0.0);
   const BBox b = m.mesh.Bounds();
   EXPECT_EQ(b.min.x(), 10.5);
   EXPECT_EQ(b.max.y(), 0.5);

@@ -27,6 +27,7 @@ def test_tessellate_meets_the_tolerance_at_the_smallest_level():
     assert r.chordal_error <= 0.05 < t.remaining_bound(r.level - 1)
     assert r.level == t.level_for(gestalt.Tolerance.chordal_only(0.05))
     assert r.mesh.triangle_count == 2 * r.cells_x * r.cells_y
+    assert 0.0 < t.measure_deviation(r, r.level + 3) <= r.chordal_error
     assert math.isclose(t.remaining_bound(0), t.displacement_bound(1) / (1 - 2 ** -0.7))
 
 

@@ -28,6 +28,27 @@ Mesh TerrainSurface(const HeightGrid& grid, const Vec2& origin, double h) {
   return m;
 }
 
+double TerrainMaxNormalAngle(const Mesh& m, int nx, int ny) {
+  const int cx = nx - 1;
+  const auto normal = [&](std::size_t t) {
+    const Triangle& tri = m.triangles[t];
+    return Vec3((m.positions[tri[1]] - m.positions[tri[0]]).cross(m.positions[tri[2]] - m.positions[tri[0]]));
+  };
+  const auto angle = [](const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); };
+  double worst = 0.0;
+  // Cell (a, b) holds triangles 2 c (below the diagonal) and 2 c + 1 (above), c = b cx + a.
+  for (int b = 0; b + 1 < ny; ++b) {
+    for (int a = 0; a < cx; ++a) {
+      const std::size_t c = std::size_t(b) * cx + a;
+      const Vec3 lower = normal(2 * c), upper = normal(2 * c + 1);
+      worst = std::max(worst, angle(lower, upper));                                              // the diagonal
+      if (b > 0) worst = std::max(worst, angle(lower, normal(2 * (c - cx) + 1)));                // bottom edge
+      if (a + 1 < cx) worst = std::max(worst, angle(lower, normal(2 * (c + 1) + 1)));            // right edge
+    }
+  }
+  return worst;
+}
+
 void CloseTerrainBlock(Mesh& m, const HeightGrid& grid, double base) {
   const double lowest = *std::min_element(grid.heights.begin(), grid.heights.end());
   if (!std::isfinite(base) || !(base < lowest)) {

@@ -13,6 +13,10 @@ namespace gestalt::internal {
 // Vertex (i, j) has index (j - j0) nx + (i - i0).
 Mesh TerrainSurface(const HeightGrid& grid, const Vec2& origin, double h);
 
+// The largest angle (radians) between the normals of two surface triangles sharing an edge,
+// over the grid's own neighbours (no edge map: the lattice says who is next to whom).
+double TerrainMaxNormalAngle(const Mesh& surface, int nx, int ny);
+
 // Adds walls down to z = base (faceIds 1) and a flat bottom (faceIds 2, a fan from its centre,
 // so no triangle has three collinear corners): a closed, outward, 2-manifold block. Throws
 // InvalidInput unless base is finite and below every height of the grid.
