@@ -33,5 +33,7 @@ int Convert(const Args& args);
 int Check(const Args& args);
 int Compare(const Args& args);
 int Render(const Args& args);
+int Terrain(const Args& args);         // tools/procedural_command.cpp
+int LSystemCommand(const Args& args);  // tools/procedural_command.cpp
 
 }  // namespace gestalt::tools

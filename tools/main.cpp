@@ -18,6 +18,8 @@ constexpr const char* kUsage =
     "  check FILE                  exit 0 only for a valid closed 2-manifold; else list problems, exit 1\n"
     "  compare A B [--json]        volumes, areas, symmetric Hausdorff distance\n"
     "  render IN... -o OUT         draw meshes as SVG or PNG (hidden-line, hidden-dashed, painter, shaded)\n"
+    "  terrain -o OUT              fractal terrain (or a closed block) at a chordal tolerance\n"
+    "  lsystem -o OUT --axiom W    an L-system's turtle tubes (--rule X=W, -n generations)\n"
     "\n"
     "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
 
@@ -37,10 +39,13 @@ int main(int argc, char** argv) {
     if (command == "check") return Check(args);
     if (command == "compare") return Compare(args);
     if (command == "render") return Render(args);
+    if (command == "terrain") return Terrain(args);
+    if (command == "lsystem") return LSystemCommand(args);
     throw UsageError("unknown command '" + command + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "gestalt %s: %s (see gestalt %s --help)\n", command.c_str(), e.what(),
-                 command == "info" || command == "convert" || command == "check" || command == "compare" || command == "render"
+                 command == "info" || command == "convert" || command == "check" || command == "compare" || command == "render" ||
+                         command == "terrain" || command == "lsystem"
                      ? command.c_str()
                      : "");
   } catch (const gestalt::Error& e) {

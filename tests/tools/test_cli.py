@@ -113,7 +113,7 @@ def test_compare_reports_the_hausdorff_distance_of_a_shifted_cube(cube, tmp_path
     assert c["hausdorff_bound"] <= 1e-4 * c["diagonal"]
 
 
-@pytest.mark.parametrize("command", ["info", "convert", "check", "compare", "render"])
+@pytest.mark.parametrize("command", ["info", "convert", "check", "compare", "render", "terrain", "lsystem"])
 def test_help_everywhere(command):
     r = run(command, "--help")
     assert r.returncode == 0 and r.stdout.startswith("usage: gestalt " + command)
@@ -162,3 +162,26 @@ def test_render_refuses_bad_arguments(cube, tmp_path):
     assert "shaded" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--style", "shaded"))
     assert ".svg or .png" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.jpg")))
     assert "view" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--view", "1,2")).lower()
+
+
+def test_terrain_writes_a_block_that_check_accepts(tmp_path):
+    out = tmp_path / "terrain.stl"
+    r = run("terrain", "-o", str(out), "--size", "10", "--tolerance", "0.2", "--seed", "3", "--solid")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("terrain: level ")
+    bound = float(r.stdout.split("bound ")[1])
+    assert 0.0 < bound <= 0.2
+    assert run("check", str(out)).returncode == 0
+    assert "roughness" in one_line_error(run("terrain", "-o", str(out), "--roughness", "0"))
+
+
+def test_lsystem_derives_prints_and_writes_tubes(tmp_path):
+    r = run("lsystem", "--axiom", "F", "--rule", "F=F+F--F+F", "-n", "2", "--print")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "F+F--F+F+F+F--F+F--F+F--F+F+F+F--F+F\n"
+    out = tmp_path / "bush.stl"
+    r = run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "F=F[&F][/&F]F", "-n", "3", "--width", "0.2")
+    assert r.returncode == 0, r.stderr
+    assert "segments 64," in r.stdout
+    assert "position 1 is never closed" in one_line_error(run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "F=F[F"))
+    assert "X=SUCCESSOR" in one_line_error(run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "FF"))

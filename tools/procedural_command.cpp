@@ -1,0 +1,116 @@
+// gestalt terrain / gestalt lsystem: procedural models written as mesh files.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "io/mesh_io.h"
+#include "kernel/procedural/lsystem.h"
+#include "kernel/procedural/terrain.h"
+#include "kernel/procedural/turtle.h"
+#include "tools/commands.h"
+
+namespace gestalt::tools {
+namespace {
+
+constexpr const char* kTerrainHelp =
+    "usage: gestalt terrain -o OUT [--size S] [--tolerance T] [--seed N] [--roughness H] [--amplitude A] [--solid]\n"
+    "Fractal terrain (midpoint displacement) over the square [0, S]^2 (default S 100), level-0 cell S / 2,\n"
+    "at the level the chordal tolerance T needs (default S / 200); heights within A (default S / 10) at\n"
+    "level 0, displacements A 2^(-H level) (default H 0.8); N the seed (default 0). --solid closes it\n"
+    "into a block with a flat bottom. Prints the level, triangle count and the proven bound.\n";
+
+constexpr const char* kLSystemHelp =
+    "usage: gestalt lsystem -o OUT --axiom W --rule X=W [--rule ...] [-n N] [--seed S] [--angle D]\n"
+    "                       [--step L] [--width D] [--step-scale F] [--width-scale F] [--tolerance T] [--print]\n"
+    "Derives the L-system N generations (default 4; a symbol with several --rule is stochastic, equal\n"
+    "weights, chosen by a hash of the seed and its path), interprets it with the 3D turtle (F G f + - & ^\n"
+    "\\ / | [ ], heading +z, angle D degrees, default 25) and writes its tubes (roundness tolerance T,\n"
+    "default 1e-3) to OUT. --print writes the derived word to stdout instead of the summary.\n";
+
+double Number(const Parsed& p, const std::string& flag, double fallback) {
+  if (!p.Has(flag)) return fallback;
+  const std::string text = p.Value(flag);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0') throw UsageError(flag + " needs a number, got '" + text + "'");
+  return v;
+}
+
+std::uint64_t Seed(const Parsed& p) {
+  if (!p.Has("--seed")) return 0;
+  const std::string text = p.Value("--seed");
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || text[0] == '-') throw UsageError("--seed needs a whole number, got '" + text + "'");
+  return v;
+}
+
+std::string Output(const Parsed& p) {
+  if (!p.Has("-o")) throw UsageError("expected -o OUT (a mesh file)");
+  if (!p.positional.empty()) throw UsageError("unexpected argument '" + p.positional.front() + "'");
+  return p.Value("-o");
+}
+
+}  // namespace
+
+int Terrain(const Args& args) {
+  if (WantsHelp(args, kTerrainHelp)) return 0;
+  const Parsed p = Parse(args, {"--solid"}, {"-o", "--size", "--tolerance", "--seed", "--roughness", "--amplitude"});
+  const std::string out = Output(p);
+  const double size = Number(p, "--size", 100.0);
+  if (!(size > 0.0)) throw UsageError("--size needs a positive number");
+  TerrainOptions o;
+  o.cellSize = size / 2;
+  o.amplitude = Number(p, "--amplitude", size / 10);
+  o.roughness = Number(p, "--roughness", 0.8);
+  o.seed = Seed(p);
+  const FractalTerrain terrain(o);
+  TerrainMeshOptions meshOptions;
+  meshOptions.solid = p.Has("--solid");
+  const TerrainTessellated t =
+      terrain.Tessellate({{0.0, 0.0}, {size, size}}, Tolerance::Chordal(Number(p, "--tolerance", size / 200)), meshOptions);
+  WriteMesh(t.mesh, out);
+  std::printf("terrain: level %d, triangles %zu, bound %.6g\n", t.level, t.mesh.TriangleCount(), t.chordalError);
+  return 0;
+}
+
+int LSystemCommand(const Args& args) {
+  if (WantsHelp(args, kLSystemHelp)) return 0;
+  const Parsed p = Parse(args, {"--print"}, {"-o", "--axiom", "--rule", "-n", "--seed", "--angle", "--step", "--width",
+                                            "--step-scale", "--width-scale", "--tolerance"});
+  const bool print = p.Has("--print");
+  const std::string out = print && !p.Has("-o") ? std::string() : Output(p);
+  if (!p.Has("--axiom")) throw UsageError("expected --axiom W");
+  std::vector<Production> rules;
+  for (const auto& [flag, value] : p.flags) {
+    if (flag != "--rule") continue;
+    if (value.size() < 2 || value[1] != '=') throw UsageError("--rule needs X=SUCCESSOR, got '" + value + "'");
+    rules.push_back({value[0], value.substr(2), 1.0});
+  }
+  const double n = Number(p, "-n", 4);
+  if (n != static_cast<int>(n)) throw UsageError("-n needs a whole number");
+  const LSystem system(p.Value("--axiom"), rules, Seed(p));
+  const std::string word = system.Derive(static_cast<int>(n));
+  if (print) {
+    std::printf("%s\n", word.c_str());
+    if (out.empty()) return 0;
+  }
+  TurtleOptions t;
+  t.angleDeg = Number(p, "--angle", 25.0);
+  t.step = Number(p, "--step", 1.0);
+  t.width = Number(p, "--width", 0.1);
+  t.stepScale = Number(p, "--step-scale", 1.0);
+  t.widthScale = Number(p, "--width-scale", 1.0);
+  t.heading = Vec3::UnitZ();
+  t.up = Vec3::UnitX();
+  const TurtlePath path = InterpretTurtle(word, t);
+  const Tessellated tubes = TurtleTubes(path, Tolerance::Chordal(Number(p, "--tolerance", 1e-3)));
+  WriteMesh(tubes.mesh, out);
+  if (!print) {
+    std::printf("lsystem: %zu symbols, segments %zu, triangles %zu, roundness bound %.6g\n", word.size(),
+                path.segments.size(), tubes.mesh.TriangleCount(), tubes.chordalError);
+  }
+  return 0;
+}
+
+}  // namespace gestalt::tools
