@@ -125,6 +125,11 @@ TerrainTessellated FractalTerrain::TessellateLevel(const TerrainRegion& region, 
   if (level < 0 || level > kMaxTerrainLevel) throw InvalidInput(std::string(where) + ": level out of range");
   const double h = std::ldexp(options_.cellSize, -level);
   const Vec2 lo = (region.lo - options_.origin) / h, hi = (region.hi - options_.origin) / h;
+  const double kFar = 0x1.0p60;  // lattice indices stay representable (Heights checks the same)
+  if (!(lo.cwiseAbs().maxCoeff() <= kFar && hi.cwiseAbs().maxCoeff() <= kFar)) {
+    throw InvalidInput(std::string(where) + ": the region lies beyond 2^60 lattice cells of the origin at level " +
+                       std::to_string(level));
+  }
   const double cellsX = std::ceil(hi.x()) - std::floor(lo.x()), cellsY = std::ceil(hi.y()) - std::floor(lo.y());
   internal::CheckTriangleCount(2.0 * std::max(cellsX, 1.0) * std::max(cellsY, 1.0), where);
   TerrainTessellated out;

@@ -158,6 +158,20 @@ TEST(Terrain, BlockIsAValidClosedSolidWithTheVolumeOfItsPrisms) {
   EXPECT_EQ(deflt.mesh.Bounds().min.z(), t.BaseDefault());
 }
 
+TEST(Terrain, FlatTerrainNeedsLevelZeroAndFarTilesStillRegenerate) {
+  TerrainOptions flat = Options();
+  flat.amplitude = 0.0;
+  const FractalTerrain f(flat);
+  EXPECT_EQ(f.LevelFor(Tolerance::Chordal(1e-9)), 0);
+  EXPECT_EQ(f.Tessellate({{0.0, 0.0}, {4.0, 4.0}}, Tolerance::Chordal(1e-9)).mesh.TriangleCount(), 8u);
+  // Far from the origin (indices near 2^40 at level 20) a tile is still the larger block's.
+  const FractalTerrain t(Options());
+  const std::int64_t far = std::int64_t{1} << 40;
+  const HeightGrid big = t.Heights(20, far, -far, 16, 16), tile = t.Heights(20, far + 5, -far + 9, 3, 4);
+  for (std::int64_t j = -far + 9; j < -far + 13; ++j)
+    for (std::int64_t i = far + 5; i < far + 8; ++i) ASSERT_EQ(tile.At(i, j), big.At(i, j));
+}
+
 TEST(Terrain, BadInputIsRefusedWithAClearError) {
   TerrainOptions o = Options();
   o.roughness = 0.0;
@@ -174,6 +188,8 @@ TEST(Terrain, BadInputIsRefusedWithAClearError) {
   EXPECT_THROW(t.Tessellate({{0.0, 0.0}, {0.0, 1.0}}, Tolerance::Chordal(0.1)), InvalidInput);
   // a tolerance that would need billions of triangles over this region
   EXPECT_THROW(t.Tessellate({{0.0, 0.0}, {1e4, 1e4}}, Tolerance::Chordal(1e-6)), InvalidInput);
+  EXPECT_THROW(t.TessellateLevel({{1e300, 0.0}, {2e300, 1.0}}, 0), InvalidInput);
+  EXPECT_THROW(t.Heights(0, std::int64_t{1} << 62, 0, 1, 1), InvalidInput);
   TerrainMeshOptions high;
   high.solid = true;
   high.base = 0.0;  // not below the terrain
