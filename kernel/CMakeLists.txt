@@ -61,6 +61,10 @@ add_library(gestalt_kernel STATIC
   procedural/turtle.cpp
   scene/shape.cpp
   scene/scene.cpp
+  volume/octree.cpp
+  volume/octree_ops.cpp
+  volume/voxel_grid.cpp
+  volume/voxel_mesh.cpp
 )
 target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp and internal/subdivision_*.cpp only
@@ -82,6 +86,12 @@ add_library(gestalt_kernel_cgal STATIC
   csg/regularize.cpp
   csg/sheets.cpp
   csg/touching_boolean.cpp
+  volume/internal/solid_classifier.cpp
 )
 target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
 target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)
+
+# OpenVDB (25-37 s per translation unit here) in one file of its own library, like CGAL above.
+add_library(gestalt_kernel_vdb STATIC volume/level_set.cpp)
+target_link_libraries(gestalt_kernel_vdb PRIVATE gestalt_kernel OpenVDB::openvdb)
+target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_vdb)
