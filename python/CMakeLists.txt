@@ -14,6 +14,7 @@ pybind11_add_module(gestalt_python
   bind_surface.cpp
   bind_cubic.cpp
   bind_procedural.cpp
+  bind_volume.cpp
 )
 set_target_properties(gestalt_python PROPERTIES OUTPUT_NAME gestalt)
 target_link_libraries(gestalt_python PRIVATE gestalt_kernel gestalt_io gestalt_render)

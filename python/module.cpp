@@ -89,6 +89,7 @@ void BindCurve(py::module_& m);    // python/bind_curve.cpp
 void BindSurface(py::module_& m);  // python/bind_surface.cpp (after BindCurve: uses its classes)
 void BindCubic(py::module_& m);    // python/bind_cubic.cpp (after BindSurface: returns BezierSurface)
 void BindProcedural(py::module_& m);  // python/bind_procedural.cpp
+void BindVolume(py::module_& m);   // python/bind_volume.cpp (after BindCsg: takes Solid)
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -113,4 +114,5 @@ PYBIND11_MODULE(gestalt, m) {
   BindSurface(m);
   BindCubic(m);
   BindProcedural(m);
+  BindVolume(m);
 }
