@@ -202,6 +202,7 @@ void BindTurtle(py::module_& m) {
       "Interprets an L-system word with the 3D turtle (a TurtlePath): F G forward drawing, f forward,\n"
       "+ - turn about U, & ^ pitch about L, \\ / roll about H by `angle` degrees, | turn around,\n"
       "[ ] push / pop; step and width are multiplied by step_scale and width_scale per bracket depth.\n"
+      "A command followed by (number) takes it as its value: F(2.5) moves 2.5, +(30) turns 30 degrees.\n"
       "Other symbols are ignored; unbalanced brackets raise InvalidInput naming the position.");
   m.def("turtle_tubes", &TurtleTubes, py::arg("path"), py::arg("tolerance") = Tolerance{},
         "The segments as tubes (a Tessellated): per segment a closed prism of diameter `width` with the\n"

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "kernel/core/error.h"
@@ -38,6 +40,30 @@ void Rotate(Vec3& a, Vec3& b, const Vec2& cs) {
   a = na;
 }
 
+// The explicit argument of the command at word[i], as in F(2.5) or +(30): read when a '(' follows
+// a command that takes one; i is moved to the ')'. Throws InvalidInput naming the position of
+// an unclosed '(' or of an argument that is not a finite number.
+std::optional<double> Argument(std::string_view word, std::size_t& i) {
+  static constexpr std::string_view kTakesArgument = "FGf+-&^\\/";
+  if (i + 1 >= word.size() || word[i + 1] != '(' || kTakesArgument.find(word[i]) == std::string_view::npos) return {};
+  const std::size_t close = word.find(')', i + 2);
+  if (close == std::string_view::npos) {
+    throw InvalidInput("InterpretTurtle: '(' at position " + std::to_string(i + 1) + " is never closed");
+  }
+  const std::string text(word.substr(i + 2, close - i - 2));
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw InvalidInput("InterpretTurtle: the argument '" + text + "' at position " + std::to_string(i + 2) +
+                       " is not a finite number");
+  }
+  if (word[i] == 'F' || word[i] == 'G' || word[i] == 'f') {
+    if (!(v > 0.0)) throw InvalidInput("InterpretTurtle: the step at position " + std::to_string(i + 2) + " must be positive");
+  }
+  i = close;
+  return v;
+}
+
 void CheckOptions(const TurtleOptions& o) {
   const char* where = "InterpretTurtle";
   if (!std::isfinite(o.angleDeg)) throw InvalidInput("InterpretTurtle: angleDeg must be finite");
@@ -64,7 +90,7 @@ TurtlePath InterpretTurtle(std::string_view word, const TurtleOptions& options) 
   s.l = s.u.cross(s.h);  // H x L = U
   s.step = options.step;
   s.width = options.width;
-  const Vec2 cs = CosSinDeg(options.angleDeg), csNeg(cs.x(), -cs.y()), turnAround(-1.0, 0.0);
+  const Vec2 cs = CosSinDeg(options.angleDeg), turnAround(-1.0, 0.0);
   std::vector<State> stack;
   TurtlePath out;
   out.segments.reserve(static_cast<std::size_t>(std::count(word.begin(), word.end(), 'F') + std::count(word.begin(), word.end(), 'G')));
@@ -73,11 +99,15 @@ TurtlePath InterpretTurtle(std::string_view word, const TurtleOptions& options) 
     if (run.size() >= 2) out.polylines.push_back(std::move(run));
     run.clear();
   };
-  for (const char c : word) {
+  for (std::size_t i = 0; i < word.size(); ++i) {
+    const char c = word[i];
+    const std::optional<double> arg = Argument(word, i);
+    const double step = arg ? *arg : s.step;
+    const Vec2 turn = arg ? CosSinDeg(*arg) : cs, turnNeg(turn.x(), -turn.y());
     switch (c) {
       case 'F':
       case 'G': {
-        const Vec3 end = s.pos + s.step * s.h;
+        const Vec3 end = s.pos + step * s.h;
         out.segments.push_back({s.pos, end, s.l, s.u, s.width, static_cast<int>(stack.size())});
         if (run.empty()) run.push_back(s.pos);
         run.push_back(end);
@@ -86,15 +116,15 @@ TurtlePath InterpretTurtle(std::string_view word, const TurtleOptions& options) 
       }
       case 'f':
         flush();
-        s.pos += s.step * s.h;
+        s.pos += step * s.h;
         break;
-      case '+': Rotate(s.h, s.l, cs); break;     // about U
-      case '-': Rotate(s.h, s.l, csNeg); break;
+      case '+': Rotate(s.h, s.l, turn); break;     // about U
+      case '-': Rotate(s.h, s.l, turnNeg); break;
       case '|': Rotate(s.h, s.l, turnAround); break;
-      case '&': Rotate(s.u, s.h, cs); break;     // about L: H toward -U
-      case '^': Rotate(s.u, s.h, csNeg); break;
-      case '\\': Rotate(s.l, s.u, cs); break;    // about H: L toward U
-      case '/': Rotate(s.l, s.u, csNeg); break;
+      case '&': Rotate(s.u, s.h, turn); break;     // about L: H toward -U
+      case '^': Rotate(s.u, s.h, turnNeg); break;
+      case '\\': Rotate(s.l, s.u, turn); break;    // about H: L toward U
+      case '/': Rotate(s.l, s.u, turnNeg); break;
       case '[':
         flush();
         stack.push_back(s);

@@ -7,7 +7,10 @@
 //   \ /  roll left / right: about H                      |  turn around (180° about U)
 //   [ ]  push / pop the state; inside k brackets the step is step · stepScale^k and the
 //        width width · widthScale^k (remark 8.7.4: later branches shorter and thinner)
-// Every other symbol is ignored (the grammar's non-terminals). Rotations are positive about
+// A command followed by a parenthesised number takes it as its own value (the lecture's "angles
+// and branch lengths stored in the derivation strings"): F(2.5) G(2.5) f(2.5) move by 2.5 (no
+// depth scaling), +(30) & (30) ... turn by 30 degrees. Every other symbol is ignored (the
+// grammar's non-terminals), a '(' after one too. Rotations are positive about
 // the named axis (right-hand rule); an angle that is a multiple of 90° rotates exactly (its
 // sine and cosine are 0 and ±1, not cos(pi/2) ~ 6e-17), so a 90° curve's points are exact.
 #pragma once
@@ -46,8 +49,8 @@ struct TurtlePath {
   std::vector<TurtleSegment> segments;  // every F / G, in word order
 };
 
-// Interprets `word`. Throws InvalidInput for bad options (naming the field) and for
-// unbalanced brackets (naming the position).
+// Interprets `word`. Throws InvalidInput for bad options (naming the field), for unbalanced
+// brackets and for a malformed or non-positive step argument (naming the position).
 TurtlePath InterpretTurtle(std::string_view word, const TurtleOptions& options = {});
 
 // The segments as tubes: per segment a closed prism of radius width / 2 with the smallest

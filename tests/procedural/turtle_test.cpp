@@ -38,6 +38,26 @@ TEST(Turtle, CommandsRotateAboutTheNamedAxesByTheRightHandRule) {
   EXPECT_NEAR(e.y(), 0.5, 1e-15);
 }
 
+TEST(Turtle, ExplicitArgumentsSetTheStepAndTheAngle) {
+  EXPECT_EQ(EndOf("F(2.5)"), Vec3(2.5, 0, 0));
+  EXPECT_EQ(EndOf("+(90)F(3)", 25.0), Vec3(0, 3, 0));
+  EXPECT_EQ(EndOf("f(4)&(-90)F"), Vec3(4, 0, 1));
+  EXPECT_EQ(EndOf("F+(180)F(0.5)"), Vec3(0.5, 0, 0));
+  EXPECT_EQ(EndOf("z(K)F"), Vec3(1, 0, 0));  // after a non-command, '(' is just a symbol
+  const auto message = [](const char* word) {
+    try {
+      InterpretTurtle(word);
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("FF(2").find("'(' at position 2 is never closed"), std::string::npos);
+  EXPECT_NE(message("F+(x)F").find("argument 'x' at position 3 is not a finite number"), std::string::npos);
+  EXPECT_NE(message("F(-1)").find("step at position 2 must be positive"), std::string::npos);
+  EXPECT_NE(message("F()").find("argument ''"), std::string::npos);
+}
+
 TEST(Turtle, BranchesRestoreTheStateAndSplitPolylines) {
   TurtleOptions o;
   o.stepScale = 0.5;

@@ -48,6 +48,7 @@ def test_koch_curve():
     assert path.segment_count == 4 ** 4
     assert np.allclose(path.ends[-1], [81.0, 0.0, 0.0], atol=1e-12)
     assert len(path.polylines) == 1 and path.polylines[0].shape == (257, 3)
+    assert np.array_equal(gestalt.turtle("F(2)+(90)F(0.5)").ends[-1], [2.0, 0.5, 0.0])
 
 
 def test_stochastic_rules_are_reproducible():
