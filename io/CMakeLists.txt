@@ -6,6 +6,9 @@ add_library(gestalt_io STATIC
   ply_header.cpp
   stl.cpp
   draco.cpp
+  gltf_read.cpp
+  gltf_write.cpp
+  internal/base64.cpp
   svg_writer.cpp
   png_writer.cpp
   render_file.cpp

@@ -14,13 +14,15 @@ namespace gestalt {
 namespace {
 
 // `baseDir`: the directory of the file read (glTF external buffers); empty for memory.
-Mesh Read(internal::ByteStream& in, MeshFormat format, [[maybe_unused]] const std::string& baseDir) {
+Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDir) {
   if (in.Size() == 0) in.FailAt(0, "empty file");
   switch (format) {
     case MeshFormat::kStl: return internal::ReadStl(in);
     case MeshFormat::kObj: return internal::ReadObj(in);
     case MeshFormat::kPly: return internal::ReadPly(in);
     case MeshFormat::kOff: return internal::ReadOff(in);
+    case MeshFormat::kGltf: return internal::ReadGltf(in, false, baseDir);
+    case MeshFormat::kGlb: return internal::ReadGltf(in, true, baseDir);
     case MeshFormat::kDraco: return internal::ReadDraco(in);
   }
   throw InvalidInput("ReadMesh: unknown MeshFormat value " + std::to_string(static_cast<int>(format)));
@@ -30,6 +32,7 @@ Mesh Read(internal::ByteStream& in, MeshFormat format, [[maybe_unused]] const st
 void CheckWritable(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options) {
   mesh.CheckIndices("WriteMesh");
   if (format == MeshFormat::kStl) internal::CheckStlWritable(mesh, options.binary);
+  if (format == MeshFormat::kGltf || format == MeshFormat::kGlb) internal::CheckFloat32Range(mesh, "glTF");
   if (format == MeshFormat::kDraco) {
     internal::CheckDracoOptions(options.dracoPositionBits, options.dracoNormalBits);
     internal::CheckFloat32Range(mesh, "Draco");
@@ -42,6 +45,8 @@ void Write(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
     case MeshFormat::kObj: internal::WriteObj(mesh, out); break;
     case MeshFormat::kPly: internal::WritePly(mesh, options.binary, out); break;
     case MeshFormat::kOff: internal::WriteOff(mesh, out); break;
+    case MeshFormat::kGltf: internal::WriteGltf(mesh, false, out); break;
+    case MeshFormat::kGlb: internal::WriteGltf(mesh, true, out); break;
     case MeshFormat::kDraco: internal::WriteDraco(mesh, options.dracoPositionBits, options.dracoNormalBits, out); break;
   }
   out.Finish();
@@ -78,9 +83,11 @@ MeshFormat MeshFormatFromPath(const std::string& path) {
   if (ext == "obj") return MeshFormat::kObj;
   if (ext == "ply") return MeshFormat::kPly;
   if (ext == "off") return MeshFormat::kOff;
+  if (ext == "gltf") return MeshFormat::kGltf;
+  if (ext == "glb") return MeshFormat::kGlb;
   if (ext == "drc") return MeshFormat::kDraco;
   throw InvalidInput("unknown mesh file extension in '" + path +
-                     "' (expected .stl, .obj, .ply, .off, .3mf, .gltf, .glb or .drc)");
+                     "' (expected .stl, .obj, .ply, .off, .gltf, .glb or .drc)");
 }
 
 Mesh ReadMesh(const std::string& path) {

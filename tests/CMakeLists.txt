@@ -47,6 +47,7 @@ gestalt_gtest(test_io
   io/fuzz_test.cpp
   io/atomic_write_test.cpp
   io/draco_test.cpp
+  io/gltf_test.cpp
 )
 
 # ---- Python: the module's pytest suite and the Python wheel example ------------------------

@@ -21,13 +21,7 @@
 namespace gestalt {
 namespace {
 
-// A UV sphere off the origin with unit normals; coordinates are not float-representable.
-Mesh Ball() {
-  const Vec3 centre(0.1, 2.0, -3.0);
-  Mesh m = UvSphere(1.3, 48, 24).Transformed(Transform::Translate(centre));
-  for (const Vec3& p : m.positions) m.normals.push_back((p - centre).normalized());
-  return m;
-}
+using testing::Ball;
 
 float F(double v) { return static_cast<float>(v); }
 
@@ -62,6 +56,14 @@ std::vector<std::uint32_t> ExpectSameTriangles(const Mesh& original, const Mesh&
   return match;
 }
 
+// As ExpectSameTriangles, and every position is the float32 rounding of its original.
+void ExpectFloat32Exact(const Mesh& original, const Mesh& read) {
+  const std::vector<std::uint32_t> match = ExpectSameTriangles(original, read);
+  for (std::size_t i = 0; i < read.positions.size(); ++i) {
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(read.positions[i][c], F(original.positions[match[i]][c])) << i;
+  }
+}
+
 Mesh RoundTrip(const Mesh& m, int positionBits, std::string* bytes = nullptr) {
   MeshWriteOptions o;
   o.dracoPositionBits = positionBits;
@@ -73,10 +75,7 @@ Mesh RoundTrip(const Mesh& m, int positionBits, std::string* bytes = nullptr) {
 TEST(Draco, WithoutQuantizationPositionsAreFloat32Exact) {
   const Mesh m = Ball();
   const Mesh r = RoundTrip(m, 0);
-  const std::vector<std::uint32_t> match = ExpectSameTriangles(m, r);
-  for (std::size_t i = 0; i < r.positions.size(); ++i) {
-    for (int c = 0; c < 3; ++c) ASSERT_EQ(r.positions[i][c], F(m.positions[match[i]][c])) << i;
-  }
+  ExpectFloat32Exact(m, r);
   EXPECT_TRUE(r.faceIds.empty());
 }
 
@@ -169,7 +168,7 @@ TEST(Draco, BadOptionsRefusedBeforeWriting) {
 }
 
 // Google's draco_decoder reads our file (to PLY, which we read back) and we read what
-// draco_encoder writes from our OBJ; skipped where the `draco` package is not installed.
+// draco_encoder writes from our OBJ and .glb; skipped where the `draco` package is not installed.
 TEST(Draco, InteropWithDracoPrograms) {
   if (std::system("command -v draco_encoder >/dev/null && command -v draco_decoder >/dev/null") != 0) {
     GTEST_SKIP() << "draco_encoder / draco_decoder not installed (Debian package 'draco')";
@@ -184,20 +183,22 @@ TEST(Draco, InteropWithDracoPrograms) {
   ASSERT_EQ(std::system(("draco_decoder -i " + (dir / "ours.drc").string() + " -o " + (dir / "theirs.ply").string() +
                          " >/dev/null").c_str()),
             0);
-  const Mesh decoded = ReadMesh((dir / "theirs.ply").string());
-  std::vector<std::uint32_t> match = ExpectSameTriangles(m, decoded);
-  for (std::size_t i = 0; i < decoded.positions.size(); ++i) {
-    for (int c = 0; c < 3; ++c) ASSERT_EQ(decoded.positions[i][c], F(m.positions[match[i]][c]));
-  }
+  ExpectFloat32Exact(m, ReadMesh((dir / "theirs.ply").string()));
   WriteMesh(m, (dir / "ours.obj").string());  // its PLY reader takes no doubles
   ASSERT_EQ(std::system(("draco_encoder -qp 14 -i " + (dir / "ours.obj").string() + " -o " +
                          (dir / "theirs.drc").string() + " >/dev/null").c_str()),
             0);
   const Mesh encoded = ReadMesh((dir / "theirs.drc").string());
-  match = ExpectSameTriangles(m, encoded);
+  const std::vector<std::uint32_t> match = ExpectSameTriangles(m, encoded);
   for (std::size_t i = 0; i < encoded.positions.size(); ++i) {
     EXPECT_LT((encoded.positions[i] - m.positions[match[i]]).lpNorm<Eigen::Infinity>(), 2.6 / (1 << 14));
   }
+  // draco_encoder also reads our .glb (lossless: -qp 0).
+  WriteMesh(m, (dir / "ours.glb").string());
+  ASSERT_EQ(std::system(("draco_encoder -qp 0 -i " + (dir / "ours.glb").string() + " -o " +
+                         (dir / "fromglb.drc").string() + " >/dev/null").c_str()),
+            0);
+  ExpectFloat32Exact(m, ReadMesh((dir / "fromglb.drc").string()));
   std::filesystem::remove_all(dir);
 }
 

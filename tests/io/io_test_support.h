@@ -12,6 +12,7 @@
 #include "io/mesh_io.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/mesh.h"
+#include "kernel/mesh/primitives.h"
 
 namespace gestalt::testing {
 
@@ -21,6 +22,14 @@ inline Mesh UnitCube() {
   for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+// A UV sphere off the origin with unit normals; coordinates are not float-representable.
+inline Mesh Ball() {
+  const Vec3 centre(0.1, 2.0, -3.0);
+  Mesh m = UvSphere(1.3, 48, 24).Transformed(Transform::Translate(centre));
+  for (const Vec3& p : m.positions) m.normals.push_back((p - centre).normalized());
   return m;
 }
 

@@ -133,3 +133,21 @@ def test_draco_position_error_within_half_a_quantization_step(tmp_path, bits):
         gestalt.write_mesh_to_bytes(m, "drc", draco_position_bits=40)
     with pytest.raises(gestalt.ParseError, match="junk.drc"):
         gestalt.read_mesh_from_bytes(b"DRACO garbage", "drc", "junk.drc")
+
+
+@pytest.mark.parametrize("ext", ["gltf", "glb"])
+def test_gltf_round_trip_is_float32_with_normals(tmp_path, ext):
+    m = sample_mesh()
+    m.normals = m.positions / np.linalg.norm(m.positions, axis=1)[:, None]
+    path = tmp_path / f"m.{ext}"
+    gestalt.write_mesh(m, path)
+    assert path.read_bytes() == gestalt.write_mesh_to_bytes(m, ext)
+    back = gestalt.read_mesh(path)
+    np.testing.assert_array_equal(back.triangles, m.triangles)
+    np.testing.assert_array_equal(back.positions, m.positions.astype(np.float32).astype(np.float64))
+    np.testing.assert_array_equal(back.normals, m.normals.astype(np.float32).astype(np.float64))
+    assert gestalt.mesh_format_from_path(path) == ext
+    with pytest.raises(gestalt.ParseError, match=r"bad.gltf: meshes\[0\].primitives\[0\].mode is 1 \(LINES\)"):
+        doc = ('{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 1}]}],'
+               ' "accessors": [{"componentType": 5126, "count": 2, "type": "VEC3"}]}')
+        gestalt.read_mesh_from_bytes(doc.encode(), "gltf", "bad.gltf")
