@@ -145,6 +145,7 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
   // (proven per interval, internal/path_curvature.h).
   std::vector<double> up = Tessellate(path, Tolerance{half, o.tolerance.angle}).parameters;
   const std::vector<Nurbs<3>::Piece> pieces = path.BezierPieces();
+  const bool closedPath = isClosed(path);
   auto num = [](double x) {
     char b[32];
     std::snprintf(b, sizeof b, "%.6g", x);
@@ -152,10 +153,14 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
   };
   std::optional<internal::CurvatureExcess> bend;
   try {
-    bend = internal::FindCurvatureAtLeast(path, pieces, 1.0 / reach);
+    bend = internal::FindCurvatureAtLeast(path, pieces, 1.0 / reach, closedPath);
   } catch (const GeometryError& e) {
     throw GeometryError("Sweep: refused: whether the profile (reaching " + num(reach) +
                         " from the path) stays inside the path's radius of curvature is undecided: " + e.what());
+  }
+  if (bend && bend->corner > 0.0) {
+    throw GeometryError("Sweep: the result would self-intersect: the path has a corner at parameter " + num(bend->parameter) +
+                        " (its tangent turns by " + num(bend->corner) + " rad there)");
   }
   if (bend) {
     throw GeometryError("Sweep: the result would self-intersect: the profile reaches " + num(reach) +
@@ -164,7 +169,6 @@ Tessellated Sweep(const Nurbs<2>& profile, const Nurbs<3>& path, const SweepOpti
   }
   // The output frames at the path samples: Frenet, or rotation-minimizing (double reflection)
   // with a closed path's mismatch spread linearly in u; `rmf` keeps them before the spread.
-  const bool closedPath = isClosed(path);
   double mismatch = 0.0;
   std::vector<Frame> rmf;
   auto outputFrames = [&](const std::vector<double>& params) {

@@ -32,7 +32,8 @@
 // interval of a path piece an upper bound of the curvature from the derivative bounds, intervals
 // reaching 1/reach halved until a midpoint's exact curvature reaches it, which is refused with
 // its parameter, or every bound is below it; still undecided after 65536 intervals is refused
-// too), and, when checkSelfIntersection is set, when the exact triangle-triangle test of
+// too; a corner, tangents at a knot's two sides or a closed path's seam more than 1e-9 rad
+// apart, is refused first), and, when checkSelfIntersection is set, when the exact triangle-triangle test of
 // Validate finds any intersection (a global one).
 #pragma once
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "kernel/core/error.h"
 #include "kernel/curve/conic.h"
@@ -107,9 +108,34 @@ TEST(PathCurvature, ProvenAgainstTheExactCurvature) {
   EXPECT_FALSE(internal::FindCurvatureAtLeast(line, line.BezierPieces(), 1e-9).has_value());
   // Neither settled within the cap: refused, never accepted; a profile exactly at the radius of
   // curvature is refused either way (found by rounding, or undecided).
-  EXPECT_THROW(internal::FindCurvatureAtLeast(arc, arc.BezierPieces(), 0.5 * (1 + 1e-3), 4), GeometryError);
+  EXPECT_THROW(internal::FindCurvatureAtLeast(arc, arc.BezierPieces(), 0.5 * (1 + 1e-3), false, 4), GeometryError);
   EXPECT_THROW(Sweep(Circle(Vec2(0, 0), 2.0), arc, {.tolerance = Tolerance::Chordal(1e-2), .checkSelfIntersection = false}),
                GeometryError);
+}
+
+TEST(PathCurvature, CornersAreUnboundedCurvature) {
+  // Given an L of two lines (a right-angle corner at the knot 0.5, curvature 0 elsewhere), when
+  // tested or swept, then the corner is found, with its angle, and the sweep refused.
+  const Nurbs<3> el(1, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)}, {1, 1, 1}, {0, 0, 0.5, 1, 1});
+  const auto corner = internal::FindCurvatureAtLeast(el, el.BezierPieces(), 1.0);
+  ASSERT_TRUE(corner.has_value());
+  EXPECT_EQ(corner->parameter, 0.5);
+  EXPECT_NEAR(corner->corner, kPi / 2, 1e-15);
+  try {
+    Sweep(Circle(Vec2(0, 0), 0.1), el, {.tolerance = Tolerance::Chordal(1e-3), .checkSelfIntersection = false});
+    ADD_FAILURE() << "the corner was accepted";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("corner at parameter 0.5"), std::string::npos) << e.what();
+  }
+  // A closed cubic whose ends meet at an angle (start tangent +x, end tangent −y): a corner at
+  // its seam, which only a closed path has; its interior knots are smooth.
+  const Nurbs<3> loop = Nurbs<3>::FromBSpline(
+      BSpline<3>::Clamped(3, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 1, 0), Vec3(1, 2, 0), Vec3(0, 1, 0), Vec3(0, 0, 0)}));
+  EXPECT_FALSE(internal::FindCurvatureAtLeast(loop, loop.BezierPieces(), 1e3, false).has_value());
+  const auto seam = internal::FindCurvatureAtLeast(loop, loop.BezierPieces(), 1e3, true);
+  ASSERT_TRUE(seam.has_value());
+  EXPECT_EQ(seam->parameter, 0.0);
+  EXPECT_NEAR(seam->corner, kPi / 2, 1e-15);
 }
 
 }  // namespace

@@ -3,15 +3,39 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <utility>
 
 #include "kernel/core/error.h"
 #include "kernel/surface/internal/path_bounds.h"
 
 namespace gestalt::internal {
+namespace {
+
+// The direction of O' at t of a piece (0 or 1): the quotient rule's numerator A' w − A w'.
+Vec3 EndDirection(const Nurbs<3>::Piece& p, double t) {
+  const Vec4 h = p.homogeneous.Evaluate(t), d = p.homogeneous.Derivative(t, 1);
+  return d.head<3>() * h.w() - h.head<3>() * d.w();
+}
+
+// The angle between the tangents where piece a ends and piece b starts; 0 if either vanishes
+// (a zero end speed is left to the interval test, which refuses near a cusp).
+double CornerAngle(const Nurbs<3>::Piece& a, const Nurbs<3>::Piece& b) {
+  const Vec3 l = EndDirection(a, 1.0), r = EndDirection(b, 0.0);
+  if (l.norm() == 0.0 || r.norm() == 0.0) return 0.0;
+  return std::atan2(l.cross(r).norm(), l.dot(r));
+}
+
+}  // namespace
 
 std::optional<CurvatureExcess> FindCurvatureAtLeast(const Nurbs<3>& path, const std::vector<Nurbs<3>::Piece>& pieces,
-                                                    double limit, int maxIntervals) {
+                                                    double limit, bool closed, int maxIntervals) {
+  const std::size_t n = pieces.size(), joins = n == 0 ? 0 : closed ? n : n - 1;
+  for (std::size_t i = 0; i < joins; ++i) {
+    const auto& b = pieces[(i + 1) % n];
+    const double angle = CornerAngle(pieces[i], b);
+    if (angle > kCornerAngle) return CurvatureExcess{b.u0, std::numeric_limits<double>::infinity(), angle};
+  }
   std::vector<std::pair<double, double>> stack;  // depth first, the path's start first
   for (auto p = pieces.rbegin(); p != pieces.rend(); ++p)
     if (p->u1 > p->u0) stack.emplace_back(p->u0, p->u1);
