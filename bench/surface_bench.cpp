@@ -12,7 +12,7 @@
 // one surface point), subdivision by MeasureLimitMesh (exact limit points 2 levels finer than
 // the mesh's triangle count's uniform level, 1 at 1e-4, and the mesh points' distance to them
 // joined into triangles).
-// Usage: bench_surface [teapot.bpt] [--subdivision-only]
+// Usage: bench_surface [teapot.bpt] [--subdivision-only | --finest]
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -137,7 +137,10 @@ void Header(const char* title) {
 int main(int argc, char** argv) {
   std::string path = argc > 1 ? argv[1] : std::string(GESTALT_SHARED_DATA) + "/teapot.bpt";
   if (!std::filesystem::exists(path)) path = "/work/shared/data/teapot.bpt";
-  const std::vector<double> tols = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5};
+  // --finest: only 1e-6, for the torus, the vase and the cube (the teapot would need ~83M
+  // triangles, above kMaxPrimitiveTriangles).
+  const bool finest = argc > 2 && std::string(argv[2]) == "--finest";
+  const std::vector<double> tols = finest ? std::vector<double>{1e-6} : std::vector<double>{1e-1, 1e-2, 1e-3, 1e-4, 1e-5};
   auto timed = [](double tol, auto&& f) {
     if (tol >= 1e-4) return BestOf3(f);
     const auto t0 = std::chrono::steady_clock::now();
@@ -145,7 +148,7 @@ int main(int argc, char** argv) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const bool all = !(argc > 2 && std::string(argv[2]) == "--subdivision-only");
-  if (all && std::filesystem::exists(path)) {
+  if (all && !finest && std::filesystem::exists(path)) {
     const std::vector<BezierSurface> teapot = ReadBpt(path);
     Header("teapot (32 bicubic patches; OpenCASCADE 7.6: 0.01 -> 10,482 tris 0.17 s, 0.001 -> 92,594 tris 1.19 s, cracked seams)");
     std::vector<Vec3> surfacePts;

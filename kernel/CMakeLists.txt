@@ -51,6 +51,7 @@ add_library(gestalt_kernel STATIC
   surface/internal/path_bounds.cpp
   surface/internal/path_curvature.cpp
   surface/internal/rmf_turn.cpp
+  surface/internal/limit_tree.cpp
   surface/internal/subdivision_adaptive.cpp
   surface/internal/subdivision_bound.cpp
   surface/internal/subdivision_refined.cpp

@@ -13,42 +13,24 @@
 #include "kernel/mesh/internal/primitive_util.h"
 #include "kernel/surface/internal/cell_measure.h"
 #include "kernel/surface/internal/subdivision_bound.h"
-#include "kernel/surface/internal/triangle_bezier.h"
+#include "kernel/surface/internal/limit_tree.h"
 
 namespace gestalt::internal {
 namespace {
 
 namespace Sdc = OpenSubdiv::Sdc;
 
-constexpr int kBits = 20;  // cell parameters are integers in units of 2^-kBits of the base face
-constexpr std::int32_t kOne = std::int32_t{1} << kBits;
 constexpr int kMaxDepth = 14;
 constexpr std::size_t kMaxNodes = std::size_t{1} << 25;
 
-using IPt = std::array<std::int32_t, 2>;
+using IPt = CellPt;
+constexpr std::int32_t kOne = kCellOne;
 
-Vec2 ToVec(const IPt& p) { return Vec2(p[0], p[1]) / static_cast<double>(kOne); }
-IPt ToInt(const Vec2& p) {
-  return {static_cast<std::int32_t>(std::lround(p.x() * kOne)), static_cast<std::int32_t>(std::lround(p.y() * kOne))};
-}
-
-struct Node {
-  int face = 0;   // base face
-  int n = 4;      // corners: 4 (Catmull–Clark) or 3 (Loop)
-  int depth = 0;
-  std::array<IPt, 4> p{};          // corner parameters in the base face, counter-clockwise
-  std::array<LimitPoint, 4> c{};   // the exact limit at the corners
-  // Regular: the polynomial piece (its parameters along corner 0 -> 1 and 0 -> 3 resp. 0 -> 2).
-  std::optional<BezierSurface> cc;
-  std::optional<TriangleBezier> tri;
-  // Irregular: face g of `level` of a refinement (null: the global one).
-  std::shared_ptr<const Refined> ref;
-  int level = 0, g = 0;
-  int child = -1;       // first of 4 consecutive children, once made
-  bool split = false;   // children replace the cell in the mesh
-  bool stuck = false;   // an irregular cell OpenSubdiv cannot refine on its own
-  double bound = -1.0;  // proven bound of the standard triangulation (lazy)
-  double floorBound = -1.0;
+// What the tessellation knows of a cell beyond its geometry.
+struct State {
+  bool split = false;       // children replace the cell in the mesh
+  double bound = -1.0;      // proven bound of the standard triangulation (lazy)
+  double floorBound = -1.0; // the same with pieces subdivided to the angle floor (lazy)
   double finalBound = 0.0;  // with the fan's term
   bool fan = false;
 };
@@ -84,28 +66,8 @@ struct Extra {
 
 class Builder {
  public:
-  Builder(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options) : tol_(tol) {
-    loop_ = options.scheme == SubdivisionScheme::kLoop;
-    bool quads = true;
-    for (const auto& f : cage.faces) quads = quads && f.size() == 4;
-    base_ = loop_ || quads ? 0 : 1;
-    global_ = BuildRefined(cage, base_, options);
-    baseLimit_ = LimitOfLastLevel(global_);
-    const Far::TopologyLevel& t = Base();
-    for (int f = 0; f < t.GetNumFaces(); ++f) {
-      const Far::ConstIndexArray fv = t.GetFaceVertices(f);
-      Node root;
-      root.face = f;
-      root.n = fv.size();
-      root.p = root.n == 3 ? std::array<IPt, 4>{IPt{0, 0}, IPt{kOne, 0}, IPt{0, kOne}, IPt{0, 0}}
-                           : std::array<IPt, 4>{IPt{0, 0}, IPt{kOne, 0}, IPt{kOne, kOne}, IPt{0, kOne}};
-      for (int k = 0; k < root.n; ++k) root.c[static_cast<std::size_t>(k)] = baseLimit_[static_cast<std::size_t>(fv[k])];
-      root.level = base_;
-      root.g = f;
-      Classify(root);
-      nodes_.push_back(std::move(root));
-    }
-  }
+  Builder(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options)
+      : tol_(tol), tree_(cage, options, kMaxNodes), loop_(tree_.Loop()) {}
 
   Tessellated Run() {
     std::vector<int> work(static_cast<std::size_t>(Base().GetNumFaces()));
@@ -122,129 +84,24 @@ class Builder {
   }
 
  private:
-  const Far::TopologyLevel& Base() const { return global_.refiner->GetLevel(base_); }
-
-  LevelView View(const Node& n) const {
-    if (!n.ref) return {global_.refiner.get(), base_, &global_.levels[static_cast<std::size_t>(base_)]};
-    return {n.ref->refiner.get(), n.level, &n.ref->levels[static_cast<std::size_t>(n.level)]};
+  const Far::TopologyLevel& Base() const { return tree_.Base(); }
+  const Cell& C(int i) const { return tree_[i]; }
+  State& S(int i) {
+    if (st_.size() < tree_.Size()) st_.resize(tree_.Size());
+    return st_[static_cast<std::size_t>(i)];
+  }
+  const State& S(int i) const {
+    static const State kFresh;  // a cell made since st_ last grew: not split, nothing known
+    return static_cast<std::size_t>(i) < st_.size() ? st_[static_cast<std::size_t>(i)] : kFresh;
   }
 
-  void Classify(Node& n) const {
-    const LevelView v = View(n);
-    if (loop_) {
-      if (std::optional<std::array<Vec3, 15>> b = LoopPatch(v, n.g)) n.tri = TriangleBezier{4, std::vector<Vec3>(b->begin(), b->end())};
-    } else {
-      n.cc = CatmarkPatch(v, n.g);
-    }
-  }
-
-  static LimitPoint FromDerivatives(const Vec3& x, const Vec3& du, const Vec3& dv, const Vec3& fallback) {
-    const Vec3 nrm = du.cross(dv);
-    return {x, nrm.norm() > 0.0 ? Vec3(nrm.normalized()) : fallback};
-  }
-
-  // The limit at a parameter of a regular cell (its polynomial).
-  LimitPoint Polynomial(const Node& n, const IPt& z) const {
-    const Vec2 d = ToVec(z) - ToVec(n.p[0]), e1 = ToVec(n.p[1]) - ToVec(n.p[0]);
-    const Vec2 e2 = ToVec(n.p[n.n == 3 ? 2 : 3]) - ToVec(n.p[0]);
-    const double det = e1.x() * e2.y() - e1.y() * e2.x();
-    const Vec2 st((d.x() * e2.y() - d.y() * e2.x()) / det, (e1.x() * d.y() - e1.y() * d.x()) / det);
-    Vec3 x, du, dv;
-    if (n.cc) {
-      n.cc->FirstDerivatives(st.x(), st.y(), x, du, dv);
-    } else {
-      n.tri->Evaluate(st, &x, &du, &dv);
-    }
-    return FromDerivatives(x, du, dv, n.c[0].normal);
-  }
-
-  // Makes the four children of cell i (false if it cannot be refined).
-  bool MakeChildren(int i) {
-    if (nodes_[static_cast<std::size_t>(i)].child >= 0) return true;
-    if (nodes_[static_cast<std::size_t>(i)].stuck) return false;
-    if (nodes_.size() + 4 > kMaxNodes) {
-      throw GeometryError("SubdivisionLimit: more than " + std::to_string(kMaxNodes) + " cells would be needed for chordal tolerance " +
-                          std::to_string(tol_.chordal));
-    }
-    std::vector<Node> kids;
-    const Node& n = nodes_[static_cast<std::size_t>(i)];
-    auto kid = [&](const std::vector<std::array<int, 2>>& half) {  // corners in halves of the local parameters
-      Node k;
-      k.face = n.face;
-      k.n = n.n;
-      k.depth = n.depth + 1;
-      const IPt o = n.p[0], e1 = {n.p[1][0] - o[0], n.p[1][1] - o[1]};
-      const IPt& q = n.p[n.n == 3 ? 2 : 3];
-      const IPt e2 = {q[0] - o[0], q[1] - o[1]};
-      for (int c = 0; c < n.n; ++c) {
-        const int s = half[static_cast<std::size_t>(c)][0], t = half[static_cast<std::size_t>(c)][1];
-        k.p[static_cast<std::size_t>(c)] = {o[0] + (s * e1[0] + t * e2[0]) / 2, o[1] + (s * e1[1] + t * e2[1]) / 2};
-        int same = -1;
-        for (int m = 0; m < n.n; ++m)
-          if (n.p[static_cast<std::size_t>(m)] == k.p[static_cast<std::size_t>(c)]) same = m;
-        k.c[static_cast<std::size_t>(c)] = same >= 0 ? n.c[static_cast<std::size_t>(same)] : Polynomial(n, k.p[static_cast<std::size_t>(c)]);
-      }
-      const Vec2 q0(half[0][0] / 2.0, half[0][1] / 2.0), q1(half[1][0] / 2.0, half[1][1] / 2.0);
-      if (n.cc) {
-        const Vec2 q2(half[2][0] / 2.0, half[2][1] / 2.0);
-        k.cc = n.cc->SubPatch(std::min(q0.x(), q2.x()), std::max(q0.x(), q2.x()), std::min(q0.y(), q2.y()), std::max(q0.y(), q2.y()));
-      } else {
-        k.tri = n.tri->Sub(q0, q1, Vec2(half[2][0] / 2.0, half[2][1] / 2.0));
-      }
-      kids.push_back(std::move(k));
-    };
-    if (n.cc) {
-      static constexpr int kLower[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-      for (const auto& [s, t] : kLower) kid({{s, t}, {s + 1, t}, {s + 1, t + 1}, {s, t + 1}});
-    } else if (n.tri) {
-      kid({{0, 0}, {1, 0}, {0, 1}});
-      kid({{1, 0}, {2, 0}, {1, 1}});
-      kid({{0, 1}, {1, 1}, {0, 2}});
-      kid({{1, 0}, {1, 1}, {0, 1}});
-    } else {
-      std::shared_ptr<const Refined> ring;
-      try {
-        ring = std::make_shared<const Refined>(RefineRing(View(n), n.g));
-      } catch (const InvalidInput&) {
-        nodes_[static_cast<std::size_t>(i)].stuck = true;
-        return false;
-      }
-      const std::vector<LimitPoint> limit = LimitOfLastLevel(*ring);
-      std::vector<Vec2> corners;
-      for (int c = 0; c < n.n; ++c) corners.push_back(ToVec(n.p[static_cast<std::size_t>(c)]));
-      std::vector<std::pair<int, Vec2>> vp;
-      ChildVertexParameters(*ring->refiner, 0, 0, corners, &vp);
-      const Far::ConstIndexArray faces = ring->refiner->GetLevel(0).GetFaceChildFaces(0);
-      for (int f = 0; f < faces.size(); ++f) {
-        const Far::ConstIndexArray kv = ring->refiner->GetLevel(1).GetFaceVertices(faces[f]);
-        Node k;
-        k.face = n.face;
-        k.n = n.n;
-        k.depth = n.depth + 1;
-        k.ref = ring;
-        k.level = 1;
-        k.g = faces[f];
-        for (int c = 0; c < kv.size(); ++c) {
-          for (const auto& [v, x] : vp)
-            if (v == kv[c]) k.p[static_cast<std::size_t>(c)] = ToInt(x);
-          k.c[static_cast<std::size_t>(c)] = limit[static_cast<std::size_t>(kv[c])];
-        }
-        Classify(k);
-        kids.push_back(std::move(k));
-      }
-    }
-    nodes_[static_cast<std::size_t>(i)].child = static_cast<int>(nodes_.size());
-    for (Node& k : kids) nodes_.push_back(std::move(k));
-    return true;
-  }
-
-  std::array<Vec3, 4> Corners(const Node& n) const {
+  std::array<Vec3, 4> Corners(const Cell& n) const {
     std::array<Vec3, 4> x;
     for (int k = 0; k < 4; ++k) x[static_cast<std::size_t>(k)] = n.c[static_cast<std::size_t>(k < n.n ? k : 0)].position;
     return x;
   }
 
-  double BoundAt(const Node& n, double fine) const {
+  double BoundAt(const Cell& n, double fine) const {
     const std::array<Vec3, 4> x = Corners(n);
     if (n.cc) {
       const Vec3 corner[2][2] = {{x[0], x[3]}, {x[1], x[2]}};
@@ -259,22 +116,19 @@ class Builder {
         }
       return worst;
     }
-    return FaceBound(View(n), n.g, x, fine);
+    return FaceBound(tree_.View(n), n.g, x, fine);
   }
 
   double Bound(int i) {
-    Node& n = nodes_[static_cast<std::size_t>(i)];
-    if (n.bound < 0.0) n.bound = BoundAt(n, tol_.chordal / 8.0);
-    return n.bound;
+    if (S(i).bound < 0.0) S(i).bound = BoundAt(C(i), tol_.chordal / 8.0);
+    return S(i).bound;
   }
 
   bool Split(int i) {
-    if (nodes_[static_cast<std::size_t>(i)].depth >= kMaxDepth || !MakeChildren(i)) return false;
-    Node& n = nodes_[static_cast<std::size_t>(i)];
-    n.split = true;
+    if (C(i).depth >= kMaxDepth || !tree_.MakeChildren(i)) return false;
+    S(i).split = true;
     splitLog_.push_back(i);
-    n.cc.reset();  // only leaves evaluate their polynomial
-    n.tri.reset();
+    tree_.DropPolynomial(i);  // only leaves evaluate their polynomial
     return true;
   }
 
@@ -283,13 +137,12 @@ class Builder {
     while (!work.empty()) {
       const int i = work.back();
       work.pop_back();
-      Node& n = nodes_[static_cast<std::size_t>(i)];
-      if (n.split) {
-        for (int k = 0; k < 4; ++k) work.push_back(n.child + k);
+      if (S(i).split) {
+        for (int k = 0; k < 4; ++k) work.push_back(C(i).child + k);
         continue;
       }
       if (Bound(i) > tol_.chordal && Split(i)) {
-        for (int k = 0; k < 4; ++k) work.push_back(nodes_[static_cast<std::size_t>(i)].child + k);
+        for (int k = 0; k < 4; ++k) work.push_back(C(i).child + k);
       }
     }
   }
@@ -301,12 +154,11 @@ class Builder {
     while (!stack.empty()) {
       const int i = stack.back();
       stack.pop_back();
-      const Node& n = nodes_[static_cast<std::size_t>(i)];
-      if (!n.split) {
+      if (!S(i).split) {
         out->push_back(i);
         continue;
       }
-      for (int k = 3; k >= 0; --k) stack.push_back(n.child + k);
+      for (int k = 3; k >= 0; --k) stack.push_back(C(i).child + k);
     }
   }
 
@@ -364,34 +216,7 @@ class Builder {
     }
   }
 
-  // The limit at a parameter inside cell i: a corner, the cell's polynomial, or a child's.
-  LimitPoint PointLimit(int i, const IPt& z) {
-    for (;;) {
-      const Node& n = nodes_[static_cast<std::size_t>(i)];
-      for (int k = 0; k < n.n; ++k)
-        if (n.p[static_cast<std::size_t>(k)] == z) return n.c[static_cast<std::size_t>(k)];
-      if (n.cc || n.tri) return Polynomial(n, z);
-      if (!MakeChildren(i)) throw GeometryError("SubdivisionLimit: the limit near a non-manifold vertex cannot be evaluated");
-      const int first = nodes_[static_cast<std::size_t>(i)].child;
-      int next = -1;
-      for (int k = 0; k < 4 && next < 0; ++k)
-        if (Contains(nodes_[static_cast<std::size_t>(first + k)], z)) next = first + k;
-      if (next < 0) throw GeometryError("SubdivisionLimit: a parameter lies in no child cell");
-      i = next;
-    }
-  }
-
-  static bool Contains(const Node& n, const IPt& z) {
-    for (int k = 0; k < n.n; ++k) {
-      const IPt& a = n.p[static_cast<std::size_t>(k)];
-      const IPt& b = n.p[static_cast<std::size_t>((k + 1) % n.n)];
-      const std::int64_t cross = std::int64_t{b[0] - a[0]} * (z[1] - a[1]) - std::int64_t{b[1] - a[1]} * (z[0] - a[0]);
-      if (cross < 0) return false;
-    }
-    return true;
-  }
-
-  static IPt FanPoint(const Node& n) {
+  static IPt FanPoint(const Cell& n) {
     if (n.n == 4) return {(n.p[0][0] + n.p[2][0]) / 2, (n.p[0][1] + n.p[2][1]) / 2};
     // Loop: the domain point (1/4, 1/4), a vertex two levels finer.
     return {n.p[0][0] + (n.p[1][0] - n.p[0][0] + n.p[2][0] - n.p[0][0]) / 4, n.p[0][1] + (n.p[1][1] - n.p[0][1] + n.p[2][1] - n.p[0][1]) / 4};
@@ -416,7 +241,7 @@ class Builder {
 
   // Side k of cell n as segments of the domains it borders on the other side: its own face's
   // (an interior side), or each other base face sharing the base edge it lies on.
-  std::vector<Segment> Across(const Node& n, int k) const {
+  std::vector<Segment> Across(const Cell& n, int k) const {
     const IPt& a = n.p[static_cast<std::size_t>(k)];
     const IPt& b = n.p[static_cast<std::size_t>((k + 1) % n.n)];
     for (int s = 0; s < n.n; ++s) {
@@ -454,11 +279,11 @@ class Builder {
   // The cell of base face f holding point z, at most `depth` deep (a leaf if shallower).
   int Locate(int f, const IPt& z, int depth) const {
     int i = f;
-    while (nodes_[static_cast<std::size_t>(i)].split && nodes_[static_cast<std::size_t>(i)].depth < depth) {
-      const int first = nodes_[static_cast<std::size_t>(i)].child;
+    while (S(i).split && C(i).depth < depth) {
+      const int first = C(i).child;
       int next = first;
       for (int k = 0; k < 4; ++k)
-        if (Contains(nodes_[static_cast<std::size_t>(first + k)], z)) next = first + k;
+        if (LimitTree::Contains(C(first + k), z)) next = first + k;
       i = next;
     }
     return i;
@@ -476,24 +301,25 @@ class Builder {
   // The vertices strictly inside side k of leaf i (leaf corners of finer cells across it),
   // ordered from corner k to corner k + 1.
   std::vector<Extra> Extras(int i, int k) const {
-    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    const Cell& n = C(i);
     std::vector<Extra> out;
     for (const Segment& g : Across(n, k)) {
       const int across = Locate(g.face, Probe(g), n.depth);
       std::vector<int> stack;
-      if (nodes_[static_cast<std::size_t>(across)].split) stack.push_back(across);
+      if (S(across).split) stack.push_back(across);
       while (!stack.empty()) {
-        const Node& m = nodes_[static_cast<std::size_t>(stack.back())];
         const int mi = stack.back();
+        const Cell& m = C(mi);
+        const bool split = S(mi).split;
         stack.pop_back();
         bool touches = false;
         for (int c = 0; c < m.n; ++c) {
           const double s = Along(g, m.p[static_cast<std::size_t>(c)]);
           if (s < 0.0) continue;
           touches = true;
-          if (!m.split && s > 0.0 && s < 1.0) out.push_back({s, mi, c});
+          if (!split && s > 0.0 && s < 1.0) out.push_back({s, mi, c});
         }
-        if (touches && m.split)
+        if (touches && split)
           for (int c = 0; c < 4; ++c) stack.push_back(m.child + c);
       }
     }
@@ -505,12 +331,12 @@ class Builder {
   // The leaves whose sides a split of cell i may have given new vertices: its children (and
   // their descendants) and the leaves across its sides that are not finer than it.
   void Affected(int i, std::vector<int>* work) const {
-    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    const Cell& n = C(i);
     for (int c = 0; c < 4; ++c) work->push_back(n.child + c);
     for (int k = 0; k < n.n; ++k)
       for (const Segment& g : Across(n, k)) {
         const int j = Locate(g.face, Probe(g), n.depth);
-        if (!nodes_[static_cast<std::size_t>(j)].split) work->push_back(j);
+        if (!S(j).split) work->push_back(j);
       }
   }
 
@@ -520,30 +346,30 @@ class Builder {
     while (!work.empty()) {
       const int i = work.back();
       work.pop_back();
-      if (nodes_[static_cast<std::size_t>(i)].split) {
-        for (int c = 0; c < 4; ++c) work.push_back(nodes_[static_cast<std::size_t>(i)].child + c);
+      if (S(i).split) {
+        for (int c = 0; c < 4; ++c) work.push_back(C(i).child + c);
         continue;
       }
       const double beta = Bound(i);
       double delta = 0.0;
       bool extra = false;
       {
-        const Node& n = nodes_[static_cast<std::size_t>(i)];
+        const Cell& n = C(i);
         for (int k = 0; k < n.n; ++k) {
           const Vec3& a = n.c[static_cast<std::size_t>(k)].position;
           const Vec3& b = n.c[static_cast<std::size_t>((k + 1) % n.n)].position;
           for (const Extra& e : Extras(i, k)) {
             extra = true;
-            const Vec3& x = nodes_[static_cast<std::size_t>(e.node)].c[static_cast<std::size_t>(e.corner)].position;
+            const Vec3& x = C(e.node).c[static_cast<std::size_t>(e.corner)].position;
             delta = std::max(delta, (x - ((1 - e.s) * a + e.s * b)).norm());
           }
         }
       }
-      nodes_[static_cast<std::size_t>(i)].fan = extra;
-      nodes_[static_cast<std::size_t>(i)].finalBound = beta;
+      S(i).fan = extra;
+      S(i).finalBound = beta;
       if (!extra) continue;
-      const Vec3 sz = PointLimit(i, FanPoint(nodes_[static_cast<std::size_t>(i)])).position;
-      Node& n = nodes_[static_cast<std::size_t>(i)];
+      const Vec3 sz = tree_.At(i, FanPoint(C(i))).position;
+      const Cell& n = C(i);
       const std::array<Vec3, 4> x = Corners(n);
       if (n.n == 4) {
         const double d02 = (sz - 0.5 * (x[0] + x[2])).norm(), d13 = (sz - 0.5 * (x[1] + x[3])).norm();
@@ -551,8 +377,8 @@ class Builder {
       } else {
         delta = std::max(delta, (sz - (0.5 * x[0] + 0.25 * x[1] + 0.25 * x[2])).norm());
       }
-      n.finalBound = beta + delta;
-      if (n.finalBound <= tol_.chordal || !Split(i)) continue;
+      S(i).finalBound = beta + delta;
+      if (S(i).finalBound <= tol_.chordal || !Split(i)) continue;
       splitLog_.clear();
       RefineAll({i});
       Affected(i, &work);
@@ -573,9 +399,8 @@ class Builder {
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
     bool any = false;
     for (int i : cells) {
-      Node& n = nodes_[static_cast<std::size_t>(i)];
-      if (n.floorBound < 0.0) n.floorBound = n.cc || n.tri ? Bound(i) : BoundAt(n, floor / 8.0);
-      if (nodes_[static_cast<std::size_t>(i)].floorBound <= floor) continue;
+      if (S(i).floorBound < 0.0) S(i).floorBound = C(i).cc || C(i).tri ? Bound(i) : BoundAt(C(i), floor / 8.0);
+      if (S(i).floorBound <= floor) continue;
       splitLog_.clear();
       if (!Split(i)) continue;
       any = true;
@@ -635,16 +460,17 @@ class Builder {
     double bound = 0.0;
     for (int i : leaves) {
       // The fan's centre first: PointLimit may grow the pool.
-      const LimitPoint centre = nodes_[static_cast<std::size_t>(i)].fan ? PointLimit(i, FanPoint(nodes_[static_cast<std::size_t>(i)])) : LimitPoint{};
-      const Node& n = nodes_[static_cast<std::size_t>(i)];
-      bound = std::max(bound, n.finalBound);
+      const LimitPoint centre = S(i).fan ? tree_.At(i, FanPoint(C(i))) : LimitPoint{};
+      const Cell& n = C(i);
+      const State& st = S(i);
+      bound = std::max(bound, st.finalBound);
       std::array<std::uint32_t, 4> v{};
       for (int k = 0; k < n.n; ++k) v[static_cast<std::size_t>(k)] = Vertex(PointKey(n.face, n.p[static_cast<std::size_t>(k)]), n.c[static_cast<std::size_t>(k)], &m);
       auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         m.triangles.push_back({a, b, c});
         triangleCell_.push_back(i);
       };
-      if (!n.fan) {
+      if (!st.fan) {
         if (n.n == 3) {
           tri(v[0], v[1], v[2]);
         } else if ((m.positions[v[0]] - m.positions[v[2]]).squaredNorm() <= (m.positions[v[1]] - m.positions[v[3]]).squaredNorm()) {
@@ -660,7 +486,7 @@ class Builder {
       for (int k = 0; k < n.n; ++k) {
         ring.push_back(v[static_cast<std::size_t>(k)]);
         for (const Extra& e : Extras(i, k)) {
-          const Node& o = nodes_[static_cast<std::size_t>(e.node)];
+          const Cell& o = C(e.node);
           ring.push_back(Vertex(PointKey(o.face, o.p[static_cast<std::size_t>(e.corner)]), o.c[static_cast<std::size_t>(e.corner)], &m));
         }
       }
@@ -673,11 +499,9 @@ class Builder {
   }
 
   Tolerance tol_;
+  LimitTree tree_;
   bool loop_ = false;
-  int base_ = 0;
-  Refined global_;
-  std::vector<LimitPoint> baseLimit_;
-  std::vector<Node> nodes_;
+  std::vector<State> st_;  // per cell of tree_
   std::unordered_map<VKey, std::uint32_t, VKeyHash> vertices_;
   std::vector<VKey> vertexKeys_;
   std::vector<int> triangleCell_;
