@@ -46,6 +46,7 @@ add_library(gestalt_kernel STATIC
   surface/revolve.cpp
   surface/sweep.cpp
   surface/subdivision.cpp
+  surface/limit_surface.cpp
   surface/internal/caps.cpp
   surface/internal/cell_measure.cpp
   surface/internal/path_bounds.cpp

@@ -309,6 +309,26 @@ void BindSubdivision(py::module_& m) {
         py::arg("cage"), py::arg("level") = 0, py::kw_only(), py::arg("scheme") = "catmull_clark",
         py::arg("creases") = CreaseList{},
         (std::string("The limit-surface (positions, normals) of the level-`level` vertices, (N, 3) arrays.\n") + kSchemeDoc).c_str());
+  py::class_<LimitSurface>(m, "LimitSurface",
+                           "The exact limit surface of a cage, evaluated at any (u, v) of OpenSubdiv's ptex faces:\n"
+                           "a cage quad (Catmull-Clark) or triangle (Loop) is one face with its own (u, v); a\n"
+                           "Catmull-Clark face with n != 4 corners is n faces, the quads at its corners in order\n"
+                           "((0, 0) at the corner, (1, 1) at the face centre).")
+      .def(py::init([](const PolygonMesh& cage, const std::string& scheme, const CreaseList& creases) {
+             return LimitSurface(cage, SubdivOptions(scheme, creases));
+           }),
+           py::arg("cage"), py::kw_only(), py::arg("scheme") = "catmull_clark", py::arg("creases") = CreaseList{},
+           (std::string("The limit surface of `cage`.\n") + kSchemeDoc).c_str())
+      .def_property_readonly("face_count", &LimitSurface::FaceCount, "Number of ptex faces.")
+      .def(
+          "evaluate",
+          [](const LimitSurface& s, int face, double u, double v) {
+            const LimitPoint p = s.Evaluate(face, u, v);
+            return py::make_tuple(Vec3sToNumpy({p.position}).attr("reshape")(3), Vec3sToNumpy({p.normal}).attr("reshape")(3));
+          },
+          py::arg("face"), py::arg("u"), py::arg("v"),
+          "(position, unit normal) of the limit surface at (u, v) of ptex face `face`, exact up to rounding\n"
+          "(except within 2^-26 of an extraordinary vertex); ValueError outside the face's domain.");
   m.def("subdivision_limit",
         [](const PolygonMesh& cage, const Tolerance& tol, const std::string& scheme, const CreaseList& creases) {
           const SubdivisionOptions o = SubdivOptions(scheme, creases);
@@ -317,7 +337,8 @@ void BindSubdivision(py::module_& m) {
         },
         py::arg("cage"), py::arg("tolerance") = Tolerance{}, py::kw_only(), py::arg("scheme") = "catmull_clark",
         py::arg("creases") = CreaseList{},
-        (std::string("The limit surface tessellated by uniform refinement to the tolerance (a Tessellated;\n"
+        (std::string("The limit surface tessellated adaptively to the tolerance (a Tessellated: cells refined only\n"
+                     "where their proven bound misses it, neighbours stitched crack-free;\n"
                      "the chordal_error is a proven bound of the distance to the exact limit surface, both ways;\n"
                      "angle_error is measured, infinitely sharp crease edges left out, and met by refining further\n"
                      "unless the bound is already within 1/64 of the chordal tolerance).\n") + kSchemeDoc).c_str());

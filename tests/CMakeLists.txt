@@ -166,6 +166,7 @@ gestalt_gtest(test_surface
   surface/sweep_test.cpp
   surface/subdivision_test.cpp
   surface/subdivision_adaptive_test.cpp
+  surface/limit_surface_test.cpp
   hard/surface_teapot_test.cpp
   hard/surface_revolve_test.cpp
   hard/surface_sweep_test.cpp

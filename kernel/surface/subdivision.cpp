@@ -66,7 +66,15 @@ PolygonMesh Refine(const PolygonMesh& cage, int level, const SubdivisionOptions&
 
 std::vector<LimitPoint> LimitPoints(const PolygonMesh& cage, int level, const SubdivisionOptions& options) {
   CheckLevel(level);
-  return internal::LimitOfLastLevel(internal::BuildRefined(cage, level, options));
+  // Catmull–Clark's limit masks hold for vertices among quads only: a cage with other polygons
+  // is refined once more and its vertices' children (listed first, in order) are taken.
+  const bool quads = std::all_of(cage.faces.begin(), cage.faces.end(), [](const auto& f) { return f.size() == 4; });
+  if (level > 0 || quads || options.scheme == SubdivisionScheme::kLoop) {
+    return internal::LimitOfLastLevel(internal::BuildRefined(cage, level, options));
+  }
+  std::vector<LimitPoint> l = internal::LimitOfLastLevel(internal::BuildRefined(cage, 1, options));
+  l.resize(cage.positions.size());
+  return l;
 }
 
 LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int referenceLevel, const SubdivisionOptions& options) {

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "kernel/core/tolerance.h"
@@ -56,7 +57,9 @@ struct LimitPoint {
   Vec3 position;
   Vec3 normal;  // unit (from the limit tangents; zero tangents give the face normal nearby)
 };
-// The limit points of the vertices of the level-`level` mesh, in its vertex order.
+// The limit points of the vertices of the level-`level` mesh, in its vertex order (level 0 of a
+// Catmull–Clark cage with other polygons than quads: through one refinement, as OpenSubdiv's
+// limit masks hold only among quads).
 std::vector<LimitPoint> LimitPoints(const PolygonMesh& cage, int level, const SubdivisionOptions& options = {});
 
 // Any mesh of the limit surface (SubdivisionLimit's, adaptive or not) measured against a
@@ -76,6 +79,32 @@ struct LimitDeviation {
 };
 LimitDeviation MeasureLimitMesh(const PolygonMesh& cage, const Mesh& mesh, int referenceLevel,
                                 const SubdivisionOptions& options = {});
+
+// The exact limit surface evaluated at any parameter of OpenSubdiv's ptex faces: a quad
+// (Catmull–Clark) or triangle (Loop) of the cage is one face with its own (u, v), its corner k
+// at (0,0), (1,0), (1,1), (0,1) resp. (0,0), (1,0), (0,1) (Loop: u, v >= 0, u + v <= 1); a
+// Catmull–Clark face with n != 4 corners is n consecutive faces, the quad at corner k with (0,0)
+// at the corner, (1,0) at the midpoint of the edge to corner k + 1, (1,1) at the face's centre
+// and (0,1) at the midpoint of the edge from corner k − 1. The value is exact up to rounding:
+// the polynomial piece (bicubic / quartic Bézier) of the regular cell of some level holding the
+// point, or at an extraordinary vertex its limit mask; only closer than 2^-26 (in parameter) to
+// an extraordinary vertex the vertex's limit is returned (within the hull of a ring of that
+// size). Cells are refined on demand and kept, so Evaluate is not thread-safe. Throws
+// InvalidInput for a cage OpenSubdiv refuses, a face out of range or (u, v) outside the domain.
+class LimitSurface {
+ public:
+  explicit LimitSurface(const PolygonMesh& cage, const SubdivisionOptions& options = {});
+  ~LimitSurface();
+  LimitSurface(LimitSurface&&) noexcept;
+  LimitSurface& operator=(LimitSurface&&) noexcept;
+
+  int FaceCount() const;
+  LimitPoint Evaluate(int face, double u, double v) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // The limit surface tessellated to a tolerance (see the file comment), with vertex normals.
 Tessellated SubdivisionLimit(const PolygonMesh& cage, const Tolerance& tol, const SubdivisionOptions& options = {});

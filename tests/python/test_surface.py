@@ -171,6 +171,24 @@ def test_cube_refined_to_level_3_has_386_vertices():
         gestalt.refine(cube, 1, scheme="loop")  # quads under Loop
 
 
+def test_limit_surface_evaluates_the_exact_limit_anywhere():
+    # Given the cube cage, when its limit surface is evaluated at a face corner and along an
+    # edge shared by two faces, then the corner is the vertex's limit point, both faces agree on
+    # the edge, the normal is unit, and a parameter outside the face is refused.
+    cube = gestalt.PolygonMesh([[i & 1, (i >> 1) & 1, (i >> 2) & 1] for i in range(8)],
+                               [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]])
+    s = gestalt.LimitSurface(cube)
+    assert s.face_count == 6
+    pos, _ = gestalt.limit_points(cube, 0)
+    p, n = s.evaluate(0, 0.0, 0.0)
+    assert np.allclose(p, pos[0], atol=1e-14) and abs(np.linalg.norm(n) - 1) < 1e-12
+    a, _ = s.evaluate(0, 0.0, 0.7)   # face 0's side from vertex 1 to vertex 0, 30% along
+    b, _ = s.evaluate(2, 0.7, 0.0)   # face 2's side from vertex 0 to vertex 1, 70% along
+    assert np.allclose(a, b, atol=1e-14)
+    with pytest.raises(gestalt.InvalidInput):
+        s.evaluate(0, 1.5, 0.5)
+
+
 def test_revolve_with_an_angle_limit_costs_nothing_at_the_rim_crease():
     # Given the vase's profile (a pole at the bottom, a disk cap at the rim: a crease between
     # patches), when revolved with the default 30 degree angle limit and with the chordal limit
