@@ -28,3 +28,6 @@ target_link_libraries(bench_curve_eval PRIVATE gestalt_kernel)
 # Procedural models: terrain triangles / time / bound against tolerance; L-system speed.
 add_executable(bench_procedural procedural_bench.cpp)
 target_link_libraries(bench_procedural PRIVATE gestalt_kernel)
+# Volumes: octree per depth (nodes, bounds, time), level-set round trip and offsets per voxel size.
+add_executable(bench_volume volume_bench.cpp)
+target_link_libraries(bench_volume PRIVATE gestalt_kernel)

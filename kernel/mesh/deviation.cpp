@@ -188,6 +188,18 @@ double DistanceToMesh(const Mesh& mesh, const Vec3& p) {
   return best;
 }
 
+double SphereHausdorff(const Mesh& mesh, const Vec3& centre, double r) {
+  mesh.CheckIndices("SphereHausdorff");
+  if (mesh.Empty()) throw InvalidInput("SphereHausdorff: the mesh has no triangles");
+  double d = 0.0;
+  for (const Triangle& t : mesh.triangles) {
+    const Vec3 &a = mesh.positions[t[0]], &b = mesh.positions[t[1]], &c = mesh.positions[t[2]];
+    const double nearest = (ClosestPointOnTriangle(centre, a, b, c) - centre).norm();
+    d = std::max({d, (a - centre).norm() - r, (b - centre).norm() - r, (c - centre).norm() - r, r - nearest});
+  }
+  return d;
+}
+
 Deviation MeasureDeviation(const Mesh& mesh, const ExactSurface& surface, const DeviationOptions& options) {
   mesh.CheckIndices("MeasureDeviation");
   if (mesh.Empty()) throw InvalidInput("MeasureDeviation: the mesh has no triangles");

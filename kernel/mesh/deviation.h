@@ -57,6 +57,13 @@ Deviation MeasureDeviation(const Mesh& mesh, const ExactSurface& surface, const 
 // InvalidInput for an empty mesh.
 double DistanceToMesh(const Mesh& mesh, const Vec3& p);
 
+// Hausdorff distance between a closed mesh that encloses `centre` and the sphere of radius r
+// about it, computed (to rounding), not sampled: a point p of the mesh is ||p - centre| - r|
+// from the sphere, largest at a corner or at the triangle's point nearest the centre (|p -
+// centre| is convex), and every ray from the centre meets the closed mesh, so no point of the
+// sphere is farther from the mesh. Throws InvalidInput for an empty mesh.
+double SphereHausdorff(const Mesh& mesh, const Vec3& centre, double r);
+
 // Exact surfaces of the primitives, in the placements primitives.h uses.
 ExactSurface SphereSurface(double r);
 // The closed frustum: side from radius r1 at z0 to r2 at z1, with its two caps (a cap of

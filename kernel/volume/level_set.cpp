@@ -71,28 +71,25 @@ LevelSet LevelSet::FromGrid(std::shared_ptr<const internal::VdbLevelSet> grid) {
   return s;
 }
 
-LevelSet LevelSet::FromMesh(const Mesh& mesh, const LevelSetOptions& options) {
-  const double h = options.voxelSize;
-  if (!(h > 0.0) || !std::isfinite(h)) {
-    throw InvalidInput("LevelSet::FromMesh: voxelSize must be finite and > 0, got " + std::to_string(h));
+namespace {
+
+void CheckOptions(const LevelSetOptions& options, const char* where) {
+  if (!(options.voxelSize > 0.0) || !std::isfinite(options.voxelSize)) {
+    throw InvalidInput(std::string(where) + ": voxelSize must be finite and > 0, got " + std::to_string(options.voxelSize));
   }
   if (!(options.halfWidth >= 2.0) || !std::isfinite(options.halfWidth)) {
-    throw InvalidInput("LevelSet::FromMesh: halfWidth must be finite and >= 2 voxels");
+    throw InvalidInput(std::string(where) + ": halfWidth must be finite and >= 2 voxels");
   }
-  mesh.CheckIndices("LevelSet::FromMesh");
-  try {
-    Solid checked(mesh);
-  } catch (const GeometryError& e) {
-    throw GeometryError(std::string("LevelSet::FromMesh: the mesh is not a closed solid: ") + e.what());
-  }
-  if (mesh.Empty()) {
-    return FromGrid(Wrap(openvdb::createLevelSet<FloatGrid>(h, options.halfWidth)));
-  }
+}
+
+// The field of a mesh known to be a closed solid.
+FloatGrid::Ptr SignedDistanceGrid(const Mesh& mesh, const LevelSetOptions& options, const char* where) {
+  const double h = options.voxelSize;
+  if (mesh.Empty()) return openvdb::createLevelSet<FloatGrid>(h, options.halfWidth);
   // The band holds about area / h^2 voxels per layer, 2 * halfWidth + 1 layers; the index
   // range must also fit OpenVDB's 32-bit coordinates.
-  const BBox box = mesh.Bounds();
-  CheckBudget(Area(mesh) / (h * h) * (2.0 * options.halfWidth + 1.0), "LevelSet::FromMesh");
-  CheckBudget(box.Size().maxCoeff() / h, "LevelSet::FromMesh");
+  CheckBudget(Area(mesh) / (h * h) * (2.0 * options.halfWidth + 1.0), where);
+  CheckBudget(mesh.Bounds().Size().maxCoeff() / h, where);
   std::vector<openvdb::Vec3s> points;
   points.reserve(mesh.positions.size());
   for (const Vec3& p : mesh.positions) points.emplace_back(float(p.x()), float(p.y()), float(p.z()));
@@ -100,11 +97,25 @@ LevelSet LevelSet::FromMesh(const Mesh& mesh, const LevelSetOptions& options) {
   triangles.reserve(mesh.triangles.size());
   for (const Triangle& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
   const auto transform = openvdb::math::Transform::createLinearTransform(h);
-  return FromGrid(Wrap(openvdb::tools::meshToLevelSet<FloatGrid>(*transform, points, triangles, float(options.halfWidth))));
+  return openvdb::tools::meshToLevelSet<FloatGrid>(*transform, points, triangles, float(options.halfWidth));
+}
+
+}  // namespace
+
+LevelSet LevelSet::FromMesh(const Mesh& mesh, const LevelSetOptions& options) {
+  CheckOptions(options, "LevelSet::FromMesh");
+  mesh.CheckIndices("LevelSet::FromMesh");
+  try {
+    Solid checked(mesh);
+  } catch (const GeometryError& e) {
+    throw GeometryError(std::string("LevelSet::FromMesh: the mesh is not a closed solid: ") + e.what());
+  }
+  return FromGrid(Wrap(SignedDistanceGrid(mesh, options, "LevelSet::FromMesh")));
 }
 
 LevelSet LevelSet::FromSolid(const Solid& solid, const LevelSetOptions& options) {
-  return FromMesh(solid.ToMesh(), options);
+  CheckOptions(options, "LevelSet::FromSolid");
+  return FromGrid(Wrap(SignedDistanceGrid(solid.ToMesh(), options, "LevelSet::FromSolid")));  // proven closed
 }
 
 double LevelSet::VoxelSize() const { return grid_->grid->voxelSize()[0]; }

@@ -141,6 +141,18 @@ TEST(Sphere, MeetsEachToleranceWithExactBoundAndFewTriangles) {
   }
 }
 
+TEST(SphereHausdorff, ExactForInscribedSpheresAndBoxes) {
+  // An inscribed geodesic sphere deviates by its exact sag, which Sphere reports.
+  const Tessellated s = Sphere(2.0, Tolerance::Chordal(1e-3));
+  EXPECT_NEAR(SphereHausdorff(s.mesh, Vec3::Zero(), 2.0), s.chordalError, 1e-12);
+  // The cube [-1, 1]^3 against the unit sphere: its corners are sqrt(3) - 1 out, its face
+  // centres touch; against a sphere of radius 2 its face centres are 1 in.
+  const Mesh cube = Box({2, 2, 2}, true).Transformed(Transform::Translate({5, 0, 0}));
+  EXPECT_NEAR(SphereHausdorff(cube, {5, 0, 0}, 1.0), std::sqrt(3.0) - 1.0, 1e-12);
+  EXPECT_NEAR(SphereHausdorff(cube, {5, 0, 0}, 2.0), 1.0, 1e-12);
+  EXPECT_THROW(SphereHausdorff(Mesh{}, Vec3::Zero(), 1.0), InvalidInput);
+}
+
 TEST(Sphere, HonoursTheAngleTolerance) {
   // Given a coarse chordal tolerance but a 5 degree angle limit, then the angle decides.
   const double angle = 5.0 * kPi / 180.0;

@@ -9,6 +9,7 @@
 
 #include "kernel/core/error.h"
 #include "kernel/csg/solid.h"
+#include "kernel/mesh/deviation.h"
 #include "kernel/mesh/measures.h"
 #include "kernel/mesh/primitives.h"
 #include "kernel/mesh/validate.h"
@@ -21,39 +22,7 @@ constexpr double kPi = std::numbers::pi;
 
 Mesh BoxAt(const Vec3& lo, const Vec3& hi) { return Box(hi - lo).Transformed(Transform::Translate(lo)); }
 
-// Distance from the origin to the triangle abc (closest point by regions, Ericson 5.1.5).
-double OriginDistance(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 p = Vec3::Zero();
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a.norm();
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b.norm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (a + d1 / (d1 - d3) * ab).norm();
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c.norm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (a + d2 / (d2 - d6) * ac).norm();
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b)).norm();
-  const double denom = 1.0 / (va + vb + vc);
-  return (a + ab * (vb * denom) + ac * (vc * denom)).norm();
-}
-
-// Symmetric Hausdorff distance between a closed mesh around the origin and the exact sphere of
-// radius r: every point p of the mesh is ||p| - r| from the sphere, and every ray from the
-// origin meets the mesh, so the sphere is no farther from the mesh than that maximum.
-double SphereDeviation(const Mesh& m, double r) {
-  double d = 0.0;
-  for (const Triangle& t : m.triangles) {
-    const Vec3 &a = m.positions[t[0]], &b = m.positions[t[1]], &c = m.positions[t[2]];
-    d = std::max({d, a.norm() - r, b.norm() - r, c.norm() - r, r - OriginDistance(a, b, c)});
-  }
-  return d;
-}
+double SphereDeviation(const Mesh& m, double r) { return SphereHausdorff(m, Vec3::Zero(), r); }
 
 // The unit sphere tessellated to 3e-4 (inscribed: within 3e-4 inside the exact sphere).
 constexpr double kInputChordal = 3e-4;
