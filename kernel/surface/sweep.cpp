@@ -71,7 +71,7 @@ std::vector<Frame> FrenetFrames(const Nurbs<3>& path, const std::vector<double>&
   for (std::size_t i = 0; i < params.size(); ++i) {
     Frame f;
     f.origin = path.Evaluate(params[i]);
-    const Vec3 d1 = path.Derivative(params[i], 1), d2 = path.Derivative(params[i], 2);
+    const Vec3 d2 = path.Derivative(params[i], 2);
     f.tangent = Tangent(path, params[i]);
     const Vec3 k = d2 - d2.dot(f.tangent) * f.tangent;
     if (k.norm() > 1e-12 * (1.0 + d2.norm())) {
@@ -81,7 +81,6 @@ std::vector<Frame> FrenetFrames(const Nurbs<3>& path, const std::vector<double>&
     } else {
       throw GeometryError("FrenetFrames: the path is straight at its start; the Frenet normal is undefined");
     }
-    (void)d1;
     f.binormal = f.tangent.cross(f.normal);
     out.push_back(f);
   }
