@@ -48,6 +48,15 @@ std::string Parsed::Value(const std::string& name) const {
   return {};
 }
 
+double Parsed::Number(const std::string& name, double fallback) const {
+  if (!Has(name)) return fallback;
+  const std::string text = Value(name);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0') throw UsageError(name + " needs a number, got '" + text + "'");
+  return v;
+}
+
 Parsed Parse(const Args& args, const std::vector<std::string>& switches, const std::vector<std::string>& valued) {
   Parsed p;
   for (std::size_t i = 0; i < args.size(); ++i) {

@@ -23,6 +23,8 @@ struct Parsed {
   std::vector<std::pair<std::string, std::string>> flags;  // name, value ("" for a switch)
   bool Has(const std::string& name) const;
   std::string Value(const std::string& name) const;
+  // The flag's value as a number, `fallback` when absent; UsageError when it is not a number.
+  double Number(const std::string& name, double fallback) const;
 };
 Parsed Parse(const Args& args, const std::vector<std::string>& switches, const std::vector<std::string>& valued);
 // Prints `text` and returns true when args ask for --help.
@@ -35,5 +37,7 @@ int Compare(const Args& args);
 int Render(const Args& args);
 int Terrain(const Args& args);         // tools/procedural_command.cpp
 int LSystemCommand(const Args& args);  // tools/procedural_command.cpp
+int Offset(const Args& args);          // tools/volume_command.cpp
+int Voxelize(const Args& args);        // tools/volume_command.cpp
 
 }  // namespace gestalt::tools

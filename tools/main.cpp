@@ -20,6 +20,8 @@ constexpr const char* kUsage =
     "  render IN... -o OUT         draw meshes as SVG or PNG (hidden-line, hidden-dashed, painter, shaded)\n"
     "  terrain -o OUT              fractal terrain (or a closed block) at a chordal tolerance\n"
     "  lsystem -o OUT --axiom W    an L-system's turtle tubes (--rule X=W, -n generations)\n"
+    "  offset IN OUT --distance D  grow / shrink a closed mesh by D (level set; rounds its edges)\n"
+    "  voxelize IN OUT [--depth N] octree of a closed mesh: the full cells' boundary, volume bracket\n"
     "\n"
     "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
 
@@ -41,11 +43,13 @@ int main(int argc, char** argv) {
     if (command == "render") return Render(args);
     if (command == "terrain") return Terrain(args);
     if (command == "lsystem") return LSystemCommand(args);
+    if (command == "offset") return Offset(args);
+    if (command == "voxelize") return Voxelize(args);
     throw UsageError("unknown command '" + command + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "gestalt %s: %s (see gestalt %s --help)\n", command.c_str(), e.what(),
                  command == "info" || command == "convert" || command == "check" || command == "compare" || command == "render" ||
-                         command == "terrain" || command == "lsystem"
+                         command == "terrain" || command == "lsystem" || command == "offset" || command == "voxelize"
                      ? command.c_str()
                      : "");
   } catch (const gestalt::Error& e) {

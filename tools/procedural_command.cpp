@@ -27,15 +27,6 @@ constexpr const char* kLSystemHelp =
     "\\ / | [ ], heading +z, angle D degrees, default 25) and writes its tubes (roundness tolerance T,\n"
     "default 1e-3) to OUT. --print writes the derived word to stdout instead of the summary.\n";
 
-double Number(const Parsed& p, const std::string& flag, double fallback) {
-  if (!p.Has(flag)) return fallback;
-  const std::string text = p.Value(flag);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0') throw UsageError(flag + " needs a number, got '" + text + "'");
-  return v;
-}
-
 std::uint64_t Seed(const Parsed& p) {
   if (!p.Has("--seed")) return 0;
   const std::string text = p.Value("--seed");
@@ -57,18 +48,18 @@ int Terrain(const Args& args) {
   if (WantsHelp(args, kTerrainHelp)) return 0;
   const Parsed p = Parse(args, {"--solid"}, {"-o", "--size", "--tolerance", "--seed", "--roughness", "--amplitude"});
   const std::string out = Output(p);
-  const double size = Number(p, "--size", 100.0);
+  const double size = p.Number("--size", 100.0);
   if (!(size > 0.0)) throw UsageError("--size needs a positive number");
   TerrainOptions o;
   o.cellSize = size / 2;
-  o.amplitude = Number(p, "--amplitude", size / 10);
-  o.roughness = Number(p, "--roughness", 0.8);
+  o.amplitude = p.Number("--amplitude", size / 10);
+  o.roughness = p.Number("--roughness", 0.8);
   o.seed = Seed(p);
   const FractalTerrain terrain(o);
   TerrainMeshOptions meshOptions;
   meshOptions.solid = p.Has("--solid");
   const TerrainTessellated t =
-      terrain.Tessellate({{0.0, 0.0}, {size, size}}, Tolerance::Chordal(Number(p, "--tolerance", size / 200)), meshOptions);
+      terrain.Tessellate({{0.0, 0.0}, {size, size}}, Tolerance::Chordal(p.Number("--tolerance", size / 200)), meshOptions);
   WriteMesh(t.mesh, out);
   std::printf("terrain: level %d, triangles %zu, bound %.6g\n", t.level, t.mesh.TriangleCount(), t.chordalError);
   return 0;
@@ -87,7 +78,7 @@ int LSystemCommand(const Args& args) {
     if (value.size() < 2 || value[1] != '=') throw UsageError("--rule needs X=SUCCESSOR, got '" + value + "'");
     rules.push_back({value[0], value.substr(2), 1.0});
   }
-  const double n = Number(p, "-n", 4);
+  const double n = p.Number("-n", 4);
   if (n != static_cast<int>(n)) throw UsageError("-n needs a whole number");
   const LSystem system(p.Value("--axiom"), rules, Seed(p));
   const std::string word = system.Derive(static_cast<int>(n));
@@ -96,15 +87,15 @@ int LSystemCommand(const Args& args) {
     if (out.empty()) return 0;
   }
   TurtleOptions t;
-  t.angleDeg = Number(p, "--angle", 25.0);
-  t.step = Number(p, "--step", 1.0);
-  t.width = Number(p, "--width", 0.1);
-  t.stepScale = Number(p, "--step-scale", 1.0);
-  t.widthScale = Number(p, "--width-scale", 1.0);
+  t.angleDeg = p.Number("--angle", 25.0);
+  t.step = p.Number("--step", 1.0);
+  t.width = p.Number("--width", 0.1);
+  t.stepScale = p.Number("--step-scale", 1.0);
+  t.widthScale = p.Number("--width-scale", 1.0);
   t.heading = Vec3::UnitZ();
   t.up = Vec3::UnitX();
   const TurtlePath path = InterpretTurtle(word, t);
-  const Tessellated tubes = TurtleTubes(path, Tolerance::Chordal(Number(p, "--tolerance", 1e-3)));
+  const Tessellated tubes = TurtleTubes(path, Tolerance::Chordal(p.Number("--tolerance", 1e-3)));
   WriteMesh(tubes.mesh, out);
   if (!print) {
     std::printf("lsystem: %zu symbols, segments %zu, triangles %zu, roundness bound %.6g\n", word.size(),

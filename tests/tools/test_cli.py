@@ -1,5 +1,6 @@
 """End-to-end tests of the `gestalt` command (path in GESTALT_EXE, set by ctest)."""
 import json
+import math
 import os
 import subprocess
 
@@ -114,7 +115,8 @@ def test_compare_reports_the_hausdorff_distance_of_a_shifted_cube(cube, tmp_path
     assert c["hausdorff_bound"] <= 1e-4 * c["diagonal"]
 
 
-@pytest.mark.parametrize("command", ["info", "convert", "check", "compare", "render", "terrain", "lsystem"])
+@pytest.mark.parametrize("command", ["info", "convert", "check", "compare", "render", "terrain", "lsystem", "offset",
+                                     "voxelize"])
 def test_help_everywhere(command):
     r = run(command, "--help")
     assert r.returncode == 0 and r.stdout.startswith("usage: gestalt " + command)
@@ -186,3 +188,30 @@ def test_lsystem_derives_prints_and_writes_tubes(tmp_path):
     assert "segments 64," in r.stdout
     assert "position 1 is never closed" in one_line_error(run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "F=F[F"))
     assert "X=SUCCESSOR" in one_line_error(run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "FF"))
+
+
+def test_offset_grows_the_cube_by_the_distance(cube, tmp_path):
+    # The unit cube grown by 0.2: the Minkowski sum, volume 1 + 6 d + 3 pi d^2 + 4/3 pi d^3.
+    out = tmp_path / "grown.stl"
+    r = run("offset", str(cube), str(out), "--distance", "0.2", "--voxel", "0.04")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("offset: triangles ")
+    assert run("check", str(out)).returncode == 0
+    info = json.loads(run("info", str(out), "--json").stdout)
+    d = 0.2
+    assert abs(info["volume"] - (1 + 6 * d + 3 * math.pi * d * d + 4 / 3 * math.pi * d ** 3)) < 2 * 0.04 ** 2 * 10
+    assert abs(info["bbox"]["max"][0] - 1.2) < 0.01
+    assert "--distance" in one_line_error(run("offset", str(cube), str(out)))
+    assert "voxelSize" in one_line_error(run("offset", str(cube), str(out), "--distance", "1", "--voxel", "-1"))
+
+
+def test_voxelize_brackets_the_volume_and_writes_a_valid_solid(cube, tmp_path):
+    out = tmp_path / "cells.stl"
+    r = run("voxelize", str(cube), str(out), "--depth", "4")
+    assert r.returncode == 0, r.stderr
+    lo, hi = (float(x) for x in r.stdout.split("volume in [")[1].rstrip("]\n").split(", "))
+    assert lo <= 1.0 <= hi
+    assert run("check", str(out)).returncode == 0
+    open_off = tmp_path / "open.off"
+    open_off.write_text(CUBE_OFF.replace("8 12 0", "8 11 0").rsplit("3 3 4 7", 1)[0])
+    assert "open" in one_line_error(run("voxelize", str(open_off), str(out)))
