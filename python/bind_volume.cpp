@@ -45,13 +45,14 @@ void BindOctree(py::module_& m) {
       "exact volume of solid ∩ cube. a + b, a & b, a - b walk both trees (same cube required).")
       .def(py::init([](const Vec3Arg& min, double size, int maxDepth) { return Octree(CubeOf(min, size), maxDepth); }),
            py::arg("min"), py::arg("size"), py::arg("max_depth"), "The empty octree over the cube [min, min + size].")
-      .def_static("from_solid", [](const Solid& s, const Vec3Arg& min, double size, int maxDepth) {
-            return Octree::FromSolid(s, CubeOf(min, size), maxDepth);
-          }, py::arg("solid"), py::arg("min"), py::arg("size"), py::arg("max_depth"),
-          "The octree of a Solid over the cube [min, min + size], partial cells split down to max_depth.")
-      .def_static("from_mesh", [](const Mesh& mesh, const Vec3Arg& min, double size, int maxDepth) {
-            return Octree::FromMesh(Checked(mesh, "Octree.from_mesh"), CubeOf(min, size), maxDepth);
-          }, py::arg("mesh"), py::arg("min"), py::arg("size"), py::arg("max_depth"),
+      .def_static("from_solid", [](const Solid& s, const Vec3Arg& min, double size, int maxDepth, std::size_t maxNodes) {
+            return Octree::FromSolid(s, CubeOf(min, size), maxDepth, maxNodes);
+          }, py::arg("solid"), py::arg("min"), py::arg("size"), py::arg("max_depth"), py::arg("max_nodes") = kMaxOctreeNodes,
+          "The octree of a Solid over the cube [min, min + size], partial cells split down to max_depth;\n"
+          "GeometryError when it would need more than max_nodes nodes.")
+      .def_static("from_mesh", [](const Mesh& mesh, const Vec3Arg& min, double size, int maxDepth, std::size_t maxNodes) {
+            return Octree::FromMesh(Checked(mesh, "Octree.from_mesh"), CubeOf(min, size), maxDepth, maxNodes);
+          }, py::arg("mesh"), py::arg("min"), py::arg("size"), py::arg("max_depth"), py::arg("max_nodes") = kMaxOctreeNodes,
           "The octree of a closed solid mesh (GeometryError naming the defect otherwise).")
       .def_static("cube_around", [](const BBox& box, double margin) {
             const Cube c = Cube::Around(box, margin);

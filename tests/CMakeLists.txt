@@ -37,7 +37,8 @@ set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE
 add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
 gestalt_gtest(test_hausdorff mesh/hausdorff_test.cpp)
 gestalt_gtest(test_procedural procedural/terrain_test.cpp procedural/lsystem_test.cpp procedural/turtle_test.cpp)
-gestalt_gtest(test_volume volume/octree_test.cpp volume/voxel_mesh_test.cpp volume/level_set_test.cpp)
+gestalt_gtest(test_volume volume/octree_test.cpp volume/voxel_mesh_test.cpp volume/level_set_test.cpp
+  hard/volume_exact_test.cpp)
 gestalt_gtest(test_io
   io/round_trip_test.cpp
   io/stl_test.cpp

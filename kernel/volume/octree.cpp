@@ -27,17 +27,12 @@ Lattice ChildCorner(const Lattice& corner, std::uint32_t half, int c) {
   return {corner[0] + ((c & 1) ? half : 0), corner[1] + ((c & 2) ? half : 0), corner[2] + ((c & 4) ? half : 0)};
 }
 
-void CheckNodeBudget(std::size_t count, const char* where) {
-  if (count > kMaxOctreeNodes) {
-    throw GeometryError(std::string(where) + ": the octree would exceed kMaxOctreeNodes = " +
-                        std::to_string(kMaxOctreeNodes) + " nodes; use a smaller maxDepth");
-  }
-}
 
 class Builder {
  public:
-  Builder(const Octree& tree, const internal::SolidClassifier& classifier, std::vector<OctreeNode>& nodes)
-      : tree_(tree), classifier_(classifier), nodes_(nodes) {}
+  Builder(const Octree& tree, const internal::SolidClassifier& classifier, std::vector<OctreeNode>& nodes,
+          std::size_t maxNodes)
+      : tree_(tree), classifier_(classifier), nodes_(nodes), maxNodes_(maxNodes) {}
 
   void BuildRoot() {
     std::vector<std::uint32_t> all(classifier_.TriangleCount());
@@ -69,7 +64,10 @@ class Builder {
     nodes_[index].state = OctreeState::kPartial;
     if (depth == tree_.MaxDepth()) return;
     const std::uint32_t first = static_cast<std::uint32_t>(nodes_.size());
-    CheckNodeBudget(nodes_.size() + 8, "Octree::FromSolid");
+    if (nodes_.size() + 8 > maxNodes_) {
+      throw GeometryError("Octree::FromSolid: the octree would exceed maxNodes = " + std::to_string(maxNodes_) +
+                          " nodes (kMaxOctreeNodes = " + std::to_string(kMaxOctreeNodes) + "); use a smaller maxDepth");
+    }
     nodes_[index].children = first;
     nodes_.resize(nodes_.size() + 8);
     const std::uint32_t half = Span(depth + 1);
@@ -112,6 +110,7 @@ class Builder {
   const Octree& tree_;
   const internal::SolidClassifier& classifier_;
   std::vector<OctreeNode>& nodes_;
+  std::size_t maxNodes_;
 };
 
 }  // namespace
@@ -143,22 +142,25 @@ Octree::Octree(const Cube& cube, int maxDepth) : cube_(cube), maxDepth_(maxDepth
   }
 }
 
-Octree Octree::FromSolid(const Solid& solid, const Cube& cube, int maxDepth) {
+Octree Octree::FromSolid(const Solid& solid, const Cube& cube, int maxDepth, std::size_t maxNodes) {
   Octree tree(cube, maxDepth);
+  maxNodes = std::min(maxNodes, kMaxOctreeNodes);
   if (solid.Empty()) return tree;
   const internal::SolidClassifier classifier(solid.ToMesh());
   tree.nodes_.clear();
-  Builder(tree, classifier, tree.nodes_).BuildRoot();
+  Builder(tree, classifier, tree.nodes_, maxNodes).BuildRoot();
   return tree;
 }
 
-Octree Octree::FromMesh(const Mesh& mesh, const Cube& cube, int maxDepth) {
+Octree Octree::FromMesh(const Mesh& mesh, const Cube& cube, int maxDepth, std::size_t maxNodes) {
   mesh.CheckIndices("Octree::FromMesh");
+  Solid solid;
   try {
-    return FromSolid(Solid(mesh), cube, maxDepth);
+    solid = Solid(mesh);
   } catch (const GeometryError& e) {
     throw GeometryError(std::string("Octree::FromMesh: the mesh is not a closed solid: ") + e.what());
   }
+  return FromSolid(solid, cube, maxDepth, maxNodes);
 }
 
 Octree Octree::FromNodes(const Cube& cube, int maxDepth, std::vector<OctreeNode> nodes) {

@@ -65,10 +65,12 @@ class Octree {
   Octree(const Cube& cube, int maxDepth);
 
   // The octree of solid ∩ cube, classified exactly against the solid's (rounded) triangles.
-  static Octree FromSolid(const Solid& solid, const Cube& cube, int maxDepth);
+  // GeometryError naming the limit when it would need more than maxNodes nodes (at most
+  // kMaxOctreeNodes; a smaller limit bounds the memory further).
+  static Octree FromSolid(const Solid& solid, const Cube& cube, int maxDepth, std::size_t maxNodes = kMaxOctreeNodes);
   // The same for a mesh that must be a valid closed solid (checked: GeometryError naming the
   // first defect, e.g. "open mesh: 3 open edges").
-  static Octree FromMesh(const Mesh& mesh, const Cube& cube, int maxDepth);
+  static Octree FromMesh(const Mesh& mesh, const Cube& cube, int maxDepth, std::size_t maxNodes = kMaxOctreeNodes);
 
   const Cube& Domain() const { return cube_; }
   int MaxDepth() const { return maxDepth_; }

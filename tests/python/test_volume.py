@@ -86,3 +86,5 @@ def test_level_set_csg_of_two_boxes_and_bad_input():
         a + gestalt.LevelSet.from_mesh(m, voxel_size=0.1)
     with pytest.raises(gestalt.InvalidInput):
         gestalt.Octree.from_mesh(m, [0, 0, 0], 1.0, -1)
+    with pytest.raises(gestalt.GeometryError, match="maxNodes = 100"):
+        gestalt.Octree.from_mesh(gestalt.sphere(0.9).mesh, [-1, -1, -1], 2.0, 6, max_nodes=100)
