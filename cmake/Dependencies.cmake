@@ -25,6 +25,10 @@ gestalt_require(OpenMesh_FOUND "OpenMesh" libopenmesh-dev)
 find_package(draco CONFIG QUIET)
 gestalt_require(draco_FOUND "Draco" libdraco-dev)
 
+# zlib (3MF's ZIP archives): CMake's FindZLIB module gives ZLIB::ZLIB.
+find_package(ZLIB QUIET)
+gestalt_require(ZLIB_FOUND "zlib" zlib1g-dev)
+
 # libpng: CMake's FindPNG module gives PNG::PNG (linked PRIVATE by gestalt_io).
 find_package(PNG QUIET)
 gestalt_require(PNG_FOUND "libpng" libpng-dev)

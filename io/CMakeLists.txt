@@ -9,6 +9,10 @@ add_library(gestalt_io STATIC
   gltf_read.cpp
   gltf_write.cpp
   internal/base64.cpp
+  threemf_read.cpp
+  threemf_write.cpp
+  internal/zip.cpp
+  internal/xml_scanner.cpp
   svg_writer.cpp
   png_writer.cpp
   render_file.cpp
@@ -20,4 +24,4 @@ add_library(gestalt_io STATIC
   read_input.cpp
 )
 target_link_libraries(gestalt_io PUBLIC gestalt_kernel gestalt_render)
-target_link_libraries(gestalt_io PRIVATE PNG::PNG draco::draco Eigen3::Eigen)
+target_link_libraries(gestalt_io PRIVATE PNG::PNG ZLIB::ZLIB draco::draco Eigen3::Eigen)

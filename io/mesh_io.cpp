@@ -21,6 +21,7 @@ Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDi
     case MeshFormat::kObj: return internal::ReadObj(in);
     case MeshFormat::kPly: return internal::ReadPly(in);
     case MeshFormat::kOff: return internal::ReadOff(in);
+    case MeshFormat::k3mf: return internal::Read3mf(in);
     case MeshFormat::kGltf: return internal::ReadGltf(in, false, baseDir);
     case MeshFormat::kGlb: return internal::ReadGltf(in, true, baseDir);
     case MeshFormat::kDraco: return internal::ReadDraco(in);
@@ -45,6 +46,7 @@ void Write(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
     case MeshFormat::kObj: internal::WriteObj(mesh, out); break;
     case MeshFormat::kPly: internal::WritePly(mesh, options.binary, out); break;
     case MeshFormat::kOff: internal::WriteOff(mesh, out); break;
+    case MeshFormat::k3mf: internal::Write3mf(mesh, out); break;
     case MeshFormat::kGltf: internal::WriteGltf(mesh, false, out); break;
     case MeshFormat::kGlb: internal::WriteGltf(mesh, true, out); break;
     case MeshFormat::kDraco: internal::WriteDraco(mesh, options.dracoPositionBits, options.dracoNormalBits, out); break;
@@ -83,11 +85,12 @@ MeshFormat MeshFormatFromPath(const std::string& path) {
   if (ext == "obj") return MeshFormat::kObj;
   if (ext == "ply") return MeshFormat::kPly;
   if (ext == "off") return MeshFormat::kOff;
+  if (ext == "3mf") return MeshFormat::k3mf;
   if (ext == "gltf") return MeshFormat::kGltf;
   if (ext == "glb") return MeshFormat::kGlb;
   if (ext == "drc") return MeshFormat::kDraco;
   throw InvalidInput("unknown mesh file extension in '" + path +
-                     "' (expected .stl, .obj, .ply, .off, .gltf, .glb or .drc)");
+                     "' (expected .stl, .obj, .ply, .off, .3mf, .gltf, .glb or .drc)");
 }
 
 Mesh ReadMesh(const std::string& path) {

@@ -1,5 +1,5 @@
-// Mesh files: STL (binary and ASCII), OBJ, PLY (binary and ASCII), OFF, glTF 2.0 (.gltf and
-// .glb) and Draco (.drc).
+// Mesh files: STL (binary and ASCII), OBJ, PLY (binary and ASCII), OFF, 3MF, glTF 2.0 (.gltf
+// and .glb) and Draco (.drc).
 //
 // The format follows from the file's extension (case-insensitive). Readers never trust a
 // count in a header: a file that claims more elements than its size can hold, a truncated
@@ -8,7 +8,7 @@
 // is exact; binary STL stores float32 by definition, so it is exact for float-representable
 // coordinates and rounds others to the nearest float (a coordinate beyond float range is
 // refused). Text formats write the shortest decimal that reads back to the same double, so
-// their round trips are exact too. glTF stores float32 (rounded like binary STL) and carries
+// their round trips are exact too; so is 3MF's (zipped XML, millimetres). glTF stores float32 (rounded like binary STL) and carries
 // normals. Draco quantizes positions (MeshWriteOptions) and reorders
 // vertices and triangles; it carries normals too. README.md says what each format keeps.
 #pragma once
@@ -20,7 +20,7 @@
 
 namespace gestalt {
 
-enum class MeshFormat { kStl, kObj, kPly, kOff, kGltf, kGlb, kDraco };
+enum class MeshFormat { kStl, kObj, kPly, kOff, k3mf, kGltf, kGlb, kDraco };
 
 struct MeshWriteOptions {
   bool binary = true;  // STL and PLY: binary (default) or ASCII; OBJ and OFF are always text
@@ -34,7 +34,8 @@ struct MeshWriteOptions {
 // The format for a path's extension; throws InvalidInput for an unknown extension.
 MeshFormat MeshFormatFromPath(const std::string& path);
 
-// Reads a mesh. A file with several objects (glTF nodes and primitives) is read as one mesh,
+// Reads a mesh. A file with several objects (3MF build items and components, glTF nodes and
+// primitives) is read as one mesh,
 // each part placed by its transform. STL has no shared vertices: exactly equal positions are welded on read, so
 // a closed STL reads as a closed mesh. `name` is used in error messages.
 Mesh ReadMesh(const std::string& path);

@@ -1,4 +1,4 @@
-// Bindings of io/mesh_io.h: mesh files (STL, OBJ, PLY, OFF, glTF, Draco).
+// Bindings of io/mesh_io.h: mesh files (STL, OBJ, PLY, OFF, 3MF, glTF, Draco).
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
@@ -20,10 +20,11 @@ MeshFormat ParseFormat(std::string name) {
   if (name == "obj") return MeshFormat::kObj;
   if (name == "ply") return MeshFormat::kPly;
   if (name == "off") return MeshFormat::kOff;
+  if (name == "3mf") return MeshFormat::k3mf;
   if (name == "gltf") return MeshFormat::kGltf;
   if (name == "glb") return MeshFormat::kGlb;
   if (name == "drc") return MeshFormat::kDraco;
-  throw InvalidInput("mesh format: unknown format '" + name + "' (expected stl, obj, ply, off, gltf, glb or drc)");
+  throw InvalidInput("mesh format: unknown format '" + name + "' (expected stl, obj, ply, off, 3mf, gltf, glb or drc)");
 }
 
 const char* FormatName(MeshFormat f) {
@@ -32,6 +33,7 @@ const char* FormatName(MeshFormat f) {
     case MeshFormat::kObj: return "obj";
     case MeshFormat::kPly: return "ply";
     case MeshFormat::kOff: return "off";
+    case MeshFormat::k3mf: return "3mf";
     case MeshFormat::kGltf: return "gltf";
     case MeshFormat::kGlb: return "glb";
     case MeshFormat::kDraco: return "drc";
@@ -62,7 +64,7 @@ void BindIo(py::module_& m) {
         },
         py::arg("path"),
         "Reads a mesh file (str or os.PathLike); the format follows from the extension (.stl, .obj,\n"
-        ".ply, .off, .gltf, .glb, .drc). Several objects in one file are merged into one mesh. STL vertices\n"
+        ".ply, .off, .3mf, .gltf, .glb, .drc). Several objects in one file are merged into one mesh. STL vertices\n"
         "with equal positions are welded. A broken file raises ParseError\n"
         "naming the file and the line or byte offset.");
   m.def("write_mesh",
@@ -84,8 +86,8 @@ void BindIo(py::module_& m) {
           return ReadMeshFromMemory(bytes, f, name);
         },
         py::arg("data"), py::arg("format"), py::arg("name") = "<bytes>",
-        "Reads a mesh from bytes in `format` ('stl', 'obj', 'ply', 'off', 'gltf', 'glb' or\n"
-        "'drc'); `name` is used in errors.");
+        "Reads a mesh from bytes in `format` ('stl', 'obj', 'ply', 'off', '3mf', 'gltf',\n"
+        "'glb' or 'drc'); `name` is used in errors.");
   m.def("write_mesh_to_bytes",
         [](const Mesh& mesh, const std::string& format, bool binary, int positionBits, int normalBits) {
           Checked(mesh, "write_mesh_to_bytes");
@@ -103,7 +105,8 @@ void BindIo(py::module_& m) {
   m.def("mesh_format_from_path",
         [](const std::filesystem::path& path) { return FormatName(MeshFormatFromPath(path.string())); },
         py::arg("path"),
-        "'stl', 'obj', 'ply', 'off', 'gltf', 'glb' or 'drc' for a path's extension; InvalidInput for another.");
+        "'stl', 'obj', 'ply', 'off', '3mf', 'gltf', 'glb' or 'drc' for a path's extension; InvalidInput\n"
+        "for another.");
 }
 
 }  // namespace gestalt::python

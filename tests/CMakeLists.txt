@@ -49,6 +49,7 @@ gestalt_gtest(test_io
   io/atomic_write_test.cpp
   io/draco_test.cpp
   io/gltf_test.cpp
+  io/threemf_test.cpp
 )
 
 # ---- Python: the module's pytest suite and the Python wheel example ------------------------

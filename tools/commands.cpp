@@ -111,9 +111,9 @@ int Info(const Args& args) {
 
 int Convert(const Args& args) {
   if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T] [--draco-bits B]\n"
-                      "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off .drc; IN may also be an\n"
-                      "OpenSCAD .csg file, evaluated with OpenSCAD's $fn/$fa/$fs tessellation, or with gestalt's own\n"
-                      "within chordal tolerance T when --tolerance is given).\n"
+                      "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off .3mf .gltf .glb .drc;\n"
+                      "IN may also be an OpenSCAD .csg file, evaluated with OpenSCAD's $fn/$fa/$fs tessellation, or\n"
+                      "with gestalt's own within chordal tolerance T when --tolerance is given).\n"
                       "STL and PLY are written binary unless --ascii is given. Draco quantizes positions to B bits\n"
                       "(default 14; 0 keeps float32 exactly): within half of (largest bounding-box side) / (2^B - 1).\n"))
     return 0;

@@ -16,6 +16,7 @@ Mesh ReadStl(ByteStream& in);
 Mesh ReadObj(ByteStream& in);
 Mesh ReadPly(ByteStream& in);
 Mesh ReadOff(ByteStream& in);
+Mesh Read3mf(ByteStream& in);
 // `baseDir`: where a .gltf's external buffers are looked up; empty: they are refused.
 Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir);
 Mesh ReadDraco(ByteStream& in);
@@ -33,6 +34,7 @@ void WriteStl(const Mesh& mesh, bool binary, ByteSink& out);
 void WriteObj(const Mesh& mesh, ByteSink& out);
 void WritePly(const Mesh& mesh, bool binary, ByteSink& out);
 void WriteOff(const Mesh& mesh, ByteSink& out);
+void Write3mf(const Mesh& mesh, ByteSink& out);
 void WriteGltf(const Mesh& mesh, bool glb, ByteSink& out);
 // Throws InvalidInput for quantization bits out of range (checked before a file is touched).
 void CheckDracoOptions(int positionBits, int normalBits);

@@ -6,7 +6,7 @@ import pytest
 
 import gestalt
 
-FORMATS = [("stl", True), ("stl", False), ("obj", True), ("ply", True), ("ply", False), ("off", True)]
+FORMATS = [("stl", True), ("stl", False), ("obj", True), ("ply", True), ("ply", False), ("off", True), ("3mf", True)]
 
 
 def sample_mesh():
@@ -151,3 +151,9 @@ def test_gltf_round_trip_is_float32_with_normals(tmp_path, ext):
         doc = ('{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 1}]}],'
                ' "accessors": [{"componentType": 5126, "count": 2, "type": "VEC3"}]}')
         gestalt.read_mesh_from_bytes(doc.encode(), "gltf", "bad.gltf")
+
+
+def test_3mf_errors_name_the_part_and_line():
+    data = bytearray(gestalt.write_mesh_to_bytes(gestalt.box(1.0), "3mf"))
+    with pytest.raises(gestalt.ParseError, match=r"cut.3mf: byte \d+: .*end-of-directory"):
+        gestalt.read_mesh_from_bytes(bytes(data[:-40]), "3mf", "cut.3mf")

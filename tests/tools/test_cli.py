@@ -63,7 +63,7 @@ def test_info_text(cube):
 
 
 @pytest.mark.parametrize("ext,ascii", [("stl", False), ("stl", True), ("ply", False), ("ply", True), ("obj", False), ("off", False),
-                                       ("gltf", False), ("glb", False)])
+                                       ("3mf", False), ("gltf", False), ("glb", False)])
 def test_convert_round_trips_through_every_format(cube, tmp_path, ext, ascii):
     out = tmp_path / f"cube_out.{ext}"
     args = ["convert", str(cube), str(out)] + (["--ascii"] if ascii else [])

@@ -1,0 +1,246 @@
+// 3MF reader (3MF core specification 1.x): a ZIP archive whose model part (named by
+// _rels/.rels, else 3D/3dmodel.model) is XML. Every build item is read, its object placed by
+// the item's transform and, for an object of components, each component's; all of them are
+// merged into one Mesh in millimetres (the model's unit attribute converts; millimeter is the
+// default). Objects of type "support" and "other" in the build are left out. Metadata,
+// materials and other extensions' elements are ignored; a model that requires the slice,
+// beam-lattice or volumetric extension (they change the geometry) and components or items in
+// other model parts (production extension p:path) are refused. Errors are ParseErrors: at the
+// byte for the archive, at "file.3mf/part:line:column" for the XML.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "io/internal/mesh_formats.h"
+#include "io/internal/xml_scanner.h"
+#include "io/internal/zip.h"
+#include "kernel/core/error.h"
+
+namespace gestalt::internal {
+namespace {
+
+using Event = XmlScanner::Event;
+
+constexpr std::string_view kModelRelationship = "http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel";
+constexpr std::string_view kDefaultModelPart = "3D/3dmodel.model";
+
+// The model part: the target of the 3D model relationship in _rels/.rels, else the default name.
+std::string ModelPart(const ZipReader& zip, const ByteStream& in) {
+  const int rels = zip.Find("_rels/.rels");
+  if (rels < 0) return std::string(kDefaultModelPart);
+  const std::string text = zip.Extract(rels);
+  XmlScanner x(text, in.Name() + "/_rels/.rels");
+  for (Event e = x.Next(); e != Event::kDone; e = x.Next()) {
+    if (e == Event::kStart && x.LocalName() == "Relationship" && x.AttributeText("Type") == kModelRelationship) {
+      const std::optional<std::string> target = x.AttributeText("Target");
+      if (!target || target->empty()) x.Fail("the 3D model relationship has no Target");
+      return target->front() == '/' ? target->substr(1) : *target;
+    }
+  }
+  return std::string(kDefaultModelPart);
+}
+
+double UnitInMillimetres(const XmlScanner& x) {
+  const std::optional<std::string> unit = x.AttributeText("unit");
+  if (!unit || *unit == "millimeter") return 1.0;
+  static const std::map<std::string, double> kUnits = {
+      {"micron", 1e-3}, {"centimeter", 10.0}, {"inch", 25.4}, {"foot", 304.8}, {"meter", 1000.0}};
+  const auto it = kUnits.find(*unit);
+  if (it == kUnits.end()) {
+    x.FailAttribute("unit", "unit=\"" + *unit + "\" is not a 3MF unit (micron, millimeter, centimeter, inch, foot, meter)");
+  }
+  return it->second;
+}
+
+// The `transform` attribute "m00 m01 m02 m10 m11 m12 m20 m21 m22 m30 m31 m32" (row vectors:
+// p' = p M, the translation in the last row), or the identity.
+Transform ReadTransform(const XmlScanner& x) {
+  const std::optional<std::string_view> text = x.Attribute("transform");
+  if (!text) return Transform();
+  double m[12];
+  const char* p = text->data();
+  const char* end = p + text->size();
+  for (double& v : m) {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) ++p;
+    if (p < end && *p == '+') ++p;
+    const auto [next, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc() || !std::isfinite(v)) x.FailAttribute("transform", "transform=\"" + std::string(*text) + "\" is not 12 finite numbers");
+    p = next;
+  }
+  while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) ++p;
+  if (p != end) x.FailAttribute("transform", "transform=\"" + std::string(*text) + "\" has more than 12 numbers");
+  Mat4 t = Mat4::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) t(r, c) = m[3 * c + r];
+    t(r, 3) = m[9 + r];
+  }
+  try {
+    return Transform::FromMatrix(t);
+  } catch (const InvalidInput& e) {
+    x.FailAttribute("transform", std::string("transform: ") + e.what());
+  }
+}
+
+class ModelReader {
+ public:
+  ModelReader(std::string_view text, std::string name) : x_(text, std::move(name)) {}
+
+  Mesh Read() {
+    if (x_.Next() != Event::kStart || x_.Name() != "model") x_.Fail("the root element is <" + std::string(x_.Name()) + ">, expected <model>");
+    const double unit = UnitInMillimetres(x_);
+    CheckRequiredExtensions();
+    Mesh out;
+    while (NextChild()) {
+      if (x_.Name() == "resources") {
+        while (NextChild()) x_.Name() == "object" ? ReadObject() : x_.SkipElement();
+      } else if (x_.Name() == "build") {
+        while (NextChild()) x_.Name() == "item" ? ReadItem(out) : x_.SkipElement();
+      } else {
+        x_.SkipElement();
+      }
+    }
+    x_.Next();  // only comments and processing instructions may follow the root
+    return unit == 1.0 ? out : out.Transformed(Transform::Scale(unit));
+  }
+
+ private:
+  struct Object {
+    Mesh mesh;
+    std::vector<std::pair<std::uint32_t, Transform>> components;
+    std::string type;
+    std::uint64_t vertices = 0;  // with its components', saturating
+    std::uint64_t parts = 1;     // meshes placed when it is added, saturating
+  };
+
+  // The next child of the current element (true), or its end (false).
+  bool NextChild() { return x_.Next() == Event::kStart; }
+
+  void CheckRequiredExtensions() {
+    const std::optional<std::string> required = x_.AttributeText("requiredextensions");
+    if (!required) return;
+    std::size_t at = 0;
+    while (at < required->size()) {
+      const std::size_t end = std::min(required->find(' ', at), required->size());
+      const std::string prefix = required->substr(at, end - at);
+      at = end + 1;
+      if (prefix.empty()) continue;
+      const std::string uri = x_.AttributeText("xmlns:" + prefix).value_or("(undeclared prefix " + prefix + ")");
+      for (const char* geometric : {"slice", "beamlattice", "volumetric"}) {
+        if (uri.find(geometric) != std::string::npos) {
+          x_.FailAttribute("requiredextensions", "the model requires the 3MF extension " + uri + ", which gestalt does not read");
+        }
+      }
+    }
+  }
+
+  const Object& Lookup(std::uint32_t id, const char* attribute) const {
+    const auto it = objects_.find(id);
+    if (it == objects_.end()) x_.FailAttribute(attribute, std::string(attribute) + "=\"" + std::to_string(id) + "\" names no object defined before it");
+    return it->second;
+  }
+
+  void RefuseOtherParts() const {
+    if (x_.Attribute("p:path")) x_.FailAttribute("p:path", "objects in other model parts (p:path, production extension) are not read");
+  }
+
+  void ReadObject() {
+    const std::uint32_t id = x_.Unsigned("id");
+    if (objects_.count(id)) x_.FailAttribute("id", "object id " + std::to_string(id) + " is defined twice");
+    Object o;
+    o.type = x_.AttributeText("type").value_or("model");
+    while (NextChild()) {
+      if (x_.Name() == "mesh") {
+        ReadMesh(o.mesh);
+      } else if (x_.Name() == "components") {
+        while (NextChild()) {
+          if (x_.Name() != "component") {
+            x_.SkipElement();
+            continue;
+          }
+          RefuseOtherParts();
+          const std::uint32_t ref = x_.Unsigned("objectid");
+          const Object& child = Lookup(ref, "objectid");
+          o.vertices = std::min<std::uint64_t>(o.vertices + child.vertices, UINT64_MAX / 2);
+          o.parts = std::min<std::uint64_t>(o.parts + child.parts, UINT64_MAX / 2);
+          o.components.emplace_back(ref, ReadTransform(x_));
+          x_.SkipElement();
+        }
+      } else {
+        x_.SkipElement();
+      }
+    }
+    o.vertices += o.mesh.positions.size();
+    objects_.emplace(id, std::move(o));
+  }
+
+  void ReadMesh(Mesh& m) {
+    while (NextChild()) {
+      if (x_.Name() == "vertices") {
+        while (NextChild()) {
+          if (x_.Name() == "vertex") m.positions.emplace_back(x_.Double("x"), x_.Double("y"), x_.Double("z"));
+          x_.SkipElement();
+        }
+      } else if (x_.Name() == "triangles") {
+        while (NextChild()) {
+          if (x_.Name() == "triangle") {
+            Triangle t;
+            int k = 0;
+            for (const char* v : {"v1", "v2", "v3"}) {
+              t[k++] = x_.Unsigned(v);
+              if (t[k - 1] >= m.positions.size()) {
+                x_.FailAttribute(v, std::string(v) + "=\"" + std::to_string(t[k - 1]) + "\" is out of range (the mesh has " +
+                                        std::to_string(m.positions.size()) + " vertices)");
+              }
+            }
+            m.triangles.push_back(t);
+          }
+          x_.SkipElement();
+        }
+      } else {
+        x_.SkipElement();
+      }
+    }
+  }
+
+  void ReadItem(Mesh& out) {
+    RefuseOtherParts();
+    const std::uint32_t id = x_.Unsigned("objectid");
+    const Object& o = Lookup(id, "objectid");
+    if (o.vertices + out.positions.size() > kMaxVertices) {
+      x_.Fail("the build expands to more than 2^32-1 vertices, more than a Mesh indexes");
+    }
+    parts_ += o.parts;
+    if (parts_ > kMaxParts) x_.Fail("the build places more than " + std::to_string(kMaxParts) + " objects and components");
+    const Transform t = ReadTransform(x_);
+    if (o.type != "support" && o.type != "other") Add(o, t, out);
+    x_.SkipElement();
+  }
+
+  void Add(const Object& o, const Transform& t, Mesh& out) const {
+    if (!o.mesh.triangles.empty() || !o.mesh.positions.empty()) out.Append(t.IsIdentity() ? o.mesh : o.mesh.Transformed(t));
+    for (const auto& [id, local] : o.components) Add(objects_.at(id), t * local, out);
+  }
+
+  // Components nested to place more objects than this are refused (each placement is a copy).
+  static constexpr std::uint64_t kMaxParts = 10'000'000;
+
+  XmlScanner x_;
+  std::map<std::uint32_t, Object> objects_;
+  std::uint64_t parts_ = 0;
+};
+
+}  // namespace
+
+Mesh Read3mf(ByteStream& in) {
+  const std::string_view bytes = in.ReadRest();
+  const ZipReader zip(bytes, in);
+  const std::string part = ModelPart(zip, in);
+  const int entry = zip.Find(part);
+  if (entry < 0) in.FailAt(0, "the 3MF archive has no model part '" + part + "'");
+  const std::string text = zip.Extract(entry);
+  return ModelReader(text, in.Name() + "/" + part).Read();
+}
+
+}  // namespace gestalt::internal
