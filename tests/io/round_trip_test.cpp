@@ -262,7 +262,11 @@ TEST(MeshIoFormat, FromPath) {
   EXPECT_EQ(MeshFormatFromPath("x.off"), MeshFormat::kOff);
   EXPECT_THROW(MeshFormatFromPath("x.stl/readme"), InvalidInput);
   EXPECT_THROW(MeshFormatFromPath("stl"), InvalidInput);
-  EXPECT_THROW(MeshFormatFromPath("x.3mf"), InvalidInput);
+  EXPECT_EQ(MeshFormatFromPath("x.3MF"), MeshFormat::k3mf);
+  EXPECT_EQ(MeshFormatFromPath("x.gltf"), MeshFormat::kGltf);
+  EXPECT_EQ(MeshFormatFromPath("x.glb"), MeshFormat::kGlb);
+  EXPECT_EQ(MeshFormatFromPath("x.drc"), MeshFormat::kDraco);
+  EXPECT_THROW(MeshFormatFromPath("x.step"), InvalidInput);
 }
 
 }  // namespace
