@@ -31,7 +31,7 @@ import example017_slots  # noqa: E402
 EXAMPLES = "/usr/share/openscad/examples"
 HERE = os.path.dirname(os.path.abspath(__file__))
 OPENSCAD_TIMEOUT = 180   # seconds per openscad run (the reference); longer: "reference timed out"
-GESTALT_TIMEOUT = 240    # seconds per gestalt run (example024: 40 s CPU, 80-95 s on this loaded machine)
+GESTALT_TIMEOUT = 600    # seconds per gestalt run (example024: 40 s CPU; 80-240 s wall when the machine is loaded)
 VOLUME_LIMIT = 1e-6
 HAUSDORFF_LIMIT = 1e-5
 
