@@ -149,6 +149,11 @@ double LevelSet::SignedDistance(const Vec3& p) const {
 LevelSet LevelSet::Offset(double distance) const {
   if (!std::isfinite(distance)) throw InvalidInput("LevelSet::Offset: the distance must be finite");
   if (distance == 0.0 || Empty()) return *this;
+  if (std::abs(distance) / VoxelSize() > kMaxOffsetVoxels) {
+    throw GeometryError("LevelSet::Offset: |distance| = " + std::to_string(std::abs(distance)) + " is " +
+                        std::to_string(std::abs(distance) / VoxelSize()) + " voxels, above kMaxOffsetVoxels = " +
+                        std::to_string(static_cast<int>(kMaxOffsetVoxels)) + "; use a larger voxel size");
+  }
   if (distance > 0.0) {
     // The band's surface grows like the offset surface: at most by ((L + 2d) / L)^2 for a
     // bounding box of largest side L (exact for a sphere, an upper estimate for convex shapes).

@@ -28,6 +28,10 @@ struct VdbLevelSet;
 // its offset) a level set may have; 2^25 voxels is about 250 MB in OpenVDB. Beyond it the call
 // throws GeometryError naming this limit.
 inline constexpr std::size_t kMaxLevelSetVoxels = std::size_t{1} << 25;
+// Largest |offset| / voxelSize LevelSet::Offset accepts: it moves the surface half a voxel per
+// step (each step a pass over the band), so this bounds its time (measured ~70 ms per step for
+// a 30k-voxel band; docs/BENCHMARKS.md). Beyond it: GeometryError naming this limit.
+inline constexpr double kMaxOffsetVoxels = 256.0;
 
 struct LevelSetOptions {
   // Voxel edge length, > 0 (InvalidInput otherwise). FromTolerance picks tolerance.chordal:
@@ -71,8 +75,9 @@ class LevelSet {
 
   // The surface moved by `distance` along its normals (> 0 dilates, < 0 erodes), the band
   // rebuilt; in steps of half a voxel, so the cost grows with |distance| / voxelSize.
-  // InvalidInput for a non-finite distance; GeometryError naming kMaxLevelSetVoxels when the
-  // dilated band would exceed it.
+  // InvalidInput for a non-finite distance; GeometryError naming kMaxOffsetVoxels when
+  // |distance| is more voxels than that, or kMaxLevelSetVoxels when the dilated band would
+  // exceed it.
   LevelSet Offset(double distance) const;
 
   // The zero surface as triangles. adaptivity in [0, 1]: 0 keeps one quad per voxel crossing,

@@ -126,8 +126,10 @@ TEST(LevelSet, BadInputIsRefusedWithAClearError) {
   const std::string fine = GeometryErrorOf([&] { LevelSet::FromMesh(cube, {.voxelSize = 1e-5}); });
   EXPECT_NE(fine.find("kMaxLevelSetVoxels"), std::string::npos) << fine;
   const LevelSet s = LevelSet::FromMesh(cube, {.voxelSize = 0.1});
-  const std::string grow = GeometryErrorOf([&] { s.Offset(1e4); });
-  EXPECT_NE(grow.find("kMaxLevelSetVoxels"), std::string::npos) << grow;
+  // An offset of more than kMaxOffsetVoxels voxels (half a voxel per step) is refused up front.
+  const std::string far = GeometryErrorOf([&] { s.Offset(30.0); });
+  EXPECT_NE(far.find("kMaxOffsetVoxels"), std::string::npos) << far;
+  EXPECT_NE(GeometryErrorOf([&] { s.Offset(-1e4); }).find("kMaxOffsetVoxels"), std::string::npos);
   EXPECT_THROW(s.Offset(std::nan("")), InvalidInput);
   EXPECT_THROW(s.ToMesh(1.5), InvalidInput);
   EXPECT_THROW(Union(s, LevelSet::FromMesh(cube, {.voxelSize = 0.2})), InvalidInput);
