@@ -8,6 +8,8 @@ target_link_libraries(bench_sphere PRIVATE gestalt_kernel)
 # Mesh file throughput and peak memory, gestalt against OpenMesh's IO (io/README.md).
 add_executable(bench_mesh_io mesh_io_bench.cpp)
 target_link_libraries(bench_mesh_io PRIVATE gestalt_io OpenMeshCore)
+add_executable(bench_mesh_formats mesh_formats_bench.cpp)
+target_link_libraries(bench_mesh_formats PRIVATE gestalt_io)
 add_executable(bench_render_raster render_raster_bench.cpp)
 target_link_libraries(bench_render_raster PRIVATE gestalt_render gestalt_kernel)
 add_executable(bench_render_hlr render_hlr_bench.cpp)

@@ -114,6 +114,8 @@ class GltfReader {
       doc_ = Json::parse(text.begin(), text.end());
     } catch (const Json::parse_error& e) {
       FailJson(text, textOffset, glb, e);
+    } catch (const Json::exception& e) {  // e.g. a number beyond double's range
+      Fail(std::string(glb ? "bad JSON chunk: " : "bad JSON: ") + e.what());
     }
     if (!doc_.is_object()) Fail("the glTF JSON is not an object");
   }
@@ -383,7 +385,9 @@ class GltfReader {
         const std::vector<double> v = numbers("matrix", 16);
         Mat4 m;
         for (int k = 0; k < 16; ++k) m(k % 4, k / 4) = v[k];  // column-major
-        return Transform::FromMatrix(m);
+        const Transform t = Transform::FromMatrix(m);
+        if (!t.IsAffine()) Fail(path + ".matrix is not affine (its last row is not 0 0 0 1)");
+        return t;
       }
       Transform t;
       if (node.contains("translation")) {
@@ -436,6 +440,10 @@ class GltfReader {
 
 }  // namespace
 
-Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir) { return GltfReader(in, glb, baseDir).Read(); }
+Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir) {
+  Mesh m = GltfReader(in, glb, baseDir).Read();
+  CheckPlacedPositions(m, in.Name());
+  return m;
+}
 
 }  // namespace gestalt::internal

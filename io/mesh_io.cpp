@@ -58,6 +58,15 @@ void Write(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
 
 namespace internal {
 
+void CheckPlacedPositions(const Mesh& mesh, const std::string& file) {
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    if (!mesh.positions[i].allFinite()) {
+      throw ParseError(FileLocation{.file = file}, "the file's transforms place vertex " + std::to_string(i) +
+                                                       " at a non-finite position (overflow)");
+    }
+  }
+}
+
 void CheckFloat32Range(const Mesh& mesh, const std::string& format) {
   auto check = [&](const std::vector<Vec3>& points, const char* what) {
     for (std::size_t i = 0; i < points.size(); ++i) {

@@ -240,7 +240,9 @@ Mesh Read3mf(ByteStream& in) {
   const int entry = zip.Find(part);
   if (entry < 0) in.FailAt(0, "the 3MF archive has no model part '" + part + "'");
   const std::string text = zip.Extract(entry);
-  return ModelReader(text, in.Name() + "/" + part).Read();
+  Mesh m = ModelReader(text, in.Name() + "/" + part).Read();
+  CheckPlacedPositions(m, in.Name());
+  return m;
 }
 
 }  // namespace gestalt::internal

@@ -21,6 +21,10 @@ Mesh Read3mf(ByteStream& in);
 Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir);
 Mesh ReadDraco(ByteStream& in);
 
+// Throws a ParseError naming `file` when a position is not finite after the file's transforms
+// placed it (3MF, glTF: finite numbers times a large scale can overflow).
+void CheckPlacedPositions(const Mesh& mesh, const std::string& file);
+
 // Throws InvalidInput naming the vertex when a position or normal is beyond float32's range,
 // which `format` (e.g. "glTF") stores.
 void CheckFloat32Range(const Mesh& mesh, const std::string& format);

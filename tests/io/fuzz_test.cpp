@@ -35,6 +35,10 @@ std::vector<Seed> Seeds() {
   seeds.push_back({"a.off", MeshFormat::kOff, WriteMeshToMemory(m, MeshFormat::kOff)});
   seeds.push_back({"c.off", MeshFormat::kOff, "COFF\n# c\n4 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n1 1 0 0 0 1 1\n0 1 0 1 1 1 1\n4 0 1 2 3 9 9 9\n"});
   seeds.push_back({"bin.ply", MeshFormat::kPly, WriteMeshToMemory(m, MeshFormat::kPly)});
+  seeds.push_back({"a.3mf", MeshFormat::k3mf, WriteMeshToMemory(m, MeshFormat::k3mf)});
+  seeds.push_back({"a.gltf", MeshFormat::kGltf, WriteMeshToMemory(m, MeshFormat::kGltf)});
+  seeds.push_back({"a.glb", MeshFormat::kGlb, WriteMeshToMemory(m, MeshFormat::kGlb)});
+  seeds.push_back({"a.drc", MeshFormat::kDraco, WriteMeshToMemory(m, MeshFormat::kDraco)});
   seeds.push_back({"ascii.ply", MeshFormat::kPly, WriteMeshToMemory(m, MeshFormat::kPly, {.binary = false})});
   std::string be =
       "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty short y\nproperty double z\n"
@@ -108,7 +112,10 @@ TEST(MeshIoFuzz, MutatedFilesGiveAMeshOrAParseError) {
       } catch (const ParseError& e) {
         ++parseErrors;
         EXPECT_EQ(e.where().file, seed.name);
-        EXPECT_TRUE(e.where().line > 0 || e.where().hasByteOffset) << e.what();
+        // glTF's structural errors name the JSON path instead (nlohmann-json keeps no positions);
+        // Draco reports none.
+        const bool pathOnly = seed.format == MeshFormat::kGltf || seed.format == MeshFormat::kGlb || seed.format == MeshFormat::kDraco;
+        EXPECT_TRUE(e.where().line > 0 || e.where().hasByteOffset || pathOnly) << e.what();
       } catch (const std::exception& e) {
         ADD_FAILURE() << seed.name << " mutation " << i << ": unexpected exception " << e.what();
       }

@@ -184,6 +184,12 @@ TEST(Gltf, BadDocumentsNameWhatIsWrong) {
   ExpectGltfError(with("/nodes/0/children"_json_pointer, {0}), "nodes[0] is reached twice");
   ExpectGltfError(with("/nodes/0/scale"_json_pointer, {1, 0, 1}), "nodes[0]: ");
   ExpectGltfError(with("/nodes/0/matrix"_json_pointer, {1, 2}), "nodes[0].matrix has 2 numbers, expected 16");
+  ExpectGltfError(with("/nodes/0/matrix"_json_pointer, {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}), "nodes[0].matrix is not affine");
+  ExpectGltfError(with("/nodes/0/matrix"_json_pointer, {1e308, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1e308, 0, 0, 1}),
+                  "the file's transforms place vertex 1 at a non-finite position");
+  ExpectGltfError(Json::parse("{}"), "the document has no 'asset'");
+  const std::string overflow = testing::ReadError(R"({"asset": {"version": "2.0"}, "x": 1e999})", MeshFormat::kGltf, "t.gltf").what();
+  EXPECT_NE(overflow.find("t.gltf: bad JSON: "), std::string::npos) << overflow;
   ExpectGltfError(with("/buffers/0/uri"_json_pointer, "data:application/octet-stream;base64," + internal::Base64Encode(Floats({0, 0, 0, 1, 0, 0, 0, NAN, 0}))),
                   "element 2 is not finite");
   // Indices: out of range, wrong type, not a multiple of three.
