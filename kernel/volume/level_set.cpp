@@ -193,14 +193,21 @@ LevelSetMesh LevelSet::ToMesh(double adaptivity) const {
   return out;
 }
 
+// An empty operand decides without a grid (whatever its voxel size), so a union can start from
+// the empty LevelSet().
 LevelSet Union(const LevelSet& a, const LevelSet& b) {
+  if (a.Empty()) return b;
+  if (b.Empty()) return a;
   return Boolean(a, b, "Union(LevelSet)", [](const FloatGrid& x, const FloatGrid& y) { return openvdb::tools::csgUnionCopy(x, y); });
 }
 LevelSet Intersection(const LevelSet& a, const LevelSet& b) {
+  if (a.Empty()) return a;
+  if (b.Empty()) return b;
   return Boolean(a, b, "Intersection(LevelSet)",
                  [](const FloatGrid& x, const FloatGrid& y) { return openvdb::tools::csgIntersectionCopy(x, y); });
 }
 LevelSet Difference(const LevelSet& a, const LevelSet& b) {
+  if (a.Empty() || b.Empty()) return a;
   return Boolean(a, b, "Difference(LevelSet)",
                  [](const FloatGrid& x, const FloatGrid& y) { return openvdb::tools::csgDifferenceCopy(x, y); });
 }

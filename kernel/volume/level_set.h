@@ -92,7 +92,8 @@ class LevelSet {
 };
 
 // Booleans of level sets with the same voxel size (InvalidInput otherwise): min / max of the
-// fields. The operands are not changed.
+// fields. The operands are not changed. An empty operand decides alone, whatever its voxel
+// size: Union(LevelSet(), b) is b, so unions can start from the empty level set.
 LevelSet Union(const LevelSet& a, const LevelSet& b);
 LevelSet Intersection(const LevelSet& a, const LevelSet& b);
 LevelSet Difference(const LevelSet& a, const LevelSet& b);

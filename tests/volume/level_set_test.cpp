@@ -107,6 +107,11 @@ TEST(LevelSet, EmptyResults) {
   EXPECT_TRUE(none.Empty());
   EXPECT_TRUE(none.Bounds().Empty());
   EXPECT_NEAR(SignedVolume(Union(none, a).ToMesh().mesh), 1.0, 0.02);
+  // The default empty level set (voxel size 1) combines with any voxel size.
+  EXPECT_DOUBLE_EQ(Union(LevelSet(), a).VoxelSize(), 0.1);
+  EXPECT_TRUE(Intersection(a, LevelSet()).Empty());
+  EXPECT_EQ(Difference(a, LevelSet()).ActiveVoxelCount(), a.ActiveVoxelCount());
+  EXPECT_TRUE(Difference(LevelSet(), a).Empty());
   // Fewer triangles where adaptivity merges flat regions.
   EXPECT_LT(a.ToMesh(0.5).mesh.TriangleCount(), a.ToMesh(0.0).mesh.TriangleCount());
 }

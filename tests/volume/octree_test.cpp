@@ -179,6 +179,16 @@ TEST(Octree, SolidFromCsgAndEmptyInputs) {
   EXPECT_DOUBLE_EQ(inside.Volume().inner, 1.0);
 }
 
+TEST(Octree, CubeAroundABoxIsCentredAndGrown) {
+  BBox box;
+  box.Add({0, 0, 0});
+  box.Add({1, 2, 3});
+  const Cube c = Cube::Around(box, 0.05);
+  EXPECT_DOUBLE_EQ(c.size, 3.0 * 1.1);
+  EXPECT_TRUE(c.min.isApprox(Vec3(0.5, 1.0, 1.5) - Vec3::Constant(1.65)));
+  EXPECT_THROW(Cube::Around(BBox{}), InvalidInput);
+}
+
 TEST(Octree, BadInputIsRefusedWithAClearError) {
   const Cube unit{{0, 0, 0}, 1.0};
   Mesh open = testing::UnitCube();
