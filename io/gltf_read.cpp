@@ -270,6 +270,7 @@ class GltfReader {
     const std::uint64_t viewOffset = Unsigned(view, "byteOffset", viewPath, 0);
     const std::uint64_t viewLength = Unsigned(view, "byteLength", viewPath);
     a.stride = Unsigned(view, "byteStride", viewPath, element);
+    if (a.stride > 252) Fail(viewPath + " has byteStride " + std::to_string(a.stride) + ", more than glTF's 252");
     if (a.stride < element) Fail(viewPath + " has byteStride " + std::to_string(a.stride) + ", less than the " + std::to_string(element) + "-byte elements of " + path);
     const std::string_view bytes = Buffer(b);
     if (viewOffset > bytes.size() || viewLength > bytes.size() - viewOffset) {

@@ -177,6 +177,8 @@ TEST(Gltf, BadDocumentsNameWhatIsWrong) {
   ExpectGltfError(with("/accessors/0/count"_json_pointer, -1), "accessors[0] (meshes[0].primitives[0] POSITION).count is -1, expected a non-negative integer");
   ExpectGltfError(with("/accessors/0/sparse"_json_pointer, Json::object()), "sparse accessors are not read");
   ExpectGltfError(with("/bufferViews/0/byteLength"_json_pointer, 40), "bufferViews[0] (bytes 0 + 40) runs past the 36 bytes of buffers[0]");
+  ExpectGltfError(with("/bufferViews/0/byteStride"_json_pointer, 1ull << 62), "more than glTF's 252");
+  ExpectGltfError(with("/bufferViews/0/byteStride"_json_pointer, 8), "byteStride 8, less than the 12-byte elements");
   ExpectGltfError(with("/buffers/0/byteLength"_json_pointer, 48), "buffers[0] declares 48 bytes but holds 36");
   ExpectGltfError(with("/buffers/0/uri"_json_pointer, "data:application/octet-stream;base64,@@@@"), "not valid base64");
   ExpectGltfError(with("/nodes/0/mesh"_json_pointer, 3), "nodes[0].mesh is 3, out of range (the file has 1 meshes)");

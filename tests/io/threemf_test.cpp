@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 
 #include <unistd.h>
@@ -176,6 +177,38 @@ TEST(ThreeMf, BadXmlNamesPartLineAndColumn) {
               "\"/><component objectid=\"" + std::to_string(k - 1) + "\"/></components></object>";
   }
   ExpectError(ThreeMf(Model("", nested, "<item objectid=\"40\"/>")), part, "more than 2^32-1 vertices");
+}
+
+// The archive hides the XML from byte mutations (CRC), so mutate the model part itself and zip
+// it: every result is a mesh or a ParseError with a line, never a crash.
+TEST(ThreeMf, MutatedModelXmlGivesAMeshOrAParseError) {
+  const std::string model = Model(" unit=\"inch\"", kTriangleObject + "<object id=\"2\"><components><component objectid=\"1\" "
+                                  "transform=\"1 0 0 0 1 0 0 0 1 10 0 0\"/></components></object>",
+                                  "<item objectid=\"2\"/><item objectid=\"1\"/>");
+  const std::string tokens[] = {"<", ">", "/>", "\"", "&amp;", "&#x41;", "<!--", "-->", "<?", "?>", "=", " ", "\n", "-", "1e400", "9999999999"};
+  std::mt19937 rng(11);
+  int errors = 0, reads = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string m = model;
+    for (int k = 0, n = 1 + static_cast<int>(rng() % 3); k < n; ++k) {
+      const std::size_t at = rng() % (m.size() + 1);
+      switch (rng() % 4) {
+        case 0: if (at < m.size()) m[at] = static_cast<char>(rng()); break;
+        case 1: m.erase(at, rng() % 12); break;
+        case 2: m.resize(at); break;
+        default: m.insert(at, tokens[rng() % std::size(tokens)]); break;
+      }
+    }
+    try {
+      Read(ThreeMf(m)).CheckIndices("fuzz");
+      ++reads;
+    } catch (const ParseError& e) {
+      ++errors;
+      EXPECT_GT(e.where().line, 0u) << e.what();
+    }
+  }
+  EXPECT_GT(errors, 1000);
+  EXPECT_GT(reads, 100);
 }
 
 }  // namespace
