@@ -19,8 +19,8 @@
 namespace gestalt::internal {
 namespace {
 
-[[noreturn]] void Fail(const ByteStream& in, const std::string& message) {
-  throw ParseError(FileLocation{.file = in.Name()}, message);
+[[noreturn]] void Fail(const std::string& file, const std::string& message) {
+  throw ParseError(FileLocation{.file = file}, message);
 }
 
 // Adds a float32 x y z attribute with one value per point.
@@ -36,7 +36,7 @@ void AddVec3Attribute(draco::Mesh& dm, draco::GeometryAttribute::Type type, cons
 }
 
 // The attribute's value at every point as a Vec3; ParseError when it is not 3 finite numbers.
-std::vector<Vec3> ReadVec3Attribute(const ByteStream& in, const draco::Mesh& dm, const draco::PointAttribute& att,
+std::vector<Vec3> ReadVec3Attribute(const std::string& in, const draco::Mesh& dm, const draco::PointAttribute& att,
                                     const char* what) {
   if (att.num_components() != 3) {
     Fail(in, std::string("the ") + what + " attribute has " + std::to_string(att.num_components()) + " components, expected 3");
@@ -57,8 +57,9 @@ std::vector<Vec3> ReadVec3Attribute(const ByteStream& in, const draco::Mesh& dm,
 
 }  // namespace
 
-Mesh ReadDraco(ByteStream& in) {
-  const std::string_view bytes = in.ReadRest();
+Mesh ReadDraco(ByteStream& in) { return DecodeDraco(in.ReadRest(), in.Name()); }
+
+Mesh DecodeDraco(std::string_view bytes, const std::string& in, int positionId, int normalId) {
   draco::DecoderBuffer buffer;
   buffer.Init(bytes.data(), bytes.size());
   const auto type = draco::Decoder::GetEncodedGeometryType(&buffer);
@@ -68,13 +69,18 @@ Mesh ReadDraco(ByteStream& in) {
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok()) Fail(in, "Draco cannot decode the mesh: " + decoded.status().error_msg_string());
   const std::unique_ptr<draco::Mesh> dm = std::move(decoded).value();
-  const draco::PointAttribute* position = dm->GetNamedAttribute(draco::GeometryAttribute::POSITION);
-  if (position == nullptr) Fail(in, "the Draco mesh has no position attribute");
+  auto attribute = [&](draco::GeometryAttribute::Type type, int id) {
+    return id < 0 ? dm->GetNamedAttribute(type) : dm->GetAttributeByUniqueId(static_cast<std::uint32_t>(id));
+  };
+  const draco::PointAttribute* position = attribute(draco::GeometryAttribute::POSITION, positionId);
+  if (position == nullptr) {
+    Fail(in, positionId < 0 ? "the Draco mesh has no position attribute" : "the Draco mesh has no attribute " + std::to_string(positionId));
+  }
   Mesh mesh;
   mesh.positions = ReadVec3Attribute(in, *dm, *position, "position");
-  if (const draco::PointAttribute* normal = dm->GetNamedAttribute(draco::GeometryAttribute::NORMAL)) {
-    mesh.normals = ReadVec3Attribute(in, *dm, *normal, "normal");
-  }
+  const draco::PointAttribute* normal = attribute(draco::GeometryAttribute::NORMAL, normalId);
+  if (normal == nullptr && normalId >= 0) Fail(in, "the Draco mesh has no attribute " + std::to_string(normalId));
+  if (normal != nullptr) mesh.normals = ReadVec3Attribute(in, *dm, *normal, "normal");
   mesh.triangles.reserve(dm->num_faces());
   for (std::uint32_t f = 0; f < dm->num_faces(); ++f) {
     const draco::Mesh::Face& face = dm->face(draco::FaceIndex(f));

@@ -6,7 +6,8 @@
 // file without scenes contributes each mesh once, untransformed. Every structural problem is a
 // ParseError naming the file and the JSON path (accessors[3], meshes[0].primitives[1]); JSON
 // syntax errors give line and column (.gltf) or the byte offset (.glb); GLB framing errors the
-// byte offset. Sparse accessors, quantized attributes and required extensions are refused.
+// byte offset. KHR_draco_mesh_compression primitives are decoded (draco.cpp); sparse accessors,
+// quantized attributes and other required extensions are refused.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -128,6 +129,7 @@ class GltfReader {
     }
     if (doc_.contains("extensionsRequired")) {
       for (const Json& e : Array(doc_, "extensionsRequired", "the document")) {
+        if (e == "KHR_draco_mesh_compression") continue;
         Fail("the file requires the glTF extension " + Show(e) + ", which gestalt does not read");
       }
     }
@@ -265,24 +267,45 @@ class GltfReader {
     if (!acc.contains("bufferView")) return a;  // all zeros
     const std::size_t v = Index(acc, "bufferView", path, "bufferViews");
     const std::string viewPath = At("bufferViews", v);
+    a.stride = Unsigned(Top("bufferViews")[v], "byteStride", viewPath, element);
+    if (a.stride > 252) Fail(viewPath + " has byteStride " + std::to_string(a.stride) + ", more than glTF's 252");
+    if (a.stride < element) Fail(viewPath + " has byteStride " + std::to_string(a.stride) + ", less than the " + std::to_string(element) + "-byte elements of " + path);
+    const std::string_view view = ViewBytes(v);
+    if (offset > view.size() || a.count > view.size() || a.stride * (a.count - 1) + element > view.size() - offset) {
+      Fail(path + ": " + std::to_string(a.count) + " elements from byte " + std::to_string(offset) + " run past the " +
+           std::to_string(view.size()) + " bytes of " + viewPath);
+    }
+    a.base = view.data() + offset;
+    return a;
+  }
+
+  // The bytes of buffer view `v`, checked against its buffer.
+  std::string_view ViewBytes(std::size_t v) {
+    const std::string viewPath = At("bufferViews", v);
     const Json& view = Top("bufferViews")[v];
     const std::size_t b = Index(view, "buffer", viewPath, "buffers");
     const std::uint64_t viewOffset = Unsigned(view, "byteOffset", viewPath, 0);
     const std::uint64_t viewLength = Unsigned(view, "byteLength", viewPath);
-    a.stride = Unsigned(view, "byteStride", viewPath, element);
-    if (a.stride > 252) Fail(viewPath + " has byteStride " + std::to_string(a.stride) + ", more than glTF's 252");
-    if (a.stride < element) Fail(viewPath + " has byteStride " + std::to_string(a.stride) + ", less than the " + std::to_string(element) + "-byte elements of " + path);
     const std::string_view bytes = Buffer(b);
     if (viewOffset > bytes.size() || viewLength > bytes.size() - viewOffset) {
       Fail(viewPath + " (bytes " + std::to_string(viewOffset) + " + " + std::to_string(viewLength) + ") runs past the " +
            std::to_string(bytes.size()) + " bytes of " + At("buffers", b));
     }
-    if (offset > viewLength || a.count > viewLength || a.stride * (a.count - 1) + element > viewLength - offset) {
-      Fail(path + ": " + std::to_string(a.count) + " elements from byte " + std::to_string(offset) + " run past the " +
-           std::to_string(viewLength) + " bytes of " + viewPath);
+    return bytes.substr(viewOffset, viewLength);
+  }
+
+  // A KHR_draco_mesh_compression primitive: the Draco data replaces the accessors.
+  Mesh DracoPrimitive(const Json& draco, const std::string& path) {
+    const std::string extPath = path + ".extensions.KHR_draco_mesh_compression";
+    const std::string_view bytes = ViewBytes(Index(draco, "bufferView", extPath, "bufferViews"));
+    const Json& ids = Member(draco, "attributes", extPath);
+    const int position = static_cast<int>(std::min<std::uint64_t>(Unsigned(ids, "POSITION", extPath + ".attributes"), INT32_MAX));
+    const int normal = ids.contains("NORMAL") ? static_cast<int>(std::min<std::uint64_t>(Unsigned(ids, "NORMAL", extPath + ".attributes"), INT32_MAX)) : -1;
+    try {
+      return DecodeDraco(bytes, in_.Name(), position, normal);
+    } catch (const ParseError& e) {
+      Fail(extPath + ": " + e.message());
     }
-    a.base = bytes.data() + viewOffset + offset;
-    return a;
   }
 
   std::vector<Vec3> ReadVec3(std::size_t i, const std::string& use) {
@@ -327,6 +350,11 @@ class GltfReader {
     if (mode < 4 || mode > 6) {
       Fail(path + ".mode is " + std::to_string(mode) + (mode < 4 ? std::string(" (") + kModes[mode] + ")" : std::string()) +
            "; only triangles (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN) are read");
+    }
+    if (prim.is_object() && prim.contains("extensions") && prim["extensions"].is_object() &&
+        prim["extensions"].contains("KHR_draco_mesh_compression")) {
+      if (mode != kGltfTriangles) Fail(path + ": a Draco-compressed primitive must be TRIANGLES");
+      return DracoPrimitive(prim["extensions"]["KHR_draco_mesh_compression"], path);
     }
     const Json& attributes = Member(prim, "attributes", path);
     Mesh m;

@@ -20,6 +20,9 @@ Mesh Read3mf(ByteStream& in);
 // `baseDir`: where a .gltf's external buffers are looked up; empty: they are refused.
 Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir);
 Mesh ReadDraco(ByteStream& in);
+// Decodes a Draco triangle mesh; `positionId` / `normalId` pick attributes by unique id (glTF's
+// KHR_draco_mesh_compression), -1 by type (the normal is then optional). ParseErrors name `file`.
+Mesh DecodeDraco(std::string_view bytes, const std::string& file, int positionId = -1, int normalId = -1);
 
 // Throws a ParseError naming `file` when a position is not finite after the file's transforms
 // placed it (3MF, glTF: finite numbers times a large scale can overflow).

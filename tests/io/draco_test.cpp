@@ -168,7 +168,7 @@ TEST(Draco, BadOptionsRefusedBeforeWriting) {
 }
 
 // Google's draco_decoder reads our file (to PLY, which we read back) and we read what
-// draco_encoder writes from our OBJ and .glb; skipped where the `draco` package is not installed.
+// draco_encoder writes from our OBJ and .glb, and draco_transcoder's Draco-compressed .glb; skipped where the `draco` package is not installed.
 TEST(Draco, InteropWithDracoPrograms) {
   if (std::system("command -v draco_encoder >/dev/null && command -v draco_decoder >/dev/null") != 0) {
     GTEST_SKIP() << "draco_encoder / draco_decoder not installed (Debian package 'draco')";
@@ -199,6 +199,11 @@ TEST(Draco, InteropWithDracoPrograms) {
                          (dir / "fromglb.drc").string() + " >/dev/null").c_str()),
             0);
   ExpectFloat32Exact(m, ReadMesh((dir / "fromglb.drc").string()));
+  // draco_transcoder writes a Draco-compressed .glb (KHR_draco_mesh_compression), which we decode.
+  ASSERT_EQ(std::system(("draco_transcoder -qp 0 -i " + (dir / "ours.glb").string() + " -o " +
+                         (dir / "draco.glb").string() + " >/dev/null").c_str()),
+            0);
+  ExpectFloat32Exact(m, ReadMesh((dir / "draco.glb").string()));
   std::filesystem::remove_all(dir);
 }
 

@@ -165,10 +165,14 @@ TEST(Gltf, BadDocumentsNameWhatIsWrong) {
     return d;
   };
   ExpectGltfError(with("/asset/version"_json_pointer, "1.0"), "asset.version is \"1.0\", only glTF 2.0");
-  ExpectGltfError(with("/extensionsRequired"_json_pointer, {"KHR_draco_mesh_compression"}),
-                  "requires the glTF extension \"KHR_draco_mesh_compression\"");
+  ExpectGltfError(with("/extensionsRequired"_json_pointer, {"KHR_mesh_quantization"}),
+                  "requires the glTF extension \"KHR_mesh_quantization\"");
   ExpectGltfError(with("/meshes/0/primitives/0/mode"_json_pointer, 1), "meshes[0].primitives[0].mode is 1 (LINES); only triangles");
   ExpectGltfError(with("/meshes/0/primitives/0/mode"_json_pointer, 0), "(POINTS)");
+  // A Draco-compressed primitive whose view holds no Draco data (draco_test.cpp reads real ones).
+  ExpectGltfError(with("/meshes/0/primitives/0/extensions"_json_pointer,
+                       {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}}),
+                  "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: not a Draco file");
   ExpectGltfError(with("/accessors/0/type"_json_pointer, "VEC2"),
                   "accessors[0] (meshes[0].primitives[0] POSITION) has type VEC2 of componentType 5126, expected VEC3 of FLOAT");
   ExpectGltfError(with("/accessors/0/componentType"_json_pointer, 5123), "expected VEC3 of FLOAT");
