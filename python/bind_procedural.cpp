@@ -11,17 +11,10 @@
 #include "kernel/procedural/terrain.h"
 #include "kernel/procedural/turtle.h"
 #include "python/common.h"
+#include "python/curve_arrays.h"
 
 namespace gestalt::python {
 namespace {
-
-py::array_t<double> PointsToNumpy(const std::vector<Vec3>& pts) {
-  py::array_t<double> a({static_cast<py::ssize_t>(pts.size()), py::ssize_t{3}});
-  auto w = a.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    for (py::ssize_t k = 0; k < 3; ++k) w(static_cast<py::ssize_t>(i), k) = pts[i][k];
-  return a;
-}
 
 Vec2 ToVec2(const std::pair<double, double>& p) { return {p.first, p.second}; }
 
@@ -151,7 +144,7 @@ void BindTurtle(py::module_& m) {
           "polylines",
           [](const TurtlePath& p) {
             py::list out;
-            for (const auto& line : p.polylines) out.append(PointsToNumpy(line));
+            for (const auto& line : p.polylines) out.append(PointsToNumpy<3>(line));
             return out;
           },
           "Connected runs of segments, each an (n, 3) array (a run ends at f, [ or ]).")
@@ -162,7 +155,7 @@ void BindTurtle(py::module_& m) {
           [](const TurtlePath& p) {
             std::vector<Vec3> v;
             for (const auto& s : p.segments) v.push_back(s.start);
-            return PointsToNumpy(v);
+            return PointsToNumpy<3>(v);
           },
           "Segment start points, (n, 3).")
       .def_property_readonly(
@@ -170,7 +163,7 @@ void BindTurtle(py::module_& m) {
           [](const TurtlePath& p) {
             std::vector<Vec3> v;
             for (const auto& s : p.segments) v.push_back(s.end);
-            return PointsToNumpy(v);
+            return PointsToNumpy<3>(v);
           },
           "Segment end points, (n, 3).")
       .def_property_readonly(

@@ -17,19 +17,12 @@
 #include "kernel/surface/subdivision.h"
 #include "kernel/surface/sweep.h"
 #include "python/common.h"
+#include "python/curve_arrays.h"
 
 #include <pybind11/stl/filesystem.h>
 
 namespace gestalt::python {
 namespace {
-
-py::array_t<double> Vec3sToNumpy(const std::vector<Vec3>& pts) {
-  py::array_t<double> a({static_cast<py::ssize_t>(pts.size()), py::ssize_t{3}});
-  auto w = a.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    for (py::ssize_t k = 0; k < 3; ++k) w(static_cast<py::ssize_t>(i), k) = pts[i][k];
-  return a;
-}
 
 py::dict SurfacePointDict(const SurfacePoint& p) {
   py::dict d;
@@ -79,7 +72,7 @@ void BindPatches(py::module_& m) {
       .def_property_readonly("degree_u", &BezierSurface::DegreeU, "Degree in u.")
       .def_property_readonly("degree_v", &BezierSurface::DegreeV, "Degree in v.")
       .def_property_readonly("is_rational", &BezierSurface::IsRational, "True when some weight is not 1.")
-      .def_property_readonly("control_points", [](const BezierSurface& s) { return Vec3sToNumpy(s.ControlPoints()); },
+      .def_property_readonly("control_points", [](const BezierSurface& s) { return PointsToNumpy<3>(s.ControlPoints()); },
                              "The Euclidean control points, row-major ((m+1)(n+1), 3) array.")
       .def_property_readonly("weights",
                              [](const BezierSurface& s) {
@@ -279,7 +272,7 @@ void BindSubdivision(py::module_& m) {
            }),
            py::arg("positions"), py::arg("faces"), "From (N, 3) positions and a list of faces (index lists).")
       .def_static("from_mesh", &PolygonMesh::FromMesh, py::arg("mesh"), "The triangles of a Mesh as faces.")
-      .def_property_readonly("positions", [](const PolygonMesh& p) { return Vec3sToNumpy(p.positions); },
+      .def_property_readonly("positions", [](const PolygonMesh& p) { return PointsToNumpy<3>(p.positions); },
                              "The vertex positions (a new (N, 3) array).")
       .def_property_readonly("faces", [](const PolygonMesh& p) { return p.faces; }, "The faces (a list of index lists).")
       .def_property_readonly("vertex_count", [](const PolygonMesh& p) { return p.positions.size(); }, "Number of vertices.")
@@ -304,7 +297,7 @@ void BindSubdivision(py::module_& m) {
             p.push_back(l.position);
             n.push_back(l.normal);
           }
-          return py::make_tuple(Vec3sToNumpy(p), Vec3sToNumpy(n));
+          return py::make_tuple(PointsToNumpy<3>(p), PointsToNumpy<3>(n));
         },
         py::arg("cage"), py::arg("level") = 0, py::kw_only(), py::arg("scheme") = "catmull_clark",
         py::arg("creases") = CreaseList{},
@@ -324,7 +317,7 @@ void BindSubdivision(py::module_& m) {
           "evaluate",
           [](const LimitSurface& s, int face, double u, double v) {
             const LimitPoint p = s.Evaluate(face, u, v);
-            return py::make_tuple(Vec3sToNumpy({p.position}).attr("reshape")(3), Vec3sToNumpy({p.normal}).attr("reshape")(3));
+            return py::make_tuple(PointsToNumpy<3>({p.position}).attr("reshape")(3), PointsToNumpy<3>({p.normal}).attr("reshape")(3));
           },
           py::arg("face"), py::arg("u"), py::arg("v"),
           "(position, unit normal) of the limit surface at (u, v) of ptex face `face`, exact up to rounding\n"

@@ -34,6 +34,7 @@
 #include <numeric>
 #include <vector>
 
+#include "kernel/core/union_find.h"
 #include "kernel/core/error.h"
 #include "kernel/csg/internal/exact_arrays.h"
 #include "kernel/csg/internal/exact_mesh.h"
@@ -54,26 +55,6 @@ using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Epeck>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<Epeck, Fbi>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Epeck, Tds, CGAL::No_constraint_intersection_tag>;
-
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
-  std::uint32_t Find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  bool Unite(std::uint32_t a, std::uint32_t b) {
-    a = Find(a);
-    b = Find(b);
-    if (a == b) return false;
-    if (a > b) std::swap(a, b);
-    parent_[b] = a;
-    return true;
-  }
-
- private:
-  std::vector<std::uint32_t> parent_;
-};
 
 // Flood fill of nesting depths across constrained edges (CGAL's polygon-with-holes recipe).
 void MarkNesting(Cdt& cdt) {

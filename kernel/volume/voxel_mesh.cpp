@@ -8,6 +8,7 @@
 // joined by union-find; each class is one cycle of faces around the point, one vertex copy.
 // A diagonal edge could still join the same two vertex copies for both sheets (when both
 // cycles meet at both ends), so each sheet gets its own midpoint vertex on that edge.
+#include "kernel/core/union_find.h"
 #include "kernel/volume/voxel_mesh.h"
 
 #include <array>
@@ -23,19 +24,6 @@ struct Face {
   Point voxel;                  // the occupied voxel
   int axis, sign;               // outward normal: sign * e_axis
   std::array<Point, 4> corner;  // counter-clockwise seen from outside
-};
-
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
-  std::uint32_t Find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void Join(std::uint32_t a, std::uint32_t b) { parent_[Find(a)] = Find(b); }
-
- private:
-  std::vector<std::uint32_t> parent_;
 };
 
 class Mesher {
@@ -54,8 +42,8 @@ class Mesher {
         const Point& q = faces_[f].corner[(e + 1) % 4];
         bool diagonal = false;
         const std::uint32_t g = Partner(faces_[f], p, q, diagonal);
-        slots.Join(4 * f + e, 4 * g + CornerOf(faces_[g], p));
-        slots.Join(4 * f + (e + 1) % 4, 4 * g + CornerOf(faces_[g], q));
+        slots.Unite(4 * f + e, 4 * g + CornerOf(faces_[g], p));
+        slots.Unite(4 * f + (e + 1) % 4, 4 * g + CornerOf(faces_[g], q));
         if (diagonal && midpoint[f][e] < 0) {
           const int ge = CornerOf(faces_[g], q);  // g runs q -> p: its edge starts at q
           midpoint[f][e] = midpoint[g][ge] = static_cast<std::int64_t>(mesh.positions.size());
