@@ -137,8 +137,8 @@ void Header(const char* title) {
 int main(int argc, char** argv) {
   std::string path = argc > 1 ? argv[1] : std::string(GESTALT_SHARED_DATA) + "/teapot.bpt";
   if (!std::filesystem::exists(path)) path = "/work/shared/data/teapot.bpt";
-  // --finest: only 1e-6, for the torus, the vase and the cube (the teapot would need ~83M
-  // triangles, above kMaxPrimitiveTriangles).
+  // --finest: only 1e-6 (the teapot's bound only: its ~83M triangles are above the default
+  // kMaxPrimitiveTriangles, raised for it here).
   const bool finest = argc > 2 && std::string(argv[2]) == "--finest";
   const std::vector<double> tols = finest ? std::vector<double>{1e-6} : std::vector<double>{1e-1, 1e-2, 1e-3, 1e-4, 1e-5};
   auto timed = [](double tol, auto&& f) {
@@ -148,6 +148,16 @@ int main(int argc, char** argv) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const bool all = !(argc > 2 && std::string(argv[2]) == "--subdivision-only");
+  if (finest && std::filesystem::exists(path)) {
+    // The teapot at 1e-6 needs ~83M triangles, above the default kMaxPrimitiveTriangles: raised
+    // here, and the bound only (a point-to-mesh measurement of that mesh needs > 24 GB).
+    const std::vector<BezierSurface> teapot = ReadBpt(path);
+    Header("teapot (32 bicubic patches; bound only at 1e-6)");
+    PatchMeshResult r;
+    const double t = timed(1e-6, [&] { r = TessellatePatches(teapot, Tolerance::Chordal(1e-6), {.maxTriangles = std::size_t{1} << 27}); });
+    std::printf("%-9g %10zu %10.3f %11.3e %13s %13s\n", 1e-6, r.tessellated.mesh.TriangleCount(), t, r.tessellated.chordalError, "-", "-");
+    std::fflush(stdout);
+  }
   if (all && !finest && std::filesystem::exists(path)) {
     const std::vector<BezierSurface> teapot = ReadBpt(path);
     Header("teapot (32 bicubic patches; OpenCASCADE 7.6: 0.01 -> 10,482 tris 0.17 s, 0.001 -> 92,594 tris 1.19 s, cracked seams)");
