@@ -30,6 +30,7 @@
 #include "kernel/mesh/hausdorff.h"
 #include "kernel/surface/patch_mesh.h"
 #include "kernel/surface/revolve.h"
+#include "kernel/core/error.h"
 #include "kernel/surface/subdivision.h"
 
 using namespace gestalt;
@@ -149,13 +150,18 @@ int main(int argc, char** argv) {
   };
   const bool all = !(argc > 2 && std::string(argv[2]) == "--subdivision-only");
   if (finest && std::filesystem::exists(path)) {
-    // The teapot at 1e-6 needs ~83M triangles, above the default kMaxPrimitiveTriangles: raised
-    // here, and the bound only (a point-to-mesh measurement of that mesh needs > 24 GB).
+    // The teapot at 1e-6: above the default kMaxPrimitiveTriangles (2^26), so the limit is raised
+    // to 2^27 here and the bound only is printed; on this machine it was refused even so (more
+    // than 2^27 triangles, 16 GB after 16 min), so the row reports the refusal.
     const std::vector<BezierSurface> teapot = ReadBpt(path);
     Header("teapot (32 bicubic patches; bound only at 1e-6)");
     PatchMeshResult r;
-    const double t = timed(1e-6, [&] { r = TessellatePatches(teapot, Tolerance::Chordal(1e-6), {.maxTriangles = std::size_t{1} << 27}); });
-    std::printf("%-9g %10zu %10.3f %11.3e %13s %13s\n", 1e-6, r.tessellated.mesh.TriangleCount(), t, r.tessellated.chordalError, "-", "-");
+    try {
+      const double t = timed(1e-6, [&] { r = TessellatePatches(teapot, Tolerance::Chordal(1e-6), {.maxTriangles = std::size_t{1} << 27}); });
+      std::printf("%-9g %10zu %10.3f %11.3e %13s %13s\n", 1e-6, r.tessellated.mesh.TriangleCount(), t, r.tessellated.chordalError, "-", "-");
+    } catch (const GeometryError& e) {
+      std::printf("1e-06     refused: %s\n", e.what());  // measured: after 16 min and 16 GB, > 2^27 triangles
+    }
     std::fflush(stdout);
   }
   if (all && !finest && std::filesystem::exists(path)) {
