@@ -191,8 +191,7 @@ LimitPoint LimitTree::At(int i, const CellPt& z) {
   }
 }
 
-LimitPoint LimitTree::Evaluate(int f, const Vec2& uv, double* errorBound) {
-  if (errorBound) *errorBound = 0.0;
+LimitPoint LimitTree::Evaluate(int f, const Vec2& uv) {
   int i = f;
   for (;;) {
     const Cell& c = cells_[static_cast<std::size_t>(i)];
@@ -200,22 +199,11 @@ LimitPoint LimitTree::Evaluate(int f, const Vec2& uv, double* errorBound) {
       if (ToUnit(c.p[static_cast<std::size_t>(k)]) == uv) return c.c[static_cast<std::size_t>(k)];
     if (c.cc || c.tri) return Polynomial(c, uv);
     if (c.depth >= kMaxEvalDepth || !MakeChildren(i)) {
-      // The nearest corner; the limit over the cell lies in the hull of its ring.
+      // The nearest corner (the limit over the cell lies in the hull of its tiny ring).
       const Cell& d = cells_[static_cast<std::size_t>(i)];
       int best = 0;
       for (int k = 1; k < d.n; ++k)
         if ((ToUnit(d.p[static_cast<std::size_t>(k)]) - uv).squaredNorm() < (ToUnit(d.p[static_cast<std::size_t>(best)]) - uv).squaredNorm()) best = k;
-      if (errorBound) {
-        const LevelView v = View(d);
-        const Far::ConstIndexArray fv = v.T().GetFaceVertices(d.g);
-        for (int k = 0; k < fv.size(); ++k) {
-          const Far::ConstIndexArray vf = v.T().GetVertexFaces(fv[k]);
-          for (int m = 0; m < vf.size(); ++m) {
-            const Far::ConstIndexArray w = v.T().GetFaceVertices(vf[m]);
-            for (int q = 0; q < w.size(); ++q) *errorBound = std::max(*errorBound, (v.P(w[q]) - d.c[static_cast<std::size_t>(best)].position).norm());
-          }
-        }
-      }
       return d.c[static_cast<std::size_t>(best)];
     }
     const int first = cells_[static_cast<std::size_t>(i)].child;

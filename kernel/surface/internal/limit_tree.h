@@ -64,9 +64,8 @@ class LimitTree {
   LimitPoint At(int i, const CellPt& z);
   // The limit at any parameter of base face f. Exact up to rounding, except closer than
   // 2^-kMaxEvalDepth (in the face's parameters) to an irregular corner, where the corner's limit
-  // is returned; *errorBound (if given) is then the distance bound from the hull of that cell's
-  // ring, else 0.
-  LimitPoint Evaluate(int f, const Vec2& uv, double* errorBound = nullptr);
+  // is returned.
+  LimitPoint Evaluate(int f, const Vec2& uv);
 
   static bool Contains(const Cell& c, const CellPt& z);
   // The polynomial piece of a regular cell at a parameter of its base face.

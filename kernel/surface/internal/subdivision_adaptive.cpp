@@ -175,18 +175,10 @@ class Builder {
     return {0, static_cast<std::uint32_t>(e), forward ? alongSide : kOne - alongSide, 0};
   }
 
-  // The base side a point of base face f lies on and its parameter along it, or -1.
+  // The first base side a point of base face f lies on and its parameter along it, or -1.
   int BaseSide(const IPt& z, std::int32_t* along) const {
-    if (loop_) {
-      if (z[1] == 0) return *along = z[0], 0;
-      if (z[0] + z[1] == kOne) return *along = z[1], 1;
-      if (z[0] == 0) return *along = kOne - z[1], 2;
-      return -1;
-    }
-    if (z[1] == 0) return *along = z[0], 0;
-    if (z[0] == kOne) return *along = z[1], 1;
-    if (z[1] == kOne) return *along = kOne - z[0], 2;
-    if (z[0] == 0) return *along = kOne - z[1], 3;
+    for (int s = 0; s < (loop_ ? 3 : 4); ++s)
+      if (OnBaseSide(z, s, along)) return s;
     return -1;
   }
 
