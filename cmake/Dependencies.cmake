@@ -33,32 +33,16 @@ gestalt_require(ZLIB_FOUND "zlib" zlib1g-dev)
 find_package(PNG QUIET)
 gestalt_require(PNG_FOUND "libpng" libpng-dev)
 
-# Clipper 6.4 (2D booleans and offsets): Debian ships a pkg-config file, no CMake config.
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(POLYCLIPPING QUIET IMPORTED_TARGET polyclipping)
-endif()
+# Clipper, OpenVDB and OpenSubdiv need more than find_package: cmake/gestaltThirdParty.cmake
+# (shared with the installed package configuration) says why.
+include(${CMAKE_CURRENT_LIST_DIR}/gestaltThirdParty.cmake)
+gestalt_find_polyclipping()
 gestalt_require(POLYCLIPPING_FOUND "Clipper (polyclipping)" libpolyclipping-dev)
-add_library(Polyclipping::polyclipping ALIAS PkgConfig::POLYCLIPPING)
-
-# OpenVDB ships only a find module, and that module sets BUILD_SHARED_LIBS ON in our scope.
-list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
-find_package(OpenVDB QUIET)
+gestalt_find_openvdb()
 gestalt_require(OpenVDB_FOUND "OpenVDB" "libopenvdb-dev libboost-iostreams-dev")
-set(BUILD_SHARED_LIBS OFF)
-
-# Debian's OpenSubdiv config points at static libraries that are not shipped and fails
-# configure without a way to catch it: make the imported target by hand.
-find_path(OSD_INCLUDE_DIR opensubdiv/version.h)
-find_library(OSD_CPU_LIBRARY osdCPU)
-gestalt_require(OSD_INCLUDE_DIR "OpenSubdiv headers" libosd-dev)
-gestalt_require(OSD_CPU_LIBRARY "OpenSubdiv (libosdCPU)" libosd-dev)
-if(NOT TARGET OpenSubdiv::osdCPU)
-  add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
-  set_target_properties(OpenSubdiv::osdCPU PROPERTIES
-    IMPORTED_LOCATION "${OSD_CPU_LIBRARY}"
-    INTERFACE_INCLUDE_DIRECTORIES "${OSD_INCLUDE_DIR}")
-endif()
+set(BUILD_SHARED_LIBS OFF)  # gestalt's libraries are static (linked into the module with PIC)
+gestalt_find_opensubdiv()
+gestalt_require(OSD_FOUND "OpenSubdiv (headers and libosdCPU)" libosd-dev)
 
 if(GESTALT_BUILD_PYTHON)
   # pybind11's own lookup trips on the pyenv shim; FindPython with an explicit version works.

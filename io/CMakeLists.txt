@@ -23,5 +23,7 @@ add_library(gestalt_io STATIC
   csg_reader.cpp
   read_input.cpp
 )
+add_library(gestalt::io ALIAS gestalt_io)
+set_target_properties(gestalt_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(gestalt_io PUBLIC gestalt_kernel gestalt_render)
 target_link_libraries(gestalt_io PRIVATE PNG::PNG ZLIB::ZLIB draco::draco Eigen3::Eigen)

@@ -1,5 +1,6 @@
-# gestalt_kernel: the modelling kernel. Third-party libraries are PRIVATE; only Eigen is
-# PUBLIC, because Vec3 and friends are Eigen types. Sources are listed explicitly.
+# gestalt_kernel (gestalt::kernel when installed): the modelling kernel. Third-party libraries
+# are PRIVATE; only Eigen is PUBLIC, because Vec3 and friends are Eigen types. Sources are
+# listed explicitly.
 add_library(gestalt_kernel STATIC
   core/error.cpp
   core/tolerance.cpp
@@ -68,15 +69,21 @@ add_library(gestalt_kernel STATIC
   volume/voxel_grid.cpp
   volume/voxel_mesh.cpp
 )
-target_include_directories(gestalt_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(gestalt::kernel ALIAS gestalt_kernel)
+set_target_properties(gestalt_kernel PROPERTIES EXPORT_NAME kernel)
+target_include_directories(gestalt_kernel PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${GESTALT_INSTALL_INCLUDEDIR}>)
+target_compile_features(gestalt_kernel PUBLIC cxx_std_20)
 target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp and internal/subdivision_*.cpp only
 target_link_libraries(gestalt_kernel
   PUBLIC Eigen3::Eigen
   PRIVATE TBB::tbb Polyclipping::polyclipping)
 
-# The translation units that include CGAL (50-80 s each to compile here) form their own
-# library, so nothing else pays for CGAL's headers. Linked PRIVATE into the kernel.
-add_library(gestalt_kernel_cgal STATIC
+# The translation units that include CGAL (50-80 s each to compile here) are an OBJECT library
+# of their own, so nothing else pays for CGAL's headers or its -frounding-math. Their objects
+# are part of gestalt_kernel (one archive: no link cycle between installed libraries); the
+# kernel takes only CGAL's link libraries (gmp, mpfr), not its compile options.
+add_library(gestalt_kernel_cgal OBJECT
   mesh/internal/self_intersections.cpp
   csg/solid.cpp
   csg/exact_transform.cpp
@@ -90,10 +97,14 @@ add_library(gestalt_kernel_cgal STATIC
   csg/touching_boolean.cpp
   volume/internal/solid_classifier.cpp
 )
-target_link_libraries(gestalt_kernel_cgal PRIVATE gestalt_kernel CGAL::CGAL TBB::tbb)
-target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_cgal)
+target_include_directories(gestalt_kernel_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(gestalt_kernel_cgal PRIVATE Eigen3::Eigen CGAL::CGAL TBB::tbb)
+target_sources(gestalt_kernel PRIVATE $<TARGET_OBJECTS:gestalt_kernel_cgal>)
+target_link_libraries(gestalt_kernel PRIVATE $<LINK_ONLY:CGAL::CGAL>)
 
-# OpenVDB (25-37 s per translation unit here) in one file of its own library, like CGAL above.
-add_library(gestalt_kernel_vdb STATIC volume/level_set.cpp)
-target_link_libraries(gestalt_kernel_vdb PRIVATE gestalt_kernel OpenVDB::openvdb)
-target_link_libraries(gestalt_kernel PRIVATE gestalt_kernel_vdb)
+# OpenVDB (25-37 s per translation unit here) in one file of its own OBJECT library, like CGAL.
+add_library(gestalt_kernel_vdb OBJECT volume/level_set.cpp)
+target_include_directories(gestalt_kernel_vdb PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(gestalt_kernel_vdb PRIVATE Eigen3::Eigen OpenVDB::openvdb)
+target_sources(gestalt_kernel PRIVATE $<TARGET_OBJECTS:gestalt_kernel_vdb>)
+target_link_libraries(gestalt_kernel PRIVATE $<LINK_ONLY:OpenVDB::openvdb>)

@@ -15,6 +15,8 @@ add_library(gestalt_render STATIC
   zbuffer.cpp
   scene_render.cpp
 )
+add_library(gestalt::render ALIAS gestalt_render)
+set_target_properties(gestalt_render PROPERTIES EXPORT_NAME render)
 target_link_libraries(gestalt_render PUBLIC gestalt_kernel)
 # Only internal/exact_geometry.cpp includes CGAL (the vector renderer's exact predicates).
 target_link_libraries(gestalt_render PRIVATE CGAL::CGAL)

@@ -34,6 +34,14 @@ gestalt_gtest(test_hard_curve
 # The command and the main job, end to end (Debian's python3 runs pytest).
 add_test(NAME cli_tests COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE:gestalt>")
+# The C++ package from outside (tests/package): an installed tree, and add_subdirectory.
+foreach(mode IN ITEMS installed subdirectory)
+  add_test(NAME package_consumer_${mode}
+    COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DGESTALT_BUILD=${CMAKE_BINARY_DIR}
+            -DGESTALT_SOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/package/${mode}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  set_tests_properties(package_consumer_${mode} PROPERTIES TIMEOUT 900)
+endforeach()
 add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
 gestalt_gtest(test_hausdorff mesh/hausdorff_test.cpp)
 gestalt_gtest(test_procedural procedural/terrain_test.cpp procedural/lsystem_test.cpp procedural/turtle_test.cpp)
