@@ -1,10 +1,11 @@
 // Edge classification from the view (lecture 6.2.2 for the contour edges).
 //
 // Each undirected edge of the non-degenerate triangles (vertices welded by exact position) is
-// classified from its triangles: one triangle = boundary; two = silhouette when exactly one
-// of them faces the eye (edge-on counts as facing away), else crease when the angle between
-// the normals exceeds the threshold (or the faceIds differ and the triangles are not
-// coplanar); more than two = crease (non-manifold). Priority: boundary, silhouette, crease.
+// classified from its triangles and their planar facets (render/internal/mesh_view.h): one
+// triangle = boundary; two of one facet = not drawn; two of two facets = silhouette when
+// exactly one facet faces the eye (edge-on counts as facing away), else crease when the angle
+// between the facets' normals exceeds the threshold (or the faceIds differ); more than two =
+// crease (non-manifold). Priority: boundary, silhouette, crease.
 // Intersection edges come from render/internal/exact_geometry.cpp; one is culled (hidden
 // without a test) when every triangle of either object it lies on faces away, counting both
 // triangles of an object's edge when the piece runs along that edge.
@@ -17,7 +18,6 @@
 
 #include "render/internal/exact_geometry.h"
 #include "render/internal/mesh_view.h"
-#include "render/internal/predicates.h"
 
 namespace gestalt {
 namespace {
@@ -28,43 +28,6 @@ std::array<double, 6> EdgeKey(const Vec3& a, const Vec3& b) {
   const Vec3& lo = swap ? b : a;
   const Vec3& hi = swap ? a : b;
   return {lo.x() + 0.0, lo.y() + 0.0, lo.z() + 0.0, hi.x() + 0.0, hi.y() + 0.0, hi.z() + 0.0};
-}
-
-// Two neighbouring triangles count as coplanar when the fourth corner lies exactly in the
-// plane of the first triangle.
-bool Coplanar(const Mesh& m, std::uint32_t f, std::uint32_t g) {
-  const Triangle& t = m.triangles[f];
-  const Vec3& a = m.positions[t[0]];
-  const Vec3& b = m.positions[t[1]];
-  const Vec3& c = m.positions[t[2]];
-  for (std::uint32_t i : m.triangles[g])
-    if (internal::Orient3d(a, b, c, m.positions[i]) != 0) return false;
-  return true;
-}
-
-// The triangle across each edge of each triangle of a closed view (neighbour[3 f + k] across
-// corners k, k + 1 mod 3 of triangle f; kNoFace where there is none).
-std::vector<std::uint32_t> Neighbours(const internal::MeshView& v) {
-  const Mesh& m = *v.mesh;
-  std::vector<std::uint32_t> out(3 * m.triangles.size(), kNoFace);
-  auto local = [&](std::uint32_t f, const Vec3& a, const Vec3& b) {
-    const Triangle& t = m.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = m.positions[t[k]];
-      const Vec3& q = m.positions[t[(k + 1) % 3]];
-      if ((p == a && q == b) || (p == b && q == a)) return k;
-    }
-    return -1;
-  };
-  for (const internal::ViewEdge& e : v.edges) {
-    if (e.faceCount != 2) continue;
-    const Vec3& a = m.positions[e.a];
-    const Vec3& b = m.positions[e.b];
-    const int kf = local(e.faces[0], a, b), kg = local(e.faces[1], a, b);
-    if (kf >= 0) out[3 * e.faces[0] + kf] = e.faces[1];
-    if (kg >= 0) out[3 * e.faces[1] + kg] = e.faces[0];
-  }
-  return out;
 }
 
 // The edge k of triangle f that both points lie on within rounding (1e-12 of its length), or
@@ -113,6 +76,8 @@ std::vector<FeatureEdge> ClassifyEdges(const std::vector<MeshView>& views, const
       if (e.faceCount == 1) {
         if (!options.boundaries) continue;
         c = EdgeClass::kBoundary;
+      } else if (e.faceCount == 2 && e.consistent && v.facet[f] == v.facet[g]) {
+        continue;  // inside a planar facet
       } else if (e.faceCount == 2 && options.silhouettes && e.consistent && (v.facing[f] > 0) != (v.facing[g] > 0)) {
         c = EdgeClass::kSilhouette;
       } else {
@@ -122,7 +87,7 @@ std::vector<FeatureEdge> ClassifyEdges(const std::vector<MeshView>& views, const
           const Vec3& nf = v.normals[f];
           const Vec3& ng = v.normals[g];
           crease = nf.dot(ng) < cosCrease * nf.norm() * ng.norm();
-          if (!crease && ids && mesh.faceIds[f] != mesh.faceIds[g]) crease = !Coplanar(mesh, f, g);
+          if (!crease && ids) crease = mesh.faceIds[f] != mesh.faceIds[g];  // of two facets here
         }
         if (!crease) continue;
         c = EdgeClass::kCrease;
@@ -146,7 +111,6 @@ std::vector<FeatureEdge> ClassifyEdges(const std::vector<MeshView>& views, const
     // is exempt from hiding by it, and the other, facing away, occludes nothing).
     std::map<std::array<double, 6>, std::size_t> drawn;  // own edges of the objects, by end points
     for (std::size_t i = 0; i < out.size(); ++i) drawn.emplace(EdgeKey(out[i].a, out[i].b), i);
-    std::vector<std::vector<std::uint32_t>> neighbours(views.size());
     Vec3 p0, p1;  // the current piece
     auto onFacing = [&](std::uint32_t object, std::uint32_t& face, int edge) {
       const MeshView& v = views[object];
@@ -154,8 +118,7 @@ std::vector<FeatureEdge> ClassifyEdges(const std::vector<MeshView>& views, const
       if (v.facing[face] > 0) return true;
       if (edge < 0) edge = NearEdge(*v.mesh, face, p0, p1);
       if (edge < 0) return false;
-      if (neighbours[object].empty()) neighbours[object] = Neighbours(v);
-      const std::uint32_t g = neighbours[object][3 * face + edge];
+      const std::uint32_t g = v.across[3 * face + edge];
       if (g == kNoFace || v.facing[g] <= 0) return false;
       face = g;
       return true;

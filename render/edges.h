@@ -5,8 +5,9 @@
 // from the view direction), boundary edges (of exactly one triangle), creases (dihedral angle
 // above a threshold, or between different faceIds) and the intersection curves where the
 // surfaces of two objects cross (a piece that is exactly one of the objects' own drawn edges
-// is drawn once, as that edge). An edge between coplanar neighbours is never drawn, so a
-// flat region made of several triangles shows only its outline.
+// is drawn once, as that edge). Facing and normals are those of the planar facets (coplanar
+// neighbours within rounding, render/internal/mesh_view.h), and an edge inside a facet is
+// never drawn: a flat polygon shows only its outline however it is split into triangles.
 #pragma once
 
 #include <cstdint>

@@ -7,11 +7,14 @@
 // "deeper than its plane at the same pixel". An edge is parametrized by mu in [0, 1] along its
 // clipped screen segment.
 //
-// For an edge s and a candidate triangle T (not one of s's own triangles):
-//   1. the part of s behind T's plane (6.2.1, sub-problem 1). The signs at the end points are
-//      exact: orient3d of the world points against T's corners, compared with the side the
-//      eye is on (T's facing). An edge lying in T's plane is therefore never behind it, and an
-//      end point shared with T is exactly on it. The crossing parameter, needed only when the
+// For an edge s and a candidate triangle T (not on one of s's own planar facets, which
+// contain s: render/internal/mesh_view.h):
+//   1. the part of s behind T's plane (6.2.1, sub-problem 1), the plane of T's facet, i.e. of
+//      its seed triangle (a sliver's own plane is rounding noise). The signs at the end points
+//      are exact: orient3d of the world points against the seed's corners, compared with the
+//      side the eye is on (the facet's facing). An edge lying in the seed's plane is therefore
+//      never behind it, and an end point on it within rounding is behind only by a piece of
+//      rounding size (dropped with minPiece). The crossing parameter, needed only when the
 //      signs differ strictly, comes from the screen-space depths.
 //   2. the part of s inside T's projection (sub-problem 2): the intersection of the three
 //      closed half-planes of T's edges, each sign again exact (orient2d on the projected
@@ -101,6 +104,8 @@ bool ClipSegment(const Vec4& a, const Vec4& b, double& t0, double& t1) {
 struct Occluder {
   std::uint32_t object;
   std::uint32_t face;
+  std::uint32_t facet;    // planar facet of the view (render/internal/mesh_view.h)
+  std::uint32_t seed;     // the facet's seed triangle: its plane decides "behind"
   int count;              // 3, or 4 after near-plane clipping
   Vec2 p[4];              // convex, counter-clockwise in (x, y) as stored
   Vec3 plane;             // screen depth = plane.x() * x + plane.y() * y + plane.z()
@@ -157,6 +162,8 @@ void AddOccluders(std::uint32_t object, const internal::MeshView& view, const Sc
       Occluder o;
       o.object = object;
       o.face = f;
+      o.facet = view.facet[f];
+      o.seed = view.facetSeed[o.facet];
       Vec3 s[4];
       if (front[t[0]] && front[t[1]] && front[t[2]]) {
         o.count = 3;
@@ -202,8 +209,9 @@ void AddOccluders(std::uint32_t object, const internal::MeshView& view, const Sc
 // w0, w1: the world points of the segment's ends (for the exact side tests).
 bool Covered(const Occluder& o, const Mesh& mesh, const Vec3& w0, const Vec3& w1, const Vec3& s0, const Vec3& s1,
              double& lo, double& hi) {
-  // 1. Behind the plane. side * eyeSide < 0 means behind.
-  const Triangle& t = mesh.triangles[o.face];
+  // 1. Behind the plane (of the facet: a sliver's own plane is rounding noise). side * eyeSide
+  // < 0 means behind.
+  const Triangle& t = mesh.triangles[o.seed];
   const Vec3& a = mesh.positions[t[0]];
   const Vec3& b = mesh.positions[t[1]];
   const Vec3& c = mesh.positions[t[2]];
@@ -309,6 +317,9 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
   const std::vector<Occluder>& occ = scene.occluders;
   raster.Fill(occ.size(), [&](std::size_t i) { return std::span<const Vec2>(occ[i].p, occ[i].count); });
 
+  auto facetOf = [&](std::uint32_t object, std::uint32_t face) {
+    return face == kNoFace ? internal::kNoFacet : scene.views[object].facet[face];
+  };
   // One edge against its candidates: `stamp` marks the occluders already tried for edge wi,
   // `hidden` is scratch; the pieces go to `dst`.
   auto testEdge = [&](std::uint32_t wi, std::vector<std::uint32_t>& stamp, internal::IntervalSet& hidden,
@@ -330,8 +341,9 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
       const Occluder& o = occ[k];
       if (o.zmin > zmax) return;
       if ((o.box.second.array() < bmin.array()).any() || (o.box.first.array() > bmax.array()).any()) return;
-      if ((o.face == e.faces[0] && o.object == e.faceObjects[0]) || (o.face == e.faces[1] && o.object == e.faceObjects[1]))
-        return;  // never hidden by its own triangles
+      if ((o.object == e.faceObjects[0] && o.facet == facetOf(e.faceObjects[0], e.faces[0])) ||
+          (o.object == e.faceObjects[1] && o.facet == facetOf(e.faceObjects[1], e.faces[1])))
+        return;  // never hidden by its own facets
       double a, b;
       if (!Covered(o, *objects[o.object], w.w0, w.w1, w.s0, w.s1, a, b) || b - a <= minPiece) return;
       hidden.Insert(a, b);

@@ -161,6 +161,8 @@ gestalt_gtest(test_render_scene
   render/scene_view_test.cpp
   render/wheel_lines_test.cpp
   render/fused_spheres_lines_test.cpp
+  render/csg_part_lines_test.cpp
+  render/facet_retriangulation_test.cpp
 )
 gestalt_gtest(test_shape2d
   shape2d/shape2d_test.cpp

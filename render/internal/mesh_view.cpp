@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "kernel/core/bbox.h"
 #include "render/internal/parallel.h"
 #include "render/internal/predicates.h"
 
@@ -34,6 +35,56 @@ struct PositionHash {
     return static_cast<std::size_t>(h);
   }
 };
+
+// Planar facets (see mesh_view.h): seeds in order of decreasing area, each grown across the
+// `across` edges over the triangles whose corners all lie within kPlanarRelative of the seed's
+// plane; then every triangle takes its seed's normal and facing.
+void GrowFacets(MeshView& v) {
+  const Mesh& mesh = *v.mesh;
+  const std::size_t nf = mesh.triangles.size();
+  BBox box;
+  for (const Vec3& p : mesh.positions) box.Add(p);
+  const double eps = box.Empty() ? 0.0 : kPlanarRelative * (box.max - box.min).norm();
+  std::vector<std::uint32_t> order;
+  order.reserve(nf);
+  for (std::uint32_t f = 0; f < nf; ++f)
+    if (!v.degenerate[f]) order.push_back(f);
+  std::vector<double> area2(nf);
+  for (std::uint32_t f : order) area2[f] = v.normals[f].squaredNorm();
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return area2[x] > area2[y]; });
+  v.facet.assign(nf, kNoFacet);
+  v.facetSeed.clear();
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t seed : order) {
+    if (v.facet[seed] != kNoFacet) continue;
+    const auto id = static_cast<std::uint32_t>(v.facetSeed.size());
+    v.facetSeed.push_back(seed);
+    v.facet[seed] = id;
+    const Vec3 n = v.normals[seed].normalized();
+    const Vec3 origin = mesh.positions[mesh.triangles[seed][0]];
+    auto inPlane = [&](std::uint32_t f) {
+      for (std::uint32_t i : mesh.triangles[f])
+        if (std::abs(n.dot(mesh.positions[i] - origin)) > eps) return false;
+      return true;
+    };
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::uint32_t f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t g = v.across[3 * f + k];
+        if (g == kNoFace || v.facet[g] != kNoFacet || v.degenerate[g] || !inPlane(g)) continue;
+        v.facet[g] = id;
+        stack.push_back(g);
+      }
+    }
+  }
+  for (std::uint32_t f : order) {
+    const std::uint32_t seed = v.facetSeed[v.facet[f]];
+    v.normals[f] = v.normals[seed];
+    v.facing[f] = v.facing[seed];
+  }
+}
 
 }  // namespace
 
@@ -105,6 +156,7 @@ MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
     std::uint32_t face;
     std::uint32_t a, b;  // original indices, in the triangle's direction
     bool forward;        // canon(a) < canon(b)
+    std::uint8_t k;      // the edge from corner k to k + 1 of the triangle
   };
   // Grouped by the smaller canonical end (counting sort), then by (larger end, face) inside
   // each group: the order of sorting by (key, face) with key = (min, max), in linear time.
@@ -124,7 +176,8 @@ MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t a = t[k], b = t[(k + 1) % 3];
         const std::uint32_t ca = canon[a], cb = canon[b];
-        half[fill[std::min(ca, cb)]++] = {std::min(ca, cb), std::max(ca, cb), static_cast<std::uint32_t>(f), a, b, ca < cb};
+        half[fill[std::min(ca, cb)]++] = {std::min(ca, cb), std::max(ca, cb), static_cast<std::uint32_t>(f), a, b, ca < cb,
+                                          static_cast<std::uint8_t>(k)};
       }
     }
   }
@@ -135,6 +188,7 @@ MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
   const std::size_t chunks = (nv + kBuckets - 1) / kBuckets;
   std::vector<std::vector<ViewEdge>> edges(chunks);
   std::vector<std::uint8_t> closed(chunks, 1);
+  v.across.assign(3 * nf, kNoFace);
   ParallelChunks(nv, kBuckets, ThreadsFor(nv, kBuckets, 0), [&](unsigned, std::size_t chunk, std::size_t begin, std::size_t end) {
     std::vector<ViewEdge>& out = edges[chunk];
     out.reserve((start[end] - start[begin]) / 2 + 1);
@@ -157,7 +211,12 @@ MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
         e.faces[0] = i->face;
         e.faces[1] = j - i > 1 ? (i + 1)->face : i->face;
         e.consistent = j - i == 2 && i->forward != (i + 1)->forward;
-        if (!(e.faceCount == 2 && e.consistent)) closed[chunk] = 0;
+        if (!(e.faceCount == 2 && e.consistent)) {
+          closed[chunk] = 0;
+        } else {  // each slot belongs to one half-edge: no two chunks write the same one
+          v.across[3 * i->face + i->k] = (i + 1)->face;
+          v.across[3 * (i + 1)->face + (i + 1)->k] = i->face;
+        }
         out.push_back(e);
         i = j;
       }
@@ -169,6 +228,7 @@ MeshView ViewMesh(const Mesh& mesh, const Camera& camera) {
     v.edges.insert(v.edges.end(), edges[c].begin(), edges[c].end());
     v.closed = v.closed && closed[c];
   }
+  GrowFacets(v);
   if (v.closed) {
     const Mat4 clipFromWorld = camera.ClipFromWorld().Matrix();
     v.cullBackFaces = true;
