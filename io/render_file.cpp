@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <string>
 #include <sstream>
 
 #include "io/png_writer.h"
 #include "io/svg_writer.h"
 #include "kernel/core/error.h"
 #include "render/framing.h"
+#include "render/heightfield.h"
 #include "render/hidden_line.h"
 #include "render/painter.h"
 #include "render/raster_lines.h"
@@ -79,7 +82,8 @@ RenderStyle ParseRenderStyle(const std::string& text) {
   if (text == "hidden-dashed") return RenderStyle::kHiddenDashed;
   if (text == "painter") return RenderStyle::kPainter;
   if (text == "shaded") return RenderStyle::kShaded;
-  throw InvalidInput("unknown render style '" + text + "' (hidden-line, hidden-dashed, painter, shaded)");
+  if (text == "silhouette") return RenderStyle::kSilhouette;
+  throw InvalidInput("unknown render style '" + text + "' (hidden-line, hidden-dashed, painter, shaded, silhouette)");
 }
 
 const char* Name(RenderStyle style) {
@@ -88,6 +92,7 @@ const char* Name(RenderStyle style) {
     case RenderStyle::kHiddenDashed: return "hidden-dashed";
     case RenderStyle::kPainter: return "painter";
     case RenderStyle::kShaded: return "shaded";
+    case RenderStyle::kSilhouette: return "silhouette";
   }
   return "hidden-dashed";
 }
@@ -109,6 +114,13 @@ Drawing DrawingFor(const std::vector<const Mesh*>& objects, const Camera& camera
       return HiddenLineDrawing(objects, camera, lines);
     case RenderStyle::kPainter:
       return Paint(objects, camera).drawing;
+    case RenderStyle::kSilhouette: {
+      if (objects.size() != 1) throw InvalidInput("render: the silhouette style draws one height field, got " +
+                                                  std::to_string(objects.size()) + " meshes");
+      // The curves run across the view: y = const when the eye looks mostly along y.
+      const bool alongX = std::abs(options.towardEye.y()) >= std::abs(options.towardEye.x());
+      return DrawHeightField(HeightField::FromMesh(*objects[0]), camera, {.alongX = alongX});
+    }
     case RenderStyle::kShaded:
       break;
   }

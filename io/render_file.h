@@ -18,8 +18,10 @@ enum class RenderStyle {
   kHiddenDashed,  // visible edges, hidden ones dashed
   kPainter,       // filled flat-shaded polygons back to front (6.3.1)
   kShaded,        // z-buffer with Phong shading (6.3, 7.3)
+  kSilhouette,    // a height field's curves, front to back (6.3.2; one mesh on an x-y grid)
 };
-// "hidden-line", "hidden-dashed", "painter", "shaded"; throws InvalidInput otherwise.
+// "hidden-line", "hidden-dashed", "painter", "shaded", "silhouette"; throws InvalidInput
+// otherwise.
 RenderStyle ParseRenderStyle(const std::string& text);
 const char* Name(RenderStyle style);
 

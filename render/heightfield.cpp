@@ -1,6 +1,11 @@
 // The silhouette algorithm (lecture 6.3.2), with the contour kept per horizon column.
 //
-// Curves are drawn front to back (by the camera depth of their middle). Two arrays hold the
+// Curves are drawn front to back by grid row, as the algorithm requires: the row nearest the
+// eye along the axis across the curves first (for a parallel view the side the view direction
+// comes from; for a perspective one by the distance of the row from the eye's coordinate). An
+// order by the depth of each curve's middle sample, as before, put a steep ridge's top row
+// ahead of the rows on its front slope, whose curves then lay inside the contour and were
+// marked hidden. Two arrays hold the
 // contour of everything drawn so far: upper[c] the smallest and lower[c] the largest pixel y
 // (y down) at column x = c / columnsPerPixel (the lecture's j_max / j_min). A new curve is cut
 // at the columns; on each piece the horizon is taken as linear between its two columns, so a
@@ -13,8 +18,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 #include "kernel/core/error.h"
+#include "render/internal/mesh_view.h"
 
 namespace gestalt {
 namespace {
@@ -55,6 +62,58 @@ HeightField HeightField::Sample(const std::function<double(double, double)>& f, 
   return h;
 }
 
+namespace {
+
+// The evenly spaced values that `values` cluster at (within `tol`): their first and last and
+// count, or false when they are not evenly spaced.
+bool EvenGrid(std::vector<double> values, double tol, double& lo, double& hi, int& count) {
+  std::sort(values.begin(), values.end());
+  std::vector<double> centres{values.front()};
+  for (double v : values)
+    if (v - centres.back() > tol) centres.push_back(v);
+  lo = centres.front();
+  hi = centres.back();
+  count = static_cast<int>(centres.size());
+  if (count < 2) return false;
+  const double step = (hi - lo) / (count - 1);
+  for (int i = 0; i < count; ++i)
+    if (std::abs(centres[i] - (lo + i * step)) > tol) return false;
+  return true;
+}
+
+}  // namespace
+
+HeightField HeightField::FromMesh(const Mesh& mesh) {
+  mesh.CheckIndices("HeightField::FromMesh");
+  if (mesh.positions.empty()) throw InvalidInput("HeightField::FromMesh: the mesh has no vertices");
+  std::vector<double> xs, ys;
+  for (const Vec3& p : mesh.positions) {
+    if (!p.allFinite()) throw InvalidInput("HeightField::FromMesh: a vertex is not finite");
+    xs.push_back(p.x());
+    ys.push_back(p.y());
+  }
+  const auto [xmin, xmax] = std::minmax_element(xs.begin(), xs.end());
+  const auto [ymin, ymax] = std::minmax_element(ys.begin(), ys.end());
+  const double tol = 1e-9 * std::max({*xmax - *xmin, *ymax - *ymin, 1e-300});
+  HeightField h;
+  const std::string what = "HeightField::FromMesh: not a height field on a regular x-y grid: ";
+  if (!EvenGrid(xs, tol, h.x0, h.x1, h.nx)) throw InvalidInput(what + "the vertices' x values are not evenly spaced");
+  if (!EvenGrid(ys, tol, h.y0, h.y1, h.ny)) throw InvalidInput(what + "the vertices' y values are not evenly spaced");
+  if (double(h.nx) * h.ny > double(mesh.positions.size()))
+    throw InvalidInput(what + std::to_string(h.nx) + " x " + std::to_string(h.ny) + " grid points but only " +
+                       std::to_string(mesh.positions.size()) + " vertices");
+  h.z.assign(static_cast<std::size_t>(h.nx) * h.ny, -kNone);
+  for (const Vec3& p : mesh.positions) {
+    const int i = static_cast<int>(std::lround((p.x() - h.x0) / (h.x1 - h.x0) * (h.nx - 1)));
+    const int j = static_cast<int>(std::lround((p.y() - h.y0) / (h.y1 - h.y0) * (h.ny - 1)));
+    double& z = h.z[static_cast<std::size_t>(j) * h.nx + i];
+    z = std::max(z, p.z());
+  }
+  const auto empty = std::count(h.z.begin(), h.z.end(), -kNone);
+  if (empty > 0) throw InvalidInput(what + std::to_string(empty) + " grid points carry no vertex");
+  return h;
+}
+
 Drawing DrawHeightField(const HeightField& field, const Camera& camera, const HeightFieldOptions& options) {
   if (field.nx < 2 || field.ny < 2 || field.z.size() != static_cast<std::size_t>(field.nx) * field.ny)
     throw InvalidInput("DrawHeightField: the field needs nx, ny >= 2 and nx * ny values");
@@ -76,11 +135,20 @@ Drawing DrawHeightField(const HeightField& field, const Camera& camera, const He
     const int i = options.alongX ? k : curve, j = options.alongX ? curve : k;
     return Vec3(field.X(i), field.Y(j), field.At(i, j));
   };
-  std::vector<double> depth(curves);
-  for (int c = 0; c < curves; ++c) depth[c] = camera.CameraDepth(world(c, samples / 2));
+  // Front to back by row: the key grows away from the eye along the axis across the curves.
+  const int across = options.alongX ? 1 : 0;
+  auto rowCoordinate = [&](int c) { return options.alongX ? field.Y(c) : field.X(c); };
+  std::vector<double> key(curves);
+  for (int c = 0; c < curves; ++c) {
+    if (camera.IsPerspective()) {
+      key[c] = std::abs(rowCoordinate(c) - camera.Eye()[across]);
+    } else {  // the direction the projection collapses (oblique views too)
+      key[c] = -internal::EyeOf(camera).towardEye[across] * rowCoordinate(c);
+    }
+  }
   std::vector<int> order(curves);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] < depth[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
 
   Builder out{d};
   std::vector<Vec2> pts(samples);

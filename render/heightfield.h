@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "kernel/mesh/mesh.h"
 #include "render/camera.h"
 #include "render/drawing.h"
 
@@ -24,6 +25,11 @@ struct HeightField {
   // Samples f on the grid; throws InvalidInput for fewer than 2 samples per axis.
   static HeightField Sample(const std::function<double(double, double)>& f, double x0, double x1, double y0,
                             double y1, int nx, int ny);
+  // The height field whose grid a mesh's vertices lie on (as `gestalt terrain` writes one):
+  // their distinct x and y values (within 1e-9 of the extent) must be evenly spaced and every
+  // grid point must carry a vertex; z is the highest vertex there (the top of a closed block).
+  // Throws InvalidInput naming what does not fit.
+  static HeightField FromMesh(const Mesh& mesh);
 };
 
 struct HeightFieldOptions {

@@ -38,3 +38,25 @@ def test_read_png_gives_what_render_wrote(tmp_path):
     assert img[24, 32, :3].max() < 255 and img[24, 32, 3] == 255
     with pytest.raises(gestalt.ParseError, match="nothing.png"):
         gestalt.read_png(tmp_path / "nothing.png")
+
+
+def test_render_silhouette_of_a_tilted_plane_shows_every_curve_whole(tmp_path):
+    # Given the plane z = 0.2 x sampled on a 9 x 7 grid, seen from the front and above, when
+    # drawn with style="silhouette", then nothing hides anything: 7 curves y = const, each one
+    # polyline from x = 0 to x = 8, and no hidden line.
+    xs, ys = np.meshgrid(np.arange(9.0), np.arange(7.0))
+    positions = np.stack([xs.ravel(), ys.ravel(), 0.2 * xs.ravel()], axis=1)
+    tris = []
+    for j in range(6):
+        for i in range(8):
+            v = 9 * j + i
+            tris += [(v, v + 1, v + 10), (v, v + 10, v + 9)]
+    mesh = gestalt.Mesh(positions, np.array(tris))
+    path = tmp_path / "plane.svg"
+    gestalt.render(mesh, str(path), view="0,-1,1", style="silhouette", size=(400, 300))
+    text = path.read_text()
+    assert 'class="hidden' not in text
+    paths = [line for line in text.splitlines() if 'class="visible curve"' in line]
+    assert sum(p.count("M") for p in paths) == 7
+    with pytest.raises(gestalt.InvalidInput, match="one height field"):
+        gestalt.render([mesh, mesh], str(path), style="silhouette")

@@ -159,6 +159,24 @@ def test_render_writes_every_style(cube, tmp_path, style, ext):
         assert data[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_render_silhouette_draws_a_terrain_and_refuses_other_meshes(tmp_path):
+    # Given a terrain from `gestalt terrain` (a 33 x 33 grid at level 5), when drawn with the
+    # silhouette algorithm from the front, then every one of the 33 curves y = const shows
+    # (the front one whole) and nothing is drawn hidden; a mesh off any grid is refused.
+    mesh = tmp_path / "terrain.obj"
+    assert run("terrain", "-o", str(mesh), "--size", "10", "--tolerance", "0.2", "--seed", "3").returncode == 0
+    out = tmp_path / "terrain.svg"
+    r = run("render", str(mesh), "-o", str(out), "--style", "silhouette", "--view", "0.2,-1,0.7")
+    assert r.returncode == 0, r.stderr
+    text = out.read_text()
+    assert 'class="visible curve"' in text and 'class="hidden' not in text
+    assert text.count("M") >= 33
+    assert run("render", str(mesh), "-o", str(tmp_path / "t.png"), "--style", "silhouette").returncode == 0
+    bent = tmp_path / "bent.off"
+    bent.write_text("OFF\n4 2 0\n0 0 0\n1 0 0\n3 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n")
+    assert "evenly spaced" in one_line_error(run("render", str(bent), "-o", str(tmp_path / "b.svg"), "--style", "silhouette"))
+
+
 def test_render_refuses_bad_arguments(cube, tmp_path):
     assert "--size" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--size", "0x5"))
     assert "style" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--style", "fancy"))
