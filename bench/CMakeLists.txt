@@ -33,3 +33,6 @@ target_link_libraries(bench_procedural PRIVATE gestalt_kernel)
 # Volumes: octree per depth (nodes, bounds, time), level-set round trip and offsets per voxel size.
 add_executable(bench_volume volume_bench.cpp)
 target_link_libraries(bench_volume PRIVATE gestalt_kernel)
+# Polygon triangulation of the fast boolean engine: triangles per second per loop size.
+add_executable(bench_polygon_triangulation polygon_triangulation_bench.cpp)
+target_link_libraries(bench_polygon_triangulation PRIVATE gestalt_kernel)

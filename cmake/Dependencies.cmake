@@ -25,6 +25,20 @@ gestalt_require(OpenMesh_FOUND "OpenMesh" libopenmesh-dev)
 find_package(draco CONFIG QUIET)
 gestalt_require(draco_FOUND "Draco" libdraco-dev)
 
+# GMP with its C++ classes (exact rationals outside CGAL): no CMake config is shipped.
+find_path(GMPXX_INCLUDE_DIR gmpxx.h)
+find_library(GMP_LIBRARY gmp)
+find_library(GMPXX_LIBRARY gmpxx)
+gestalt_require(GMPXX_INCLUDE_DIR "GMP's C++ header gmpxx.h" libgmp-dev)
+gestalt_require(GMP_LIBRARY "GMP" libgmp-dev)
+gestalt_require(GMPXX_LIBRARY "GMP's C++ library" libgmp-dev)
+if(NOT TARGET Gmp::gmpxx)
+  add_library(Gmp::gmpxx INTERFACE IMPORTED)
+  set_target_properties(Gmp::gmpxx PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${GMPXX_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${GMPXX_LIBRARY};${GMP_LIBRARY}")
+endif()
+
 # zlib (3MF's ZIP archives): CMake's FindZLIB module gives ZLIB::ZLIB.
 find_package(ZLIB QUIET)
 gestalt_require(ZLIB_FOUND "zlib" zlib1g-dev)

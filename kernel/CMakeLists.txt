@@ -37,6 +37,11 @@ add_library(gestalt_kernel STATIC
   mesh/internal/topology.cpp
   csg/csg_tree.cpp
   csg/rounding_repair.cpp
+  csg/fast/ear_clip.cpp
+  csg/fast/hole_bridge.cpp
+  csg/fast/loop_normalize.cpp
+  csg/fast/orient2d.cpp
+  csg/fast/polygon_triangulation.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
   surface/bezier_surface.cpp
@@ -77,7 +82,7 @@ target_compile_features(gestalt_kernel PUBLIC cxx_std_20)
 target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp and internal/subdivision_*.cpp only
 target_link_libraries(gestalt_kernel
   PUBLIC Eigen3::Eigen
-  PRIVATE TBB::tbb Polyclipping::polyclipping)
+  PRIVATE TBB::tbb Polyclipping::polyclipping Gmp::gmpxx)  # GMP: csg/fast/orient2d.cpp's rare exact path
 
 # The translation units that include CGAL (50-80 s each to compile here) are an OBJECT library
 # of their own, so nothing else pays for CGAL's headers or its -frounding-math. Their objects

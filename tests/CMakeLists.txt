@@ -157,6 +157,8 @@ gestalt_gtest(test_csg
   hard/csg_bad_input_test.cpp
   hard/csg_rounding_test.cpp
 )
+# The fast boolean engine's parts (kernel/csg/fast), apart from test_csg's CGAL-heavy cases.
+gestalt_gtest(test_csg_fast csg/polygon_triangulation_test.cpp)
 gestalt_gtest(test_render_scene
   render/scene_view_test.cpp
   render/wheel_lines_test.cpp
