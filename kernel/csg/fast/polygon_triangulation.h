@@ -18,18 +18,20 @@ namespace gestalt::internal {
 // intersection points: loops may be epsilon-invalid — slightly self-crossing, collinear runs,
 // coincident positions with distinct indices, zero-area slivers).
 //
-// Combinatorial guarantee, for any finite input: every output triangle has three distinct
-// indices, all taken from the loops, and no directed edge occurs twice in the output. A loop
-// edge a->b whose reverse b->a is not also a loop edge is an edge of exactly one output
-// triangle, traversed a->b; a loop edge whose reverse is a loop edge too appears in the output
-// together with its reverse or not at all; every other output edge appears together with its
-// reverse. So the pieces of all faces glue into a closed 2-manifold by indices. What gives no
-// triangle: a loop of 2 vertices, a spike a, b, a inside a loop, repeats a, a of one index
-// (their edges cancel or are not edges). Each connected region of V loop vertices (counted
-// once per loop they appear in) and H holes gives V + 2H - 2 triangles; a hole sharing a
-// vertex index with its outer is joined there and counts as no hole.
-// (A directed edge repeated in the input — two loops overlapping along it in the same
-// direction — cannot satisfy this; the output then repeats it.)
+// Combinatorial guarantee, for any finite positions: every output triangle has three distinct
+// indices, all taken from the loops; a loop edge a->b whose reverse b->a is not also a loop
+// edge is an edge of exactly one output triangle, traversed a->b; a loop edge whose reverse is
+// a loop edge too (a slit, a spike a, b, a, a 2-vertex loop, loops touching along an edge)
+// cancels with it: the pair appears in the output together or not at all; every other output
+// edge appears together with its reverse; no directed edge occurs twice. So the pieces of all
+// faces glue into a closed 2-manifold by indices. Triangle count: V + 2H - 2 per region of V
+// loop vertices and H holes (each lobe of a loop touching itself is a region; a hole sharing
+// a vertex index with its outer is joined there and counts as no hole).
+// This holds for every index pattern that disjoint regions produce (loops touching at
+// vertices, sharing indices, slits, nesting), whatever the positions. An index pattern no set
+// of regions produces (a directed edge in two loops; a loop whose every chord is an edge of
+// another loop) may admit no such triangulation at all; the output then still has the loops'
+// boundary chain exactly, but may repeat an edge.
 //
 // Geometric guarantee, when the loops are simple, pairwise disjoint, holes inside outers and
 // features well above `epsilon` apart: every triangle has positive area seen from `normal`
