@@ -25,20 +25,6 @@ gestalt_require(OpenMesh_FOUND "OpenMesh" libopenmesh-dev)
 find_package(draco CONFIG QUIET)
 gestalt_require(draco_FOUND "Draco" libdraco-dev)
 
-# GMP with its C++ classes (exact rationals outside CGAL): no CMake config is shipped.
-find_path(GMPXX_INCLUDE_DIR gmpxx.h)
-find_library(GMP_LIBRARY gmp)
-find_library(GMPXX_LIBRARY gmpxx)
-gestalt_require(GMPXX_INCLUDE_DIR "GMP's C++ header gmpxx.h" libgmp-dev)
-gestalt_require(GMP_LIBRARY "GMP" libgmp-dev)
-gestalt_require(GMPXX_LIBRARY "GMP's C++ library" libgmp-dev)
-if(NOT TARGET Gmp::gmpxx)
-  add_library(Gmp::gmpxx INTERFACE IMPORTED)
-  set_target_properties(Gmp::gmpxx PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES "${GMPXX_INCLUDE_DIR}"
-    INTERFACE_LINK_LIBRARIES "${GMPXX_LIBRARY};${GMP_LIBRARY}")
-endif()
-
 # zlib (3MF's ZIP archives): CMake's FindZLIB module gives ZLIB::ZLIB.
 find_package(ZLIB QUIET)
 gestalt_require(ZLIB_FOUND "zlib" zlib1g-dev)
@@ -47,9 +33,11 @@ gestalt_require(ZLIB_FOUND "zlib" zlib1g-dev)
 find_package(PNG QUIET)
 gestalt_require(PNG_FOUND "libpng" libpng-dev)
 
-# Clipper, OpenVDB and OpenSubdiv need more than find_package: cmake/gestaltThirdParty.cmake
-# (shared with the installed package configuration) says why.
+# Clipper, OpenVDB, OpenSubdiv and GMP's C++ classes need more than find_package:
+# cmake/gestaltThirdParty.cmake (shared with the installed package configuration) says why.
 include(${CMAKE_CURRENT_LIST_DIR}/gestaltThirdParty.cmake)
+gestalt_find_gmpxx()
+gestalt_require(GMPXX_FOUND "GMP with gmpxx.h and libgmpxx" libgmp-dev)
 gestalt_find_polyclipping()
 gestalt_require(POLYCLIPPING_FOUND "Clipper (polyclipping)" libpolyclipping-dev)
 gestalt_find_openvdb()

@@ -50,3 +50,21 @@ macro(gestalt_find_opensubdiv)
     endif()
   endif()
 endmacro()
+
+# -> GMPXX_FOUND. GMP's C++ classes (exact rationals outside CGAL: kernel/csg/fast/orient2d.cpp)
+# ship no CMake config: Gmp::gmpxx is made by hand.
+macro(gestalt_find_gmpxx)
+  find_path(GMPXX_INCLUDE_DIR gmpxx.h)
+  find_library(GMP_LIBRARY gmp)
+  find_library(GMPXX_LIBRARY gmpxx)
+  set(GMPXX_FOUND FALSE)
+  if(GMPXX_INCLUDE_DIR AND GMP_LIBRARY AND GMPXX_LIBRARY)
+    set(GMPXX_FOUND TRUE)
+    if(NOT TARGET Gmp::gmpxx)
+      add_library(Gmp::gmpxx INTERFACE IMPORTED)
+      set_target_properties(Gmp::gmpxx PROPERTIES
+        INTERFACE_INCLUDE_DIRECTORIES "${GMPXX_INCLUDE_DIR}"
+        INTERFACE_LINK_LIBRARIES "${GMPXX_LIBRARY};${GMP_LIBRARY}")
+    endif()
+  endif()
+endmacro()
