@@ -9,6 +9,7 @@
 #include "io/internal/mesh_formats.h"
 #include "io/internal/number_text.h"
 #include "kernel/core/error.h"
+#include "kernel/mesh/crease_normals.h"
 
 namespace gestalt {
 namespace {
@@ -40,7 +41,13 @@ void CheckWritable(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& 
   }
 }
 
-void Write(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, internal::ByteSink& out) {
+void Write(const Mesh& input, MeshFormat format, const MeshWriteOptions& options, internal::ByteSink& out) {
+  // glTF and Draco carry one normal per vertex for viewers to shade with: vertices are split
+  // where the surface has a crease (kernel/mesh/crease_normals.h), so a cap does not shade
+  // like a dome with its rim's wall normals.
+  const bool shaded = format == MeshFormat::kGltf || format == MeshFormat::kGlb || format == MeshFormat::kDraco;
+  const Mesh split = shaded && !input.normals.empty() ? SplitAtCreases(input) : Mesh();
+  const Mesh& mesh = shaded && !input.normals.empty() ? split : input;
   switch (format) {
     case MeshFormat::kStl: internal::WriteStl(mesh, options.binary, out); break;
     case MeshFormat::kObj: internal::WriteObj(mesh, out); break;

@@ -10,7 +10,10 @@
 // refused). Text formats write the shortest decimal that reads back to the same double, so
 // their round trips are exact too; so is 3MF's (zipped XML, millimetres). glTF stores float32 (rounded like binary STL) and carries
 // normals. Draco quantizes positions (MeshWriteOptions) and reorders
-// vertices and triangles; it carries normals too. README.md says what each format keeps.
+// vertices and triangles; it carries normals too. A mesh with normals is written to glTF and
+// Draco with its vertices split at creases (kernel/mesh/crease_normals.h: a vertex whose
+// triangles turn by more than kShadingCreaseAngle gets one copy per side), as viewers shade
+// by vertex; a smooth mesh keeps its vertices. README.md says what each format keeps.
 #pragma once
 
 #include <string>

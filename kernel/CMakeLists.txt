@@ -23,6 +23,7 @@ add_library(gestalt_kernel STATIC
   curve/uniform_bspline.cpp
   mesh/mesh.cpp
   mesh/weld.cpp
+  mesh/crease_normals.cpp
   mesh/primitives.cpp
   mesh/primitives_sphere.cpp
   mesh/openscad_primitives.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kernel/core/error.h"
+#include "kernel/mesh/crease_normals.h"
 #include "render/clip.h"
 
 namespace gestalt {
@@ -14,48 +15,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kSubBits = 8;                  // vertices snap to 1/256 pixel
 constexpr std::int64_t kSub = 1 << kSubBits;
 constexpr std::int64_t kHalf = kSub / 2;     // pixel centre offset
-
-// Per corner unit normals: the mesh's own, or averages over the faces around each vertex whose
-// normals lie within the crease angle of the corner's face (remark 7.19, area weighted).
-std::vector<std::array<Vec3, 3>> CornerNormals(const Mesh& mesh, const std::vector<Vec3>& faceNormals, double crease) {
-  const std::size_t nf = mesh.triangles.size();
-  std::vector<std::array<Vec3, 3>> out(nf);
-  if (mesh.normals.size() == mesh.positions.size()) {
-    for (std::size_t f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) {
-        const Vec3& n = mesh.normals[mesh.triangles[f][k]];
-        const double len = n.norm();
-        out[f][k] = len > 0 ? Vec3(n / len) : faceNormals[f].normalized();
-      }
-    return out;
-  }
-  // Vertex -> incident faces (compressed rows).
-  std::vector<std::uint32_t> start(mesh.positions.size() + 1, 0), faces(3 * nf);
-  for (const Triangle& t : mesh.triangles)
-    for (std::uint32_t v : t) ++start[v + 1];
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (std::uint32_t v : mesh.triangles[f]) faces[fill[v]++] = static_cast<std::uint32_t>(f);
-  const double cosCrease = std::cos(crease);
-  std::vector<Vec3> unit(nf);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const double len = faceNormals[f].norm();
-    unit[f] = len > 0 ? Vec3(faceNormals[f] / len) : Vec3::Zero();
-  }
-  for (std::size_t f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t v = mesh.triangles[f][k];
-      Vec3 sum = Vec3::Zero();
-      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
-        const std::uint32_t g = faces[i];
-        if (unit[g].dot(unit[f]) >= cosCrease) sum += faceNormals[g];
-      }
-      const double len = sum.norm();
-      out[f][k] = len > 0 ? Vec3(sum / len) : unit[f];
-    }
-  return out;
-}
 
 // A clipped vertex after the divide: snapped pixel position, NDC depth, 1/w and weights.
 struct ScreenVertex {
@@ -89,7 +48,7 @@ class ZBufferRasterizer {
       faceNormals_[f] = (mesh_.positions[t[1]] - p0).cross(mesh_.positions[t[2]] - p0);
     }
     const bool shade = b_.options_.keepColor && options_.shading != Shading::kNone;
-    if (shade && options_.shading != Shading::kFlat) corners_ = CornerNormals(mesh_, faceNormals_, options_.creaseAngle);
+    if (shade && options_.shading != Shading::kFlat) corners_ = CreaseCornerNormals(mesh_, options_.creaseAngle);
     cueing_ = shade && lighting_.depthCue.kind != DepthCue::Kind::kNone;
     for (std::size_t f = 0; f < nf; ++f) DrawTriangle(f, firstId + static_cast<std::uint32_t>(f), shade);
   }

@@ -18,6 +18,7 @@
 #include <numbers>
 #include <vector>
 
+#include "kernel/mesh/crease_normals.h"
 #include "kernel/mesh/mesh.h"
 #include "render/camera.h"
 #include "render/image.h"
@@ -39,9 +40,10 @@ struct RasterOptions {
   Material material = {};
   bool cullBackFaces = false;  // skip triangles facing away (for closed, outward meshes)
   bool twoSided = true;        // light back faces with the flipped normal
-  // Without mesh normals, corner normals average the faces around a vertex whose normals lie
-  // within this angle of the corner's face (remark 7.19), so creases stay sharp.
-  double creaseAngle = 40.0 * std::numbers::pi / 180.0;
+  // Corner normals (kernel/mesh/crease_normals.h): the mesh's own where they lie within this
+  // angle of the corner's face, else the average of the faces around the vertex within it
+  // (remark 7.19), so creases stay sharp with or without mesh normals.
+  double creaseAngle = kShadingCreaseAngle;
 };
 
 // Options of the buffer itself.

@@ -16,6 +16,7 @@ gestalt_gtest(test_mesh
   mesh/measures_test.cpp
   mesh/validate_test.cpp
   mesh/weld_test.cpp
+  mesh/crease_normals_test.cpp
 )
 gestalt_gtest(test_curve
   curve/bezier_test.cpp

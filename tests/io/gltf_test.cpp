@@ -17,6 +17,7 @@
 #include "io/internal/base64.h"
 #include "io/mesh_io.h"
 #include "kernel/core/error.h"
+#include "kernel/surface/revolve.h"
 #include "tests/io/io_test_support.h"
 
 namespace gestalt {
@@ -58,6 +59,37 @@ void ExpectGltfError(const Json& doc, const std::string& text) {
   const ParseError e = testing::ReadError(doc.dump(), MeshFormat::kGltf, "t.gltf");
   EXPECT_EQ(e.where().file, "t.gltf");
   EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << "expected '" << text << "' in: " << e.what();
+}
+
+TEST(Gltf, CapsOfARevolvedCylinderReadBackWithTheCapNormal) {
+  // Given revolve(caps = true) of a cylinder, whose rim vertices carry one normal for wall and
+  // cap, when written as GLB and read back, then every corner of a cap triangle has the cap's
+  // normal (a viewer shades it flat), and the wall's rim corners stay horizontal; Draco too.
+  const Nurbs<2> seg = Nurbs<2>::FromBSpline(BSpline<2>::Clamped(1, {Vec2(1, 0), Vec2(1, 2)}));
+  const Mesh m = Revolve(seg, {.caps = true, .tolerance = Tolerance::Chordal(1e-3)}).mesh;
+  for (MeshFormat f : {MeshFormat::kGlb, MeshFormat::kDraco}) {
+    const Mesh r = ReadMeshFromMemory(WriteMeshToMemory(m, f), f, "t");
+    ASSERT_EQ(r.normals.size(), r.positions.size());
+    EXPECT_GT(r.positions.size(), m.positions.size());  // the rims doubled
+    const double tol = f == MeshFormat::kDraco ? 5e-3 : 1e-7;  // Draco's 10-bit normals
+    int caps = 0, wallRims = 0;
+    for (const Triangle& t : r.triangles) {
+      const double z0 = r.positions[t[0]].z();
+      const bool cap = std::abs(r.positions[t[1]].z() - z0) < 1e-6 && std::abs(r.positions[t[2]].z() - z0) < 1e-6;
+      for (std::uint32_t v : t) {
+        const Vec3 n = r.normals[v].normalized();
+        if (cap) {
+          ++caps;
+          EXPECT_NEAR(std::abs(n.z()), 1.0, tol) << n.transpose();
+        } else if (std::abs(r.positions[v].z()) < 1e-6 || std::abs(r.positions[v].z() - 2) < 1e-6) {
+          ++wallRims;
+          EXPECT_LT(std::abs(n.z()), tol) << n.transpose();
+        }
+      }
+    }
+    EXPECT_GT(caps, 0);
+    EXPECT_GT(wallRims, 0);
+  }
 }
 
 TEST(Gltf, RoundTripIsFloat32WithNormals) {

@@ -9,6 +9,7 @@
 
 #include "io/png_writer.h"
 #include "kernel/core/error.h"
+#include "kernel/surface/revolve.h"
 #include "render/camera.h"
 #include "render/shading.h"
 #include "render/zbuffer.h"
@@ -77,6 +78,39 @@ TEST(RasterShading, GouraudAndPhongOnASphereMatchLambert) {
   EXPECT_LT(phong, 0.03);
   // flat shading is off by up to the facet angle
   EXPECT_LT(MaxLambertError(Shading::kFlat, 48, 96), 0.1);
+}
+
+TEST(RasterShading, RevolvedCapShadesFlat) {
+  // Given revolve(caps = true) of a cylinder (rim vertices shared by wall and cap, one normal
+  // each) lit by a directional light and seen from above at an angle, when drawn with Gouraud
+  // and Phong shading, then the flat top cap has one colour (within a byte's rounding), as the
+  // Lambert law gives for a plane; with the wall's normals at the rim it shaded like a dome.
+  const Nurbs<2> seg = Nurbs<2>::FromBSpline(BSpline<2>::Clamped(1, {Vec2(1, 0), Vec2(1, 2)}));
+  const Mesh m = Revolve(seg, {.caps = true, .tolerance = Tolerance::Chordal(1e-3)}).mesh;
+  Camera c = Camera::LookAt({1.5, -1.5, 5}, {0, 0, 1}, {0, 0, 1});
+  c.Orthographic(1.8, 1.8, 0.5, 20).Viewport(160, 160);
+  Lighting light = LambertLight();
+  light.lights[0].direction = Vec3(0.3, -0.2, 1).normalized();
+  const Material lambert{.ambient = Vec3::Zero(), .diffuse = Vec3::Ones(), .specular = Vec3::Zero()};
+  const double expected = light.lights[0].direction.z();  // n = (0, 0, 1)
+  for (Shading shading : {Shading::kGouraud, Shading::kPhong}) {
+    ZBuffer z(c, {.background = {0, 0, 0, 1}});
+    z.Draw(m, light, {.shading = shading, .material = lambert});
+    double worst = 0;
+    int pixels = 0;
+    for (int y = 0; y < 160; ++y)
+      for (int x = 0; x < 160; ++x) {
+        const std::uint32_t id = z.TriangleAt(x, y);
+        if (id == ZBuffer::kNoTriangle) continue;
+        bool cap = true;  // a triangle of the top cap
+        for (std::uint32_t v : m.triangles[id]) cap = cap && m.positions[v].z() == 2.0;
+        if (!cap) continue;
+        ++pixels;
+        worst = std::max(worst, std::abs(z.GetImage().At(x, y).r - expected));
+      }
+    EXPECT_GT(pixels, 2000);
+    EXPECT_LT(worst, 1e-6) << (shading == Shading::kPhong ? "Phong" : "Gouraud");
+  }
 }
 
 TEST(RasterShading, PhongModelTermsMatchHandValues) {
