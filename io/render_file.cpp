@@ -14,6 +14,7 @@
 #include "render/hidden_line.h"
 #include "render/painter.h"
 #include "render/raster_lines.h"
+#include "render/raycast.h"
 #include "render/scene_render.h"
 #include "render/zbuffer.h"
 
@@ -83,7 +84,11 @@ RenderStyle ParseRenderStyle(const std::string& text) {
   if (text == "painter") return RenderStyle::kPainter;
   if (text == "shaded") return RenderStyle::kShaded;
   if (text == "silhouette") return RenderStyle::kSilhouette;
-  throw InvalidInput("unknown render style '" + text + "' (hidden-line, hidden-dashed, painter, shaded, silhouette)");
+  if (text == "raycast-depth") return RenderStyle::kRaycastDepth;
+  if (text == "raycast-normal") return RenderStyle::kRaycastNormal;
+  if (text == "raycast-id") return RenderStyle::kRaycastId;
+  throw InvalidInput("unknown render style '" + text +
+                     "' (hidden-line, hidden-dashed, painter, shaded, silhouette, raycast-depth, raycast-normal, raycast-id)");
 }
 
 const char* Name(RenderStyle style) {
@@ -93,6 +98,9 @@ const char* Name(RenderStyle style) {
     case RenderStyle::kPainter: return "painter";
     case RenderStyle::kShaded: return "shaded";
     case RenderStyle::kSilhouette: return "silhouette";
+    case RenderStyle::kRaycastDepth: return "raycast-depth";
+    case RenderStyle::kRaycastNormal: return "raycast-normal";
+    case RenderStyle::kRaycastId: return "raycast-id";
   }
   return "hidden-dashed";
 }
@@ -122,13 +130,24 @@ Drawing DrawingFor(const std::vector<const Mesh*>& objects, const Camera& camera
       return DrawHeightField(HeightField::FromMesh(*objects[0]), camera, {.alongX = alongX});
     }
     case RenderStyle::kShaded:
+    case RenderStyle::kRaycastDepth:
+    case RenderStyle::kRaycastNormal:
+    case RenderStyle::kRaycastId:
       break;
   }
-  throw InvalidInput("render: the shaded style makes an image, not a drawing (write .png)");
+  throw InvalidInput(std::string("render: the ") + Name(options.style) + " style makes an image, not a drawing (write .png)");
+}
+
+bool IsRaster(RenderStyle style) {
+  return style == RenderStyle::kShaded || style == RenderStyle::kRaycastDepth || style == RenderStyle::kRaycastNormal ||
+         style == RenderStyle::kRaycastId;
 }
 
 Image ImageFor(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
-  if (options.style != RenderStyle::kShaded) {
+  if (options.style == RenderStyle::kRaycastDepth) return Raycast(objects, camera).DepthImage();
+  if (options.style == RenderStyle::kRaycastNormal) return Raycast(objects, camera).NormalImage();
+  if (options.style == RenderStyle::kRaycastId) return Raycast(objects, camera).ObjectImage();
+  if (!IsRaster(options.style)) {
     const Drawing d = DrawingFor(objects, camera, options);
     Image image(options.width, options.height, Color{1, 1, 1, 1});
     Rasterise(d, image, SvgFor(options));

@@ -19,9 +19,12 @@ enum class RenderStyle {
   kPainter,       // filled flat-shaded polygons back to front (6.3.1)
   kShaded,        // z-buffer with Phong shading (6.3, 7.3)
   kSilhouette,    // a height field's curves, front to back (6.3.2; one mesh on an x-y grid)
+  kRaycastDepth,  // visible-surface ray casting (6.1.1, BVH): camera depth as grey (PNG only)
+  kRaycastNormal, // ... the shading normal in camera coordinates as colour (PNG only)
+  kRaycastId,     // ... one colour per object (PNG only)
 };
-// "hidden-line", "hidden-dashed", "painter", "shaded", "silhouette"; throws InvalidInput
-// otherwise.
+// "hidden-line", "hidden-dashed", "painter", "shaded", "silhouette", "raycast-depth",
+// "raycast-normal", "raycast-id"; throws InvalidInput otherwise.
 RenderStyle ParseRenderStyle(const std::string& text);
 const char* Name(RenderStyle style);
 

@@ -58,8 +58,9 @@ void BindRender(py::module_& m) {
       py::arg("size") = std::pair<int, int>(800, 600), py::arg("perspective") = false,
       "Draws a Mesh or a list of Meshes (one object each) to path (.svg or .png), as `gestalt render` does.\n"
       "view: iso, front, back, top, bottom, right, left or 'x,y,z' (direction from the model toward the eye).\n"
-      "style: hidden-line, hidden-dashed, painter, shaded (needs .png) or silhouette (one height-field mesh on\n"
-      "a regular x-y grid, as terrain() makes). size: (width, height).");
+      "style: hidden-line, hidden-dashed, painter, shaded (needs .png), silhouette (one height-field mesh on\n"
+      "a regular x-y grid, as terrain() makes), raycast-depth, raycast-normal or raycast-id (ray casting,\n"
+      "needs .png). size: (width, height).");
 
   m.def(
       "read_png",

@@ -13,6 +13,9 @@ add_library(gestalt_render STATIC
   shading.cpp
   view_tolerance.cpp
   zbuffer.cpp
+  bvh.cpp
+  raycast.cpp
+  color_model.cpp
   scene_render.cpp
 )
 add_library(gestalt::render ALIAS gestalt_render)

@@ -147,6 +147,8 @@ gestalt_gtest(test_render_raster
   render/raster_zbuffer_test.cpp
   render/raster_shading_test.cpp
   render/raster_lines_test.cpp
+  render/raster_raycast_test.cpp
+  render/raster_color_test.cpp
 )
 gestalt_gtest(test_csg
   csg/solid_test.cpp

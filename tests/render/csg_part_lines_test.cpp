@@ -29,6 +29,7 @@
 
 #include "io/csg_reader.h"
 #include "kernel/csg/solid.h"
+#include "render/bvh.h"
 #include "render/hidden_line.h"
 #include "tests/render/vector_reference_test.h"
 
@@ -235,6 +236,25 @@ TEST(CsgPartLines, MatchTheExactSolidAtEverySegmentCountAndView) {
                   ours.hidden, exact.hidden, 100 * (ours.hidden / exact.hidden - 1));
       EXPECT_NEAR(ours.visible, exact.visible, 0.004 * exact.visible) << "fn " << fn << " view " << d.transpose();
       EXPECT_NEAR(ours.hidden, exact.hidden, (0.012 * 32 / fn + 0.002) * exact.hidden) << "fn " << fn << " view " << d.transpose();
+    }
+  }
+}
+
+TEST(CsgPartLines, EveryPieceAgreesWithTheBvhRayCast) {
+  // Given the part at $fn = 128 and 256 from the four views, when drawn with hidden pieces,
+  // then samples along every piece (every 2 px, off a 1-pixel band round the other edges) are
+  // hidden exactly where a ray toward the eye meets the mesh (render/bvh.h). Measured: printed.
+  for (int fn : {128, 256}) {
+    const Mesh part = Part(fn);
+    const TriangleBvh bvh({&part});
+    for (const Vec3& d : kViews) {
+      const Camera cam = PartCamera(d, 800, kScale);
+      const Vec3 toEye = 100.0 * d.normalized();
+      const testing::Agreement r = testing::CheckAgainst({&part}, cam, HiddenLineSegments({&part}, cam),
+                                                         [&](const Vec3& p) { return bvh.Any(p, toEye, 1e-7, 1.0); });
+      std::printf("fn %d view (%5.2f, %5.2f, %5.2f): %d of %d samples agree\n", fn, d.x(), d.y(), d.z(), r.agree, r.total);
+      EXPECT_GT(r.total, 1000);
+      EXPECT_GE(r.Ratio(), 0.995) << "fn " << fn << " view " << d.transpose();
     }
   }
 }

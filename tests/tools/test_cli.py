@@ -177,6 +177,55 @@ def test_render_silhouette_draws_a_terrain_and_refuses_other_meshes(tmp_path):
     assert "evenly spaced" in one_line_error(run("render", str(bent), "-o", str(tmp_path / "b.svg"), "--style", "silhouette"))
 
 
+def png_pixels(path):
+    """The distinct RGB triples of a PNG gestalt wrote (8-bit RGBA, no interlace), via zlib."""
+    import struct
+    import zlib
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, width, height = 8, b"", 0, 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
+            assert (depth, colour) == (8, 6)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride, rows, prev = zlib.decompress(idat), 4 * width, [], bytearray(4 * width)
+    for y in range(height):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 4] if i >= 4 else 0
+            b, c = prev[i], prev[i - 4] if i >= 4 else 0
+            p = a + b - c
+            pred = [0, a, b, (a + b) // 2, a if abs(p - a) <= min(abs(p - b), abs(p - c)) else (b if abs(p - b) <= abs(p - c) else c)][f]
+            line[i] = (line[i] + pred) & 255
+        rows.append(bytes(line))
+        prev = line
+    return {row[i:i + 3] for row in rows for i in range(0, stride, 4)}
+
+
+def test_render_raycast_styles_write_pngs_with_one_colour_per_object(cube, tmp_path):
+    # Given two cubes side by side, when ray cast into an object-id image, then the picture has
+    # the white background and exactly two object colours; depth and normal images are PNGs.
+    other = tmp_path / "other.off"
+    lines = CUBE_OFF.splitlines()
+    moved = [" ".join(str(float(v) + (3 if k == 0 else 0)) for k, v in enumerate(line.split())) for line in lines[2:10]]
+    other.write_text("\n".join(lines[:2] + moved + lines[10:]) + "\n")
+    out = tmp_path / "id.png"
+    r = run("render", str(cube), str(other), "-o", str(out), "--style", "raycast-id", "--size", "160x120")
+    assert r.returncode == 0, r.stderr
+    colours = png_pixels(out)
+    assert b"\xff\xff\xff" in colours and len(colours) == 3, colours
+    for style in ("raycast-depth", "raycast-normal"):
+        path = tmp_path / f"{style}.png"
+        assert run("render", str(cube), "-o", str(path), "--style", style, "--size", "80x60").returncode == 0
+        assert len(png_pixels(path)) > 2
+    assert "image" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--style", "raycast-id"))
+
+
 def test_render_refuses_bad_arguments(cube, tmp_path):
     assert "--size" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--size", "0x5"))
     assert "style" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--style", "fancy"))
