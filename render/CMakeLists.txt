@@ -16,6 +16,7 @@ add_library(gestalt_render STATIC
   bvh.cpp
   raycast.cpp
   color_model.cpp
+  shadow_map.cpp
   scene_render.cpp
 )
 add_library(gestalt::render ALIAS gestalt_render)

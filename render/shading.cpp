@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/shadow_map.h"
+
 namespace gestalt {
 
 Lighting Lighting::Headlight(const Vec3& toViewer, const Vec3& up) {
@@ -36,6 +38,10 @@ double SpotFactor(const Light& light, const Vec3& toLight) {
   return cosGamma > 0 ? std::pow(cosGamma, light.spotExponent) : 0.0;
 }
 
+bool InsideFlaps(const Light& light, const Vec3& point) {
+  return (point.array() >= light.flapLow.array()).all() && (point.array() <= light.flapHigh.array()).all();
+}
+
 Vec3 Illuminate(const Lighting& lighting, const Material& material, const Vec3& point, Vec3 normal,
                 const Vec3& toViewer, bool twoSided) {
   if (twoSided && normal.dot(toViewer) < 0) normal = -normal;
@@ -53,7 +59,9 @@ Vec3 Illuminate(const Lighting& lighting, const Material& material, const Vec3& 
     }
     const double cosPhi = normal.dot(toLight);  // Lambert (7.2.2)
     if (cosPhi <= 0) continue;                  // the light is behind the surface
-    const double f = Attenuation(light, distance) * SpotFactor(light, toLight);
+    if (!InsideFlaps(light, point)) continue;
+    double f = Attenuation(light, distance) * SpotFactor(light, toLight);
+    if (f > 0 && light.shadow) f *= light.shadow->Lit(point, normal);
     if (f <= 0) continue;
     const Vec3 s = 2 * cosPhi * normal - toLight;  // mirror direction (7.2.3)
     const double cosPsi = toViewer.dot(s);

@@ -7,11 +7,15 @@
 // I = sigma I + (1 - sigma) I_far (7.2.5). All per channel R, G, B (remark 7.6), in world space.
 #pragma once
 
+#include <limits>
+#include <memory>
 #include <vector>
 
 #include "kernel/core/vec.h"
 
 namespace gestalt {
+
+class ShadowMap;
 
 // A point light (at `position`) or a directional light (from the infinitely far direction
 // `direction` points toward, i.e. light travels along -direction).
@@ -28,6 +32,11 @@ struct Light {
   Vec3 spotDirection = Vec3::Zero();
   double spotExponent = 0;
   double spotCone = 3.141592653589793;
+  // Warn's flaps (7.2.6): the light reaches only points inside this world box (infinite = no flap).
+  Vec3 flapLow = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 flapHigh = Vec3::Constant(std::numeric_limits<double>::infinity());
+  // Shadows (7.5.1): the light's shadow map, or none (render/shadow_map.h, WithShadows).
+  std::shared_ptr<const ShadowMap> shadow;
 };
 
 // Reflection coefficients R_{k,a}, R_{k,d}, R_{k,w} per channel and the exponent nu (7.2.1-7.2.3).
@@ -66,10 +75,13 @@ struct Lighting {
 double Attenuation(const Light& light, double distance);
 // Warn factor (-r . r')^mu with the cone cut-off (7.2.6); 1 for lights without a spot direction.
 double SpotFactor(const Light& light, const Vec3& toLight);
+// Warn's flaps (7.2.6): whether `point` lies in the light's flap box.
+bool InsideFlaps(const Light& light, const Vec3& point);
 
 // The Phong model (7.3.3) at `point` with unit normal `normal` and unit `toViewer`. A normal
 // facing away from the viewer is flipped when `twoSided` (so open meshes shade on both sides).
-// Channels are not clamped.
+// A light's term is scaled by its flaps and, with a shadow map, by the fraction of it reaching
+// the point. Channels are not clamped.
 Vec3 Illuminate(const Lighting& lighting, const Material& material, const Vec3& point, Vec3 normal,
                 const Vec3& toViewer, bool twoSided = true);
 
