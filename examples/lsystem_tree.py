@@ -14,7 +14,7 @@ import os
 
 import gestalt
 
-TREE_RULES = {
+TREE_RULES: dict[str, str | list[tuple[str, float]]] = {  # LSystem's rules type
     "A": [("F[&A]/////[&A]///////[&A]", 2.0),   # three branches, rolled apart
           ("F[&A]////////[&A]", 1.0),           # two branches
           ("FA", 0.5)],                         # only grows

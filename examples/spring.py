@@ -33,7 +33,8 @@ def main(argv=None):
     os.makedirs(args.out, exist_ok=True)
     path = helix(args.turns)
     spring = gestalt.sweep(gestalt.circle((0.0, 0.0), 0.12), path, tolerance=gestalt.Tolerance.chordal_only(args.tolerance))
-    twist = gestalt.max_frame_twist(gestalt.rotation_minimizing_frames(path, list(np.linspace(*path.domain, 500))))
+    start, end = path.domain
+    twist = gestalt.max_frame_twist(gestalt.rotation_minimizing_frames(path, list(np.linspace(start, end, 500))))
     report = gestalt.validate(spring.mesh, self_intersections=False)
     gestalt.write_mesh(spring.mesh, os.path.join(args.out, "spring.stl"))
     print(f"spring: turns {args.turns}, path length {path.arc_length():.6f}, triangles {spring.mesh.triangle_count}, "

@@ -12,8 +12,8 @@
 namespace gestalt {
 
 // libpng's simplified API (1.6): no setjmp, errors come back in png_image::message.
-void WritePng(const std::string& path, const Image& image) {
-  if (image.Width() <= 0 || image.Height() <= 0) throw InvalidInput("WritePng " + path + ": the image is empty");
+std::string EncodePng(const Image& image) {
+  if (image.Width() <= 0 || image.Height() <= 0) throw InvalidInput("PNG: the image is empty");
   const std::vector<std::uint8_t> rgba = image.ToRgba8();
   png_image png;
   std::memset(&png, 0, sizeof png);
@@ -21,9 +21,7 @@ void WritePng(const std::string& path, const Image& image) {
   png.width = static_cast<png_uint_32>(image.Width());
   png.height = static_cast<png_uint_32>(image.Height());
   png.format = PNG_FORMAT_RGBA;
-  // Encoded in memory (size asked first), then written whole: the file is replaced only by a
-  // complete PNG (internal::ByteSink).
-  png_alloc_size_t bytes = 0;
+  png_alloc_size_t bytes = 0;  // the size is asked first
   std::string encoded;
   bool ok = png_image_write_to_memory(&png, nullptr, &bytes, 0, rgba.data(), 0, nullptr);
   if (ok) {
@@ -34,7 +32,20 @@ void WritePng(const std::string& path, const Image& image) {
   if (!ok) {
     const std::string why = png.message;
     png_image_free(&png);
-    throw Error("cannot write PNG file '" + path + "': " + why);
+    throw Error("PNG encoder: " + why);
+  }
+  return encoded;
+}
+
+// Encoded in memory, then written whole: the file is replaced only by a complete PNG
+// (internal::ByteSink).
+void WritePng(const std::string& path, const Image& image) {
+  if (image.Width() <= 0 || image.Height() <= 0) throw InvalidInput("WritePng " + path + ": the image is empty");
+  std::string encoded;
+  try {
+    encoded = EncodePng(image);
+  } catch (const Error& e) {
+    throw Error("cannot write PNG file '" + path + "': " + e.what());
   }
   internal::ByteSink::WriteFile(path, encoded);
 }

@@ -10,6 +10,8 @@ namespace gestalt {
 // Writes `image` as 8-bit RGBA PNG (channels clamped and rounded, see ToRgba8). Throws Error
 // naming the file when it cannot be opened or written.
 void WritePng(const std::string& path, const Image& image);
+// The bytes WritePng writes (a notebook's image/png, Python's _repr_png_).
+std::string EncodePng(const Image& image);
 
 // Reads any PNG libpng understands (palette, grey, 16 bit are expanded to 8-bit RGBA). Throws
 // ParseError naming the file when it is missing or not a valid PNG. Used by tests and image

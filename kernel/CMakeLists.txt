@@ -26,6 +26,7 @@ add_library(gestalt_kernel STATIC
   mesh/crease_normals.cpp
   mesh/primitives.cpp
   mesh/primitives_sphere.cpp
+  mesh/tessellated_transform.cpp
   mesh/openscad_primitives.cpp
   mesh/deviation.cpp
   mesh/internal/primitive_util.cpp

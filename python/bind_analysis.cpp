@@ -183,7 +183,7 @@ void BindHausdorff(py::module_& m) {
   py::class_<HausdorffResult>(m, "HausdorffResult",
       "A Hausdorff distance bracketed: lower <= exact <= upper; value = (lower + upper) / 2 is\n"
       "within bound = (upper - lower) / 2 of the exact distance.")
-      .def_readonly("lower", &HausdorffResult::lower, "Attained: the distance of the point from_point.")
+      .def_readonly("lower", &HausdorffResult::lower, "The attained lower bound (the distance of the point from_point).")
       .def_readonly("upper", &HausdorffResult::upper, "Proven upper bound.")
       .def_property_readonly("value", &HausdorffResult::value, "(lower + upper) / 2.")
       .def_property_readonly("bound", &HausdorffResult::bound, "(upper - lower) / 2: |value - exact| <= bound.")

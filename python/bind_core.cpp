@@ -252,7 +252,8 @@ void BindTolerance(py::module_& m) {
   py::class_<Tolerance>(m, "Tolerance",
       "What a tessellation must meet: chordal = the largest distance between the exact surface and\n"
       "its triangles (model units), angle = the largest angle between neighbouring facet normals\n"
-      "(radians; 0 or negative means no angle limit).")
+      "(radians; 0 or negative means no angle limit). Wherever a Tolerance is asked for, a number t\n"
+      "means Tolerance.chordal_only(t).")
       .def(py::init([](double chordal, double angle) { return Tolerance{chordal, angle}; }),
            py::arg("chordal") = Tolerance{}.chordal, py::arg("angle") = Tolerance{}.angle,
            "Tolerance(chordal=1e-3, angle=pi/6); keyword arguments as in C++ designated initializers.")
@@ -264,6 +265,20 @@ void BindTolerance(py::module_& m) {
            py::arg("where") = "Tolerance", "Raises InvalidInput naming the bad field.")
       .def("__repr__", [](const Tolerance& t) {
         return "Tolerance(chordal=" + Repr(t.chordal) + ", angle=" + Repr(t.angle) + ")";
+      });
+
+  // A number where a Tolerance is expected means a chordal bound alone (Tolerance.chordal_only),
+  // as in read_csg and circle: the one tolerance argument type. Not range-checked here: the
+  // tessellating call checks it and names the bad field.
+  py::detail::get_type_info(typeid(Tolerance))->implicit_conversions.push_back(
+      [](PyObject* obj, PyTypeObject*) -> PyObject* {
+        if (PyBool_Check(obj) || !(PyFloat_Check(obj) || PyLong_Check(obj))) return nullptr;
+        const double chordal = PyFloat_AsDouble(obj);
+        if (chordal == -1.0 && PyErr_Occurred()) {
+          PyErr_Clear();
+          return nullptr;
+        }
+        return py::cast(Tolerance::Chordal(chordal)).release().ptr();
       });
 
   py::module_ eps = m.def_submodule("eps", "The named epsilons of kernel/core/tolerance.h.");

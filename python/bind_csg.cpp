@@ -1,7 +1,10 @@
 // Bindings of kernel/csg (Solid, CsgTree, hull), kernel/shape2d (2D shapes, extrusions) and
 // io/csg_reader.h (read_csg). Operators as build123d: a + b union, a - b difference, a & b
 // intersection.
+#include <pybind11/stl/filesystem.h>
+
 #include <array>
+#include <filesystem>
 #include <optional>
 
 #include "io/csg_reader.h"
@@ -121,11 +124,14 @@ void BindCsg(py::module_& m) {
       .def("hull", &ConvexHull2d);
   m.def("square", [](const std::array<double, 2>& size, bool center) { return Square(Vec2(size[0], size[1]), center); },
         py::arg("size"), py::arg("center") = false, "OpenSCAD's square(size, center) (a Shape2d).");
-  m.def("circle", [](double r, double fn, double fa, double fs, std::optional<double> tolerance) {
-        if (tolerance) return Circle(r, Tolerance::Chordal(*tolerance));
-        return Circle(r, Fragments(fn, fa, fs));
-      }, py::arg("r"), py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0, py::arg("tolerance") = py::none(),
-      "OpenSCAD's circle(r) (its vertices), or the fewest chords within `tolerance`.");
+  m.def("circle", [](std::optional<double> r, double fn, double fa, double fs, std::optional<double> tolerance,
+                     std::optional<double> d) {
+        const double radius = RadiusOrDiameter(r, d, "circle", 1.0);
+        if (tolerance) return Circle(radius, Tolerance::Chordal(*tolerance));
+        return Circle(radius, Fragments(fn, fa, fs));
+      }, py::arg("r") = py::none(), py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0,
+      py::arg("tolerance") = py::none(), py::kw_only(), py::arg("d") = py::none(),
+      "OpenSCAD's circle(r | d) (r = 1 by default; its vertices), or the fewest chords within `tolerance`.");
   m.def("polygon", [](const Points2& points, const std::vector<std::vector<int>>& paths) { return Polygon(ToVec2(points), paths); },
         py::arg("points"), py::arg("paths") = std::vector<std::vector<int>>{}, "OpenSCAD's polygon(points, paths): even-odd fill.");
   m.def("linear_extrude", [](const Shape2d& s, double height, bool center, double twist, int slices,
@@ -139,8 +145,8 @@ void BindCsg(py::module_& m) {
         return RotateExtrude(s, {.angle = angle, .fragments = Fragments(fn, fa, fs)});
       }, py::arg("shape"), py::arg("angle") = 360.0, py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0,
       "OpenSCAD 2021.01's rotate_extrude (x >= 0 or x <= 0 only); a Solid.");
-  m.def("read_csg", [](const std::string& path, std::optional<double> tolerance) {
-        return ReadCsgSolid(path, {.tolerance = tolerance.value_or(0.0)});
+  m.def("read_csg", [](const std::filesystem::path& path, std::optional<double> tolerance) {
+        return ReadCsgSolid(path.string(), {.tolerance = tolerance.value_or(0.0)});
       }, py::arg("path"), py::arg("tolerance") = py::none(),
       "Reads an OpenSCAD .csg file into a Solid: OpenSCAD's tessellation, or ours within `tolerance`.\n"
       "A 2D design raises InvalidInput; a bad file ParseError with file, line and column.");

@@ -49,9 +49,10 @@ template <int D>
 void BindCubicsOfDimension(py::module_& m) {
   const std::string s = std::to_string(D);
 
-  py::class_<HermiteCubic<D>>(m, ("HermiteCubic" + s).c_str(),
+  py::class_<HermiteCubic<D>> hermite(m, ("HermiteCubic" + s).c_str(),
       ("A Hermite cubic in " + s + "D (lecture 9.1.1): end points p1 = Q(0), p4 = Q(1) and end tangents\n"
-       "r1 = Q'(0), r4 = Q'(1); Q(t) = G_H M_H T with G_H = (p1, p4, r1, r4), T = (t^3, t^2, t, 1).").c_str())
+       "r1 = Q'(0), r4 = Q'(1); Q(t) = G_H M_H T with G_H = (p1, p4, r1, r4), T = (t^3, t^2, t, 1).").c_str());
+  hermite
       .def(py::init([](const ArrayLike& p1, const ArrayLike& p4, const ArrayLike& r1, const ArrayLike& r4) {
              return HermiteCubic<D>{ToPoint<D>(p1.obj, "HermiteCubic: p1"), ToPoint<D>(p4.obj, "HermiteCubic: p4"),
                                     ToPoint<D>(r1.obj, "HermiteCubic: r1"), ToPoint<D>(r4.obj, "HermiteCubic: r4")};
@@ -75,14 +76,16 @@ void BindCubicsOfDimension(py::module_& m) {
            [](const HermiteCubic<D>& h, double t, int k) { return PointToNumpy<D>(h.Evaluate(t, CheckedDerivative(k, "HermiteCubic.evaluate"))); },
            py::arg("t"), py::arg("derivative") = 0, "The k-th derivative (0: the point) at t, by the matrix form G_H M_H T.")
       .def("to_bezier", &HermiteCubic<D>::ToBezier, "The same cubic as a Bezier: P2 = p1 + r1/3, P3 = p4 - r4/3 (lecture 9.1.2).")
-      .def("to_power_basis", &HermiteCubic<D>::ToPowerBasis, "The same cubic in the power basis (a PowerCurve).")
       .def_static("from_bezier", &HermiteCubic<D>::FromBezier, py::arg("cubic"),
                   "A cubic Bezier as Hermite: r1 = 3 (P2 - P1), r4 = 3 (P4 - P3); InvalidInput unless degree 3.")
       .def("__repr__", [s](const HermiteCubic<D>&) { return "HermiteCubic" + s + "()"; });
 
-  py::class_<PowerCurve<D>>(m, ("PowerCurve" + s).c_str(),
+  py::class_<PowerCurve<D>> power(m, ("PowerCurve" + s).c_str(),
       ("A polynomial curve in the power basis in " + s + "D, Q(t) = sum a_j t^j, evaluated by Horner\n"
-       "(cheap, but loses digits as the degree grows: prefer Bezier for evaluation).").c_str())
+       "(cheap, but loses digits as the degree grows: prefer Bezier for evaluation).").c_str());
+  hermite.def("to_power_basis", &HermiteCubic<D>::ToPowerBasis,  // here: its result type is bound now
+              "The same cubic in the power basis (a PowerCurve).");
+  power
       .def(py::init([](const ArrayLike& a) {
              PowerCurve<D> c{ToPoints<D>(a.obj, "PowerCurve: coefficients")};
              if (c.coefficients.empty()) throw InvalidInput("PowerCurve: no coefficients");

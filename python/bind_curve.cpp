@@ -107,8 +107,6 @@ void BindCurvesOfDimension(py::module_& m) {
       .def_property_readonly("segments", &PiecewiseBezier<D>::Segments, "The Bézier segments (copies).")
       .def_property_readonly("breaks", &PiecewiseBezier<D>::Breaks, "The parameter breaks (a list).")
       .def_property_readonly("segment_count", &PiecewiseBezier<D>::SegmentCount, "Number of segments.")
-      .def("to_bspline", &PiecewiseBezier<D>::ToBSpline,
-           "The same curve as a B-spline (breaks as knots of multiplicity p); segments must share one degree.")
       .def_property_readonly("start", &PiecewiseBezier<D>::Start, "First parameter.")
       .def_property_readonly("end", &PiecewiseBezier<D>::End, "Last parameter.")
       .def("evaluate", [](const PiecewiseBezier<D>& c, py::handle t) {
@@ -130,6 +128,8 @@ void BindCurvesOfDimension(py::module_& m) {
   py::class_<BSpline<D>> bspline(m, ("BSpline" + s).c_str(),
       ("A non-uniform B-spline curve of any degree in " + s + "D on the domain [U_p, U_n+1], evaluated\n"
        "by de Boor. Knot vectors are checked (count, order, multiplicity).").c_str());
+  piecewise.def("to_bspline", &PiecewiseBezier<D>::ToBSpline,  // here: its result type is bound now
+                "The same curve as a B-spline (breaks as knots of multiplicity p); segments must share one degree.");
   bspline
       .def(py::init([](int p, const ArrayLike& pts, std::vector<double> knots) {
              return BSpline<D>(p, ToPoints<D>(pts.obj, "BSpline: points"), std::move(knots));

@@ -1,6 +1,7 @@
 // Bindings of kernel/mesh/primitives.h and openscad_primitives.h.
 #include <optional>
 
+#include "kernel/core/error.h"
 #include "kernel/core/tolerance.h"
 #include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/primitives.h"
@@ -39,16 +40,33 @@ void BindPrimitives(py::module_& m) {
         "face_ids 0..5 mark the faces -x, +x, -y, +y, -z, +z.");
   m.def("box", [](double size, bool center) { return Box(Vec3::Constant(size), center); }, py::arg("size"),
         py::arg("center") = false, "A cube of edge `size`.");
-  m.def("sphere", [](double r, const Tolerance& t) { return Sphere(r, t); }, py::arg("r"), py::arg("tolerance") = defaultTol,
-        "Sphere of radius r about the origin, within `tolerance` (a Tessellated). face_ids all 0.");
-  m.def("cylinder", [](double r, double h, const Tolerance& t, bool c) { return Cylinder(r, h, t, c); }, py::arg("r"), py::arg("h"), py::arg("tolerance") = defaultTol,
-        py::arg("center") = false,
-        "Cylinder along +z from z = 0 to h (or centred), within `tolerance` (a Tessellated).\n"
-        "face_ids: 0 side, 1 bottom, 2 top.");
-  m.def("cone", [](double r1, double r2, double h, const Tolerance& t, bool c) { return Cone(r1, r2, h, t, c); }, py::arg("r1"), py::arg("r2"), py::arg("h"), py::arg("tolerance") = defaultTol,
-        py::arg("center") = false,
-        "Cone frustum along +z, radius r1 at the bottom and r2 at the top (one may be 0), within\n"
-        "`tolerance` (a Tessellated). face_ids: 0 side, 1 bottom, 2 top.");
+  using Opt = std::optional<double>;
+  m.def("sphere", [](Opt r, const Tolerance& t, Opt d) { return Sphere(RadiusOrDiameter(r, d, "sphere"), t); },
+        py::arg("r") = py::none(), py::arg("tolerance") = defaultTol, py::kw_only(), py::arg("d") = py::none(),
+        "Sphere of radius r (or diameter d) about the origin, within `tolerance` (a Tessellated).\n"
+        "face_ids all 0.");
+  m.def("cylinder",
+        [](Opt r, Opt h, const Tolerance& t, bool c, Opt d, Opt r1, Opt r2, Opt d1, Opt d2) {
+          if (!h) throw InvalidInput("cylinder: give the height h");
+          const Opt r0 = (r || d) ? Opt(RadiusOrDiameter(r, d, "cylinder")) : std::nullopt;
+          const double bottom = RadiusOrDiameter(r1, d1, "cylinder (r1 or d1)", r0);
+          const double top = RadiusOrDiameter(r2, d2, "cylinder (r2 or d2)", r0);
+          return bottom == top ? Cylinder(bottom, *h, t, c) : Cone(bottom, top, *h, t, c);
+        },
+        py::arg("r") = py::none(), py::arg("h") = py::none(), py::arg("tolerance") = defaultTol,
+        py::arg("center") = false, py::kw_only(), py::arg("d") = py::none(), py::arg("r1") = py::none(),
+        py::arg("r2") = py::none(), py::arg("d1") = py::none(), py::arg("d2") = py::none(),
+        "Cylinder along +z from z = 0 to h (or centred), within `tolerance` (a Tessellated). As in\n"
+        "OpenSCAD the radius is r or d / 2, and r1 / d1 (bottom) and r2 / d2 (top) make a cone\n"
+        "frustum (one may be 0). face_ids: 0 side, 1 bottom, 2 top.");
+  m.def("cone",
+        [](Opt r1, Opt r2, double h, const Tolerance& t, bool c, Opt d1, Opt d2) {
+          return Cone(RadiusOrDiameter(r1, d1, "cone (r1 or d1)"), RadiusOrDiameter(r2, d2, "cone (r2 or d2)"), h, t, c);
+        },
+        py::arg("r1") = py::none(), py::arg("r2") = py::none(), py::arg("h") = 1.0, py::arg("tolerance") = defaultTol,
+        py::arg("center") = false, py::kw_only(), py::arg("d1") = py::none(), py::arg("d2") = py::none(),
+        "Cone frustum along +z, radius r1 (or d1 / 2) at the bottom and r2 (or d2 / 2) at the top (one\n"
+        "may be 0), within `tolerance` (a Tessellated). face_ids: 0 side, 1 bottom, 2 top.");
   m.def("torus", [](double major, double minor, const Tolerance& t) { return Torus(major, minor, t); }, py::arg("major"), py::arg("minor"), py::arg("tolerance") = defaultTol,
         "Torus about the z axis (major > minor > 0), genus 1, within `tolerance` (a Tessellated).");
 
@@ -73,16 +91,24 @@ void BindPrimitives(py::module_& m) {
          kFragmentsDoc)
             .c_str());
   m.def("openscad_sphere",
-        [](double r, double fn, double fa, double fs) { return OpenScadSphere(r, Fragments(fn, fa, fs)); },
-        py::arg("r"), py::kw_only(), py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0,
-        (std::string("OpenSCAD's sphere(r), vertex for vertex (a Mesh).\n") + kFragmentsDoc).c_str());
-  m.def("openscad_cylinder",
-        [](double h, double r1, std::optional<double> r2, bool center, double fn, double fa, double fs) {
-          return OpenScadCylinder(h, r1, r2.value_or(r1), center, Fragments(fn, fa, fs));
+        [](Opt r, Opt d, double fn, double fa, double fs) {
+          return OpenScadSphere(RadiusOrDiameter(r, d, "openscad_sphere", 1.0), Fragments(fn, fa, fs));
         },
-        py::arg("h"), py::arg("r1"), py::arg("r2") = py::none(), py::arg("center") = false, py::kw_only(),
-        py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0,
-        (std::string("OpenSCAD's cylinder(h, r1, r2, center), vertex for vertex (a Mesh); r2 defaults to r1.\n") +
+        py::arg("r") = py::none(), py::kw_only(), py::arg("d") = py::none(), py::arg("fn") = 0.0, py::arg("fa") = 12.0,
+        py::arg("fs") = 2.0,
+        (std::string("OpenSCAD's sphere(r | d) (r = 1 by default), vertex for vertex (a Mesh).\n") + kFragmentsDoc).c_str());
+  m.def("openscad_cylinder",
+        [](double h, Opt r1, Opt r2, bool center, Opt r, Opt d, Opt d1, Opt d2, double fn, double fa, double fs) {
+          const double r0 = RadiusOrDiameter(r, d, "openscad_cylinder", 1.0);
+          const double bottom = RadiusOrDiameter(r1, d1, "openscad_cylinder (r1 or d1)", r0);
+          const double top = RadiusOrDiameter(r2, d2, "openscad_cylinder (r2 or d2)", r0);
+          return OpenScadCylinder(h, bottom, top, center, Fragments(fn, fa, fs));
+        },
+        py::arg("h") = 1.0, py::arg("r1") = py::none(), py::arg("r2") = py::none(), py::arg("center") = false,
+        py::kw_only(), py::arg("r") = py::none(), py::arg("d") = py::none(), py::arg("d1") = py::none(),
+        py::arg("d2") = py::none(), py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0,
+        (std::string("OpenSCAD's cylinder(h, r1, r2, center, r=, d=, d1=, d2=) with its defaults (h = 1,\n"
+                     "r = 1; r1 and r2 default to r), vertex for vertex (a Mesh).\n") +
          kFragmentsDoc)
             .c_str());
 }

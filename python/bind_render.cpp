@@ -1,6 +1,7 @@
 // Bindings of render/camera.h.
 #include "python/common.h"
 #include "python/render_options.h"
+#include "python/solid_arg.h"
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
@@ -42,21 +43,35 @@ void BindRender(py::module_& m) {
 
   m.def(
       "render",
-      [](py::object meshes, const std::string& path, const std::string& view, const std::string& style,
+      [](py::object meshes, const std::filesystem::path& path, const std::string& view, const std::string& style,
          std::pair<int, int> size, bool perspective) {
-        std::vector<const Mesh*> objects;
-        if (py::isinstance<Mesh>(meshes)) {
-          objects.push_back(&meshes.cast<const Mesh&>());
+        // Meshes as they are; every other solid result (Solid, Tessellated, CsgTree, ...) through
+        // its Solid's rounded mesh, which `solids` keeps alive.
+        std::vector<Solid> solids;
+        std::vector<py::handle> items;
+        if (py::isinstance<py::sequence>(meshes) && !py::hasattr(meshes, "mesh")) {
+          for (py::handle h : meshes) items.push_back(h);
         } else {
-          for (py::handle h : meshes) objects.push_back(&h.cast<const Mesh&>());
+          items.push_back(meshes);
+        }
+        solids.reserve(items.size());
+        std::vector<const Mesh*> objects;
+        for (py::handle h : items) {
+          if (py::isinstance<Mesh>(h)) {
+            objects.push_back(&Checked(h.cast<const Mesh&>(), "render"));
+          } else {
+            solids.push_back(h.cast<SolidArg>().solid);
+            objects.push_back(&solids.back().ToMesh());
+          }
         }
         const RenderOptions options = MakeRenderOptions(view, style, size, perspective);
         py::gil_scoped_release release;
-        RenderToFile(objects, options, path);
+        RenderToFile(objects, options, path.string());
       },
       py::arg("meshes"), py::arg("path"), py::kw_only(), py::arg("view") = "iso", py::arg("style") = "hidden-dashed",
       py::arg("size") = std::pair<int, int>(800, 600), py::arg("perspective") = false,
-      "Draws a Mesh or a list of Meshes (one object each) to path (.svg or .png), as `gestalt render` does.\n"
+      "Draws a Mesh, Solid or any solid result, or a list of them (one object each), to path (.svg or\n"
+      ".png; str or os.PathLike), as `gestalt render` does.\n"
       "view: iso, front, back, top, bottom, right, left or 'x,y,z' (direction from the model toward the eye).\n"
       "style: hidden-line, hidden-dashed, painter, shaded (needs .png), silhouette (one height-field mesh on\n"
       "a regular x-y grid, as terrain() makes), raycast-depth, raycast-normal or raycast-id (ray casting,\n"

@@ -1,4 +1,8 @@
 // Bindings of kernel/scene (Scene, Shape adapters) and render/scene_render.h (a scene for a view).
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+
 #include "python/common.h"
 #include "python/render_options.h"
 #include "io/render_file.h"
@@ -67,7 +71,8 @@ void BindScene(py::module_& m) {
           out.append(d);
         }
         return out;
-      }, "One dict per geometry node: node, name, culled, floored, tolerance (local), world_error, triangles.");
+      }, "A dict per geometry node, with the keys node, name, culled, floored, tolerance (local), world_error\n"
+         "and triangles.");
 
   m.def("tessellate_for_view",
         [](const Scene& scene, const Camera& camera, double pixels, double minRelativeChordal) {
@@ -83,11 +88,11 @@ void BindScene(py::module_& m) {
 
   m.def(
       "render_scene",
-      [](const Scene& scene, const std::string& path, const std::string& view, const std::string& style,
+      [](const Scene& scene, const std::filesystem::path& path, const std::string& view, const std::string& style,
          std::pair<int, int> size, bool perspective) {
         const RenderOptions options = MakeRenderOptions(view, style, size, perspective);
         py::gil_scoped_release release;
-        RenderToFile(scene, options, path);
+        RenderToFile(scene, options, path.string());
       },
       py::arg("scene"), py::arg("path"), py::kw_only(), py::arg("view") = "iso", py::arg("style") = "hidden-dashed",
       py::arg("size") = std::pair<int, int>(800, 600), py::arg("perspective") = false,

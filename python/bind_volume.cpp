@@ -39,10 +39,11 @@ LevelSetOptions Options(std::optional<double> voxelSize, std::optional<Tolerance
 }
 
 void BindOctree(py::module_& m) {
-  py::class_<Octree>(m, "Octree",
+  py::class_<Octree> octree(m, "Octree",
       "Volume enumeration by an octree over a cube (kernel/volume/octree.h, lecture 8.2.3): nodes are\n"
       "'full', 'empty' or 'partial', decided by exact predicates, so volume_bounds brackets the\n"
-      "exact volume of solid ∩ cube. a + b, a & b, a - b walk both trees (same cube required).")
+      "exact volume of solid ∩ cube. a + b, a & b, a - b walk both trees (same cube required).");
+  octree
       .def(py::init([](const Vec3Arg& min, double size, int maxDepth) { return Octree(CubeOf(min, size), maxDepth); }),
            py::arg("min"), py::arg("size"), py::arg("max_depth"), "The empty octree over the cube [min, min + size].")
       .def_static("from_solid", [](const Solid& s, const Vec3Arg& min, double size, int maxDepth, std::size_t maxNodes) {
@@ -71,8 +72,6 @@ void BindOctree(py::module_& m) {
           }, "(inner, outer): full-cell volume <= exact volume <= full + partial volume.")
       .def("state_at", [](const Octree& t, const Vec3Arg& p) { return std::string(ToString(t.StateAt(p))); },
            py::arg("point"), "'full', 'empty' or 'partial': the leaf containing the point ('empty' outside the cube).")
-      .def("voxels", [](const Octree& t, const std::string& select) { return VoxelGrid::FromOctree(t, SelectFromString(select)); },
-           py::arg("select") = "full", "The cells at max_depth as a VoxelGrid: 'full' ones or 'occupied' (full or partial).")
       .def("full_mesh", &FullRegionMesh, "The boundary of the full cells: a closed 2-manifold Mesh (inner approximation).")
       .def("__add__", [](const Octree& a, const Octree& b) { return Union(a, b); })
       .def("__and__", [](const Octree& a, const Octree& b) { return Intersection(a, b); })
@@ -83,9 +82,13 @@ void BindOctree(py::module_& m) {
                ", volume in [" + Repr(b.inner) + ", " + Repr(b.outer) + "])";
       });
 
-  py::class_<VoxelGrid>(m, "VoxelGrid",
+  py::class_<VoxelGrid> voxels(m, "VoxelGrid",
       "n x n x n voxels over a cube, one bit each (kernel/volume/voxel_grid.h). a | b, a & b, a - b are\n"
-      "bitwise set operations (same cube and resolution required).")
+      "bitwise set operations (same cube and resolution required).");
+  octree.def("voxels",  // here: its result type is bound now
+             [](const Octree& t, const std::string& select) { return VoxelGrid::FromOctree(t, SelectFromString(select)); },
+             py::arg("select") = "full", "The cells at max_depth as a VoxelGrid: 'full' ones or 'occupied' (full or partial).");
+  voxels
       .def(py::init([](const Vec3Arg& min, double size, int n) { return VoxelGrid(CubeOf(min, size), n); }),
            py::arg("min"), py::arg("size"), py::arg("resolution"), "All voxels empty.")
       .def_property_readonly("resolution", &VoxelGrid::Resolution, "Voxels per axis.")

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,11 @@ std::vector<Vec3> ToVec3Vector(py::handle values, const std::string& what);
 std::vector<Triangle> ToTriangleVector(py::handle values, const std::string& what);
 std::vector<std::uint32_t> ToIndexVector(py::handle values, const std::string& what);
 
+// OpenSCAD's radius-or-diameter arguments: r, or d / 2; `fallback` when neither is given
+// (InvalidInput naming `what` when there is none, or when both are given).
+double RadiusOrDiameter(std::optional<double> r, std::optional<double> d, const std::string& what,
+                        std::optional<double> fallback = std::nullopt);
+
 // `mesh` after mesh.CheckIndices(where): every binding that passes a Mesh from Python to C++
 // checks it first, so an index written through a numpy view cannot crash the kernel.
 const Mesh& Checked(const Mesh& mesh, const char* where);
@@ -62,7 +68,7 @@ namespace pybind11::detail {
 
 template <>
 struct type_caster<gestalt::python::Vec3Arg> {
-  PYBIND11_TYPE_CASTER(gestalt::python::Vec3Arg, const_name("Sequence[float]"));
+  PYBIND11_TYPE_CASTER(gestalt::python::Vec3Arg, const_name("collections.abc.Sequence[float]"));
 
   bool load(handle src, bool /*convert*/) {
     if (!src || PyUnicode_Check(src.ptr()) || PyBytes_Check(src.ptr()) || !PySequence_Check(src.ptr())) {
@@ -89,8 +95,10 @@ struct type_caster<gestalt::python::Vec3Arg> {
     return true;
   }
 
+  // Only default arguments are cast back (results use ToNumpy): a tuple, so that defining the
+  // module's functions does not import numpy.
   static handle cast(const gestalt::python::Vec3Arg& src, return_value_policy, handle) {
-    return gestalt::python::ToNumpy(src.v).release();
+    return make_tuple(src.v[0], src.v[1], src.v[2]).release();
   }
 };
 

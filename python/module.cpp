@@ -74,6 +74,15 @@ void BindErrors(py::module_& m) {
   });
 }
 
+double RadiusOrDiameter(std::optional<double> r, std::optional<double> d, const std::string& what,
+                        std::optional<double> fallback) {
+  if (r && d) throw InvalidInput(what + ": give the radius or the diameter, not both");
+  if (d) return *d / 2;
+  if (r) return *r;
+  if (fallback) return *fallback;
+  throw InvalidInput(what + ": give the radius or the diameter");
+}
+
 std::string Repr(double d) { return std::string(py::repr(py::float_(d))); }
 
 py::array_t<double> ToNumpy(const Vec3& v) {
@@ -90,6 +99,10 @@ void BindSurface(py::module_& m);  // python/bind_surface.cpp (after BindCurve: 
 void BindCubic(py::module_& m);    // python/bind_cubic.cpp (after BindSurface: returns BezierSurface)
 void BindProcedural(py::module_& m);  // python/bind_procedural.cpp
 void BindVolume(py::module_& m);   // python/bind_volume.cpp (after BindCsg: takes Solid)
+void BindCompose(py::module_& m);  // python/bind_compose.cpp (after all classes: adds to them)
+void BindPickle(py::module_& m);   // python/bind_pickle.cpp (likewise)
+void BindDisplay(py::module_& m);  // python/bind_display.cpp (likewise)
+void BindRepr(py::module_& m);     // python/bind_repr.cpp (likewise)
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -115,4 +128,8 @@ PYBIND11_MODULE(gestalt, m) {
   BindCubic(m);
   BindProcedural(m);
   BindVolume(m);
+  BindCompose(m);
+  BindPickle(m);
+  BindDisplay(m);
+  BindRepr(m);
 }

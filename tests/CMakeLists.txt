@@ -78,7 +78,7 @@ if(GESTALT_BUILD_PYTHON)
     endif()
   endforeach()
   set(_gestalt_python_env
-    "PYTHONPATH=$<TARGET_FILE_DIR:gestalt_python>"
+    "PYTHONPATH=${GESTALT_PYTHON_PATH}"
     "GESTALT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "PYTHONDONTWRITEBYTECODE=1")
   if(TARGET example_wheel)
@@ -91,6 +91,36 @@ if(GESTALT_BUILD_PYTHON)
   else()
     message(WARNING "python_tests not registered: neither ${Python_EXECUTABLE} nor /usr/bin/python3 "
                     "(Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}) has numpy and pytest")
+  endif()
+  # The module installed into fresh venvs and imported from outside the trees (with and without
+  # numpy), its stub checked by mypy there; and mypy on the examples against the built stub.
+  if(GESTALT_INSTALL)
+    add_test(NAME python_venv_install
+      COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/package/python_venv.py ${CMAKE_BINARY_DIR}
+              ${CMAKE_BINARY_DIR}/package/venv)
+    set_tests_properties(python_venv_install PROPERTIES TIMEOUT 300)
+  endif()
+  # mypy (Debian's python3-mypy) in an interpreter of the module's version, for the typing test.
+  set(GESTALT_MYPY_PYTHON "")
+  foreach(candidate IN ITEMS "${Python_EXECUTABLE}" /usr/bin/python3)
+    if(NOT GESTALT_MYPY_PYTHON)
+      execute_process(COMMAND ${candidate} -c "import sys, mypy; print('%d.%d' % sys.version_info[:2])"
+        OUTPUT_VARIABLE _gestalt_py_version OUTPUT_STRIP_TRAILING_WHITESPACE
+        RESULT_VARIABLE _gestalt_py_rc ERROR_QUIET)
+      if(_gestalt_py_rc EQUAL 0 AND _gestalt_py_version STREQUAL "${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}")
+        set(GESTALT_MYPY_PYTHON "${candidate}")
+      endif()
+    endif()
+  endforeach()
+  if(NOT GESTALT_MYPY_PYTHON)
+    message(WARNING "python_typing not registered: no Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR} "
+                    "with mypy (Debian: python3-mypy)")
+  else()
+    file(GLOB _gestalt_python_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.py)
+    add_test(NAME python_typing
+      COMMAND ${GESTALT_MYPY_PYTHON} -m mypy --check-untyped-defs --cache-dir ${CMAKE_BINARY_DIR}/mypy_cache
+              ${_gestalt_python_examples})
+    set_tests_properties(python_typing PROPERTIES ENVIRONMENT "MYPYPATH=${GESTALT_PYTHON_PATH}" TIMEOUT 300)
   endif()
   # FreeCAD conformance (tests/conformance/freecad_conformance.py): FreeCAD's exact B-rep volumes
   # against ours within the bound the tolerance implies. Skipped (exit 77) without freecadcmd.
