@@ -1,15 +1,18 @@
 // Draco (.drc), through Google's library: the only file that includes its headers. Positions
 // and normals are float32 attributes, one value per vertex (a Draco point is a gestalt vertex).
-// The encoder quantizes positions to `positionBits` over the bounding box's largest side and
-// reorders vertices and triangles (edgebreaker); vertices no triangle uses are dropped. faceIds
+// The encoder quantizes positions to `positionBits` over the bounding box's largest side (the
+// box given explicitly, DracoPositionBox) and reorders vertices and triangles (edgebreaker); vertices no triangle uses are dropped. faceIds
 // are not stored. A decoded file must be a triangle mesh with a 3-component position
 // attribute; anything else, or bytes Draco cannot decode, is a ParseError naming the file.
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -107,7 +110,43 @@ void CheckDracoOptions(int positionBits, int normalBits) {
   check(normalBits, "dracoNormalBits");
 }
 
-void WriteDraco(const Mesh& mesh, int positionBits, int normalBits, ByteSink& out) {
+namespace {
+
+// What Draco makes of a float option: Options stores it as std::to_string (6 decimals) and
+// parses it back, so an explicit origin or range must be a float that survives that trip.
+float ThroughOptions(float x) { return std::strtof(std::to_string(x).c_str(), nullptr); }
+
+// The largest float with at most 6 decimals that stays itself through Draco's options and
+// is <= x (dir -1) or >= x (dir +1).
+float OptionValue(double x, int dir) {
+  double d = (dir < 0 ? std::floor(x * 1e6) : std::ceil(x * 1e6)) / 1e6;
+  for (;;) {
+    float f = static_cast<float>(d);
+    for (int i = 0; i < 8 && ThroughOptions(f) != f; ++i) f = ThroughOptions(f);
+    if (ThroughOptions(f) == f && (dir < 0 ? static_cast<double>(f) <= x : static_cast<double>(f) >= x)) return f;
+    d += dir * std::max(1e-6, std::abs(d) * 1e-7);
+  }
+}
+
+}  // namespace
+
+DracoBox DracoPositionBox(const Mesh& mesh) {
+  DracoBox box;
+  if (mesh.positions.empty()) return box;
+  const BBox b = mesh.Bounds();
+  double side = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    box.origin[c] = OptionValue(b.min[c], -1);
+    side = std::max(side, b.max[c] - static_cast<double>(box.origin[c]));
+  }
+  box.range = OptionValue(std::max(side, 1e-6), +1);
+  // origin + range, computed in float32 as Draco does, must reach the largest coordinate.
+  for (int c = 0; c < 3; ++c)
+    while (static_cast<double>(box.origin[c] + box.range) < b.max[c]) box.range = OptionValue(box.range + 1e-6 + box.range * 1e-7, +1);
+  return box;
+}
+
+void WriteDraco(const Mesh& mesh, int positionBits, int normalBits, const DracoBox& box, ByteSink& out) {
   draco::Mesh dm;
   dm.set_num_points(static_cast<std::uint32_t>(mesh.positions.size()));
   AddVec3Attribute(dm, draco::GeometryAttribute::POSITION, mesh.positions);
@@ -119,7 +158,9 @@ void WriteDraco(const Mesh& mesh, int positionBits, int normalBits, ByteSink& ou
                {draco::PointIndex(t[0]), draco::PointIndex(t[1]), draco::PointIndex(t[2])});
   }
   draco::Encoder encoder;
-  if (positionBits > 0) encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, positionBits);
+  if (positionBits > 0) {
+    encoder.SetAttributeExplicitQuantization(draco::GeometryAttribute::POSITION, positionBits, 3, box.origin.data(), box.range);
+  }
   if (normalBits > 0) encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, normalBits);
   draco::EncoderBuffer buffer;
   const draco::Status status = encoder.EncodeMeshToBuffer(dm, &buffer);

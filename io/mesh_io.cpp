@@ -41,7 +41,31 @@ void CheckWritable(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& 
   }
 }
 
-void Write(const Mesh& input, MeshFormat format, const MeshWriteOptions& options, internal::ByteSink& out) {
+bool StoresFloat32(MeshFormat format, const MeshWriteOptions& options) {
+  return (format == MeshFormat::kStl && options.binary) || format == MeshFormat::kGltf || format == MeshFormat::kGlb ||
+         format == MeshFormat::kDraco;
+}
+
+// The mesh the file will hold: a valid solid snapped to the format's values (SnapToGrid), or
+// `mesh` itself. `box`: Draco's quantization box, from the mesh as given.
+const Mesh& Prepare(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, const internal::DracoBox& box,
+                    SnapResult& snapped, MeshWriteReport& report) {
+  if (!StoresFloat32(format, options) || mesh.Empty()) return mesh;
+  const SnapGrid grid = format == MeshFormat::kDraco && options.dracoPositionBits > 0
+                            ? SnapGrid::Quantized(box.origin, box.range, options.dracoPositionBits)
+                            : SnapGrid::Float32();
+  snapped = SnapToGrid(mesh, grid, {.weldsEqualPositions = format == MeshFormat::kStl});
+  report.snapped = snapped.report.inputWasSolid;
+  report.snap = snapped.report;
+  if (report.snapped && snapped.mesh.Empty() && format == MeshFormat::kDraco) {
+    throw GeometryError("WriteMesh: every part of the solid is thinner than the Draco grid's spacing (" +
+                        std::to_string(snapped.report.spacing) + "): nothing is left, and Draco cannot hold an empty mesh");
+  }
+  return report.snapped ? snapped.mesh : mesh;
+}
+
+void Write(const Mesh& input, MeshFormat format, const MeshWriteOptions& options, const internal::DracoBox& box,
+           internal::ByteSink& out) {
   // glTF and Draco carry one normal per vertex for viewers to shade with: vertices are split
   // where the surface has a crease (kernel/mesh/crease_normals.h), so a cap does not shade
   // like a dome with its rim's wall normals.
@@ -56,7 +80,7 @@ void Write(const Mesh& input, MeshFormat format, const MeshWriteOptions& options
     case MeshFormat::k3mf: internal::Write3mf(mesh, out); break;
     case MeshFormat::kGltf: internal::WriteGltf(mesh, false, out); break;
     case MeshFormat::kGlb: internal::WriteGltf(mesh, true, out); break;
-    case MeshFormat::kDraco: internal::WriteDraco(mesh, options.dracoPositionBits, options.dracoNormalBits, out); break;
+    case MeshFormat::kDraco: internal::WriteDraco(mesh, options.dracoPositionBits, options.dracoNormalBits, box, out); break;
   }
   out.Finish();
 }
@@ -121,18 +145,29 @@ Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::st
   return Read(in, format, "");
 }
 
-void WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options) {
+MeshWriteReport WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options) {
   const MeshFormat format = MeshFormatFromPath(path);
   CheckWritable(mesh, format, options);
+  MeshWriteReport report;
+  SnapResult snapped;
+  const internal::DracoBox box = format == MeshFormat::kDraco ? internal::DracoPositionBox(mesh) : internal::DracoBox{};
+  const Mesh& written = Prepare(mesh, format, options, box, snapped, report);
   internal::ByteSink out(path);
-  Write(mesh, format, options, out);
+  Write(written, format, options, box, out);
+  return report;
 }
 
-std::string WriteMeshToMemory(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options) {
+std::string WriteMeshToMemory(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
+                              MeshWriteReport* report) {
   CheckWritable(mesh, format, options);
+  MeshWriteReport r;
+  SnapResult snapped;
+  const internal::DracoBox box = format == MeshFormat::kDraco ? internal::DracoPositionBox(mesh) : internal::DracoBox{};
+  const Mesh& written = Prepare(mesh, format, options, box, snapped, r);
   std::string bytes;
   internal::ByteSink out(&bytes);
-  Write(mesh, format, options, out);
+  Write(written, format, options, box, out);
+  if (report) *report = r;
   return bytes;
 }
 

@@ -14,12 +14,18 @@
 // Draco with its vertices split at creases (kernel/mesh/crease_normals.h: a vertex whose
 // triangles turn by more than kShadingCreaseAngle gets one copy per side), as viewers shade
 // by vertex; a smooth mesh keeps its vertices. README.md says what each format keeps.
+//
+// A valid solid written to a float32 format (binary STL, glTF, GLB, Draco) is snapped to the
+// values the file holds and repaired there (SnapToGrid, kernel/mesh/snap.h), so the file reads
+// back as a valid solid; parts thinner than the format's spacing vanish. Other meshes (open,
+// non-manifold, self-intersecting) are written as they are.
 #pragma once
 
 #include <string>
 #include <string_view>
 
 #include "kernel/mesh/mesh.h"
+#include "kernel/mesh/snap.h"
 
 namespace gestalt {
 
@@ -44,9 +50,18 @@ MeshFormat MeshFormatFromPath(const std::string& path);
 Mesh ReadMesh(const std::string& path);
 Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name);
 
+// What a write did to the mesh: `snapped` when it was a valid solid snapped to a float32 or
+// quantization grid (then `snap` says how far vertices moved and what the repair changed).
+struct MeshWriteReport {
+  bool snapped = false;
+  SnapReport snap;
+};
+
 // Writes a mesh; throws InvalidInput for a mesh with bad indices, Error when the file
-// cannot be written.
-void WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options = {});
-std::string WriteMeshToMemory(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options = {});
+// cannot be written, GeometryError when a valid solid cannot be snapped to the format's
+// precision as a valid solid (SnapToGrid); no file is written then.
+MeshWriteReport WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options = {});
+std::string WriteMeshToMemory(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options = {},
+                              MeshWriteReport* report = nullptr);
 
 }  // namespace gestalt

@@ -37,8 +37,9 @@ add_library(gestalt_kernel STATIC
   mesh/internal/hausdorff_cells.cpp
   mesh/internal/triangle_bvh.cpp
   mesh/internal/topology.cpp
+  mesh/internal/rounding_repair.cpp
+  mesh/snap.cpp
   csg/csg_tree.cpp
-  csg/rounding_repair.cpp
   csg/fast/ear_clip.cpp
   csg/fast/hole_bridge.cpp
   csg/fast/loop_normalize.cpp

@@ -205,6 +205,7 @@ gestalt_gtest(test_shape2d
   shape2d/extrude_test.cpp
 )
 gestalt_gtest(test_csg_reader io/csg_reader_test.cpp)
+gestalt_gtest(test_snap mesh/snap_test.cpp hard/float32_export_test.cpp)
 gestalt_gtest(test_svg_chromium io/svg_chromium_test.cpp)
 gestalt_gtest(test_surface
   surface/patch_test.cpp
@@ -226,4 +227,9 @@ if(GESTALT_OPENSCAD)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/conformance/openscad_conformance.py
             $<TARGET_FILE:gestalt> ${CMAKE_BINARY_DIR}/conformance)
   set_tests_properties(openscad_conformance PROPERTIES TIMEOUT 1200)
+  # The same examples as a user exports them: gestalt convert x.csg x.stl && gestalt check x.stl.
+  add_test(NAME openscad_stl_check
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/conformance/openscad_stl_check.py
+            $<TARGET_FILE:gestalt> ${CMAKE_BINARY_DIR}/conformance_stl)
+  set_tests_properties(openscad_stl_check PROPERTIES TIMEOUT 1200)
 endif()

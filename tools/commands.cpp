@@ -125,7 +125,21 @@ int Convert(const Args& args) {
   const Mesh mesh = ReadAnyMesh(p.positional[0], input);
   MeshWriteOptions output{.binary = !p.Has("--ascii")};
   if (p.Has("--draco-bits")) output.dracoPositionBits = ParseBits("--draco-bits", p.Value("--draco-bits"));
-  WriteMesh(mesh, p.positional[1], output);
+  const MeshWriteReport written = WriteMesh(mesh, p.positional[1], output);
+  const SnapReport& s = written.snap;
+  if (written.snapped && (s.collapses || s.flips || s.nudges || s.removedParts)) {
+    std::fprintf(stderr,
+                 "gestalt: %s: snapped to the file's precision (spacing %.3g): vertices moved by up to %.3g; repaired "
+                 "in %d rounds with %zu edge collapses, %zu flips (each within %.3g; surface moved by at most %.3g "
+                 "more) and %zu vertices moved to a neighbouring grid value; %zu part(s) thinner than the spacing "
+                 "removed (%zu triangles)\n",
+                 p.positional[1].c_str(), s.spacing, s.maxVertexMove, s.rounds, s.collapses, s.flips, s.repairEpsilon,
+                 s.repairBound, s.nudges, s.removedParts, s.removedTriangles);
+  }
+  if (written.snapped && s.removedParts && written.snap.removedTriangles == mesh.TriangleCount()) {
+    std::fprintf(stderr, "gestalt: %s: every part is thinner than the file's precision: the file holds no triangles\n",
+                 p.positional[1].c_str());
+  }
   return 0;
 }
 

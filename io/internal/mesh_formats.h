@@ -2,6 +2,7 @@
 // the polygon collector the face-based readers share.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -45,7 +46,17 @@ void Write3mf(const Mesh& mesh, ByteSink& out);
 void WriteGltf(const Mesh& mesh, bool glb, ByteSink& out);
 // Throws InvalidInput for quantization bits out of range (checked before a file is touched).
 void CheckDracoOptions(int positionBits, int normalBits);
-void WriteDraco(const Mesh& mesh, int positionBits, int normalBits, ByteSink& out);
+// Draco's position quantization box: the corner `origin` (rounded down) and the side `range`
+// (rounded up) of the mesh's bounding box, as floats with at most 6 decimals: Draco's encoder
+// passes explicit quantization through std::to_string, so other values would change.
+struct DracoBox {
+  std::array<float, 3> origin{};
+  float range = 1.0f;
+};
+DracoBox DracoPositionBox(const Mesh& mesh);
+// Quantizes positions to `positionBits` (0: none) over `box` (explicit, so a mesh snapped to
+// that grid beforehand decodes to exactly its positions).
+void WriteDraco(const Mesh& mesh, int positionBits, int normalBits, const DracoBox& box, ByteSink& out);
 
 // Collects polygons as triangle fans (corner 0 with each following edge). faceIds are filled
 // only once a polygon with more than 3 corners appears: then every triangle gets the index of

@@ -10,7 +10,7 @@
 // pairs).
 //
 // What rounding breaks is repaired on the rounded mesh by short-edge collapses and cap flips
-// (kernel/csg/rounding_repair.cpp), each moving the surface by at most eps::kRelative times
+// (kernel/mesh/internal/rounding_repair.cpp), each moving the surface by at most eps::kRelative times
 // the bounding-box diagonal, a round at a time; what they cannot repair is a GeometryError
 // naming the first defect: a Mesh leaving the module is always a valid solid
 // (Validate(...).ValidSolid()), within rounds x epsilon of the rounded one.
@@ -25,7 +25,7 @@
 #include "kernel/csg/internal/exact_arrays.h"
 
 #include "kernel/csg/internal/exact_mesh.h"
-#include "kernel/csg/internal/rounding_repair.h"
+#include "kernel/mesh/internal/rounding_repair.h"
 #include "kernel/mesh/validate.h"
 
 namespace gestalt::internal {
@@ -129,7 +129,8 @@ Mesh RoundToMesh(const ExactSurface& surface) {
   }
   Canonicalize(m, moved);
 
-  const RoundingRepairReport repair = RepairRounding(m, moved, eps::kRelative * m.Bounds().Diagonal());
+  const RoundingRepairReport repair =
+      RepairRounding(m, BadTriangles(m, TrianglesWithMovedCorner(m, moved)), eps::kRelative * m.Bounds().Diagonal());
   if (repair.bad.empty()) {
     if (repair.rounds == 0) return m;
     const ValidationReport r = Validate(m, {.selfIntersections = false, .maxDefectsPerKind = 1});

@@ -1,4 +1,4 @@
-// Repairing what rounding an exact solid to doubles broke (kernel/csg/internal/rounding_repair.h).
+// Repairing what rounding a valid solid broke (kernel/mesh/internal/rounding_repair.h).
 //
 // Rounding moves each vertex by at most half an ulp per coordinate; that breaks only features
 // at the scale of an ulp, which corefinement makes where input features nearly coincide:
@@ -29,7 +29,7 @@
 //  4. test again (1.) and repeat, at most kMaxRounds rounds.
 // Within one round the operations touch disjoint triangles (each locks its neighbourhood), so
 // a round moves the surface by at most epsilon and the whole repair by rounds * epsilon.
-#include "kernel/csg/internal/rounding_repair.h"
+#include "kernel/mesh/internal/rounding_repair.h"
 
 #include <algorithm>
 #include <array>
@@ -53,8 +53,8 @@ Around TrianglesAround(const Mesh& m) {
   return around;
 }
 
-// The triangles among `candidates` (sorted) that intersect any triangle or have exactly
-// collinear corners, and the triangles they intersect; sorted, distinct.
+}  // namespace
+
 std::vector<std::uint32_t> BadTriangles(const Mesh& m, const std::vector<std::uint32_t>& candidates) {
   std::vector<std::uint32_t> bad;
   for (const auto& [a, b] : FindSelfIntersections(m, candidates, SIZE_MAX).pairs) {
@@ -69,6 +69,17 @@ std::vector<std::uint32_t> BadTriangles(const Mesh& m, const std::vector<std::ui
   bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
   return bad;
 }
+
+std::vector<std::uint32_t> TrianglesWithMovedCorner(const Mesh& m, const std::vector<char>& moved) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
+    const Triangle& tri = m.triangles[t];
+    if (moved[tri[0]] || moved[tri[1]] || moved[tri[2]]) out.push_back(t);
+  }
+  return out;
+}
+
+namespace {
 
 // Drops the triangles marked `removed`, keeping face ids and the `changed` marks aligned.
 void DropTriangles(Mesh& m, const std::vector<char>& removed, std::vector<char>& changed) {
@@ -85,20 +96,25 @@ void DropTriangles(Mesh& m, const std::vector<char>& removed, std::vector<char>&
   if (!m.faceIds.empty()) m.faceIds.resize(k);
 }
 
-// Drops the vertices no triangle uses (left by collapses), keeping the order of the rest.
-void DropUnusedVertices(Mesh& m) {
+// Drops the vertices no triangle uses (left by collapses), keeping the order of the rest;
+// returns each old vertex's new index (kNone: dropped).
+std::vector<std::uint32_t> DropUnusedVertices(Mesh& m) {
   std::vector<std::uint32_t> index(m.positions.size(), kNone);
   for (const Triangle& t : m.triangles)
     for (std::uint32_t v : t) index[v] = 0;
+  const bool normals = !m.normals.empty();
   std::uint32_t n = 0;
   for (std::size_t v = 0; v < m.positions.size(); ++v)
     if (index[v] == 0) {
       index[v] = n;
+      if (normals) m.normals[n] = m.normals[v];
       m.positions[n++] = m.positions[v];
     }
   m.positions.resize(n);
+  if (normals) m.normals.resize(n);
   for (Triangle& t : m.triangles)
     for (std::uint32_t& v : t) v = index[v];
+  return index;
 }
 
 // One round of short-edge collapses around the bad triangles (step 2); the number done.
@@ -225,15 +241,11 @@ std::size_t FlipCaps(Mesh& m, const std::vector<std::uint32_t>& bad, double maxH
 
 }  // namespace
 
-RoundingRepairReport RepairRounding(Mesh& m, const std::vector<char>& moved, double epsilon) {
+RoundingRepairReport RepairRounding(Mesh& m, std::vector<std::uint32_t> bad, double epsilon) {
   RoundingRepairReport report;
   report.epsilon = epsilon;
+  report.bad = std::move(bad);
   std::vector<std::uint32_t> candidates;
-  for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
-    const Triangle& tri = m.triangles[t];
-    if (moved[tri[0]] || moved[tri[1]] || moved[tri[2]]) candidates.push_back(t);
-  }
-  report.bad = BadTriangles(m, candidates);
   std::vector<char> changed;
   bool collapsed = false;
   while (!report.bad.empty() && report.rounds < kMaxRounds) {
@@ -254,7 +266,7 @@ RoundingRepairReport RepairRounding(Mesh& m, const std::vector<char>& moved, dou
       if (changed[t]) candidates.push_back(t);
     report.bad = BadTriangles(m, candidates);
   }
-  if (collapsed) DropUnusedVertices(m);
+  if (collapsed) report.newIndex = DropUnusedVertices(m);
   return report;
 }
 
