@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "io/internal/byte_stream.h"
 #include "io/internal/mesh_formats.h"
@@ -58,8 +59,10 @@ const Mesh& Prepare(const Mesh& mesh, MeshFormat format, const MeshWriteOptions&
   report.snapped = snapped.report.inputWasSolid;
   report.snap = snapped.report;
   if (report.snapped && snapped.mesh.Empty() && format == MeshFormat::kDraco) {
-    throw GeometryError("WriteMesh: every part of the solid is thinner than the Draco grid's spacing (" +
-                        std::to_string(snapped.report.spacing) + "): nothing is left, and Draco cannot hold an empty mesh");
+    char spacing[32];
+    std::snprintf(spacing, sizeof spacing, "%.3g", snapped.report.spacing);
+    throw GeometryError(std::string("WriteMesh: every part of the solid is thinner than the Draco grid's spacing (") +
+                        spacing + "): nothing is left, and Draco cannot hold an empty mesh");
   }
   return report.snapped ? snapped.mesh : mesh;
 }

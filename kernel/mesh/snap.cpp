@@ -176,7 +176,9 @@ std::vector<Vec3> GridNeighbours(const Vec3& p, const Vec3& target, const SnapGr
       return static_cast<double>(std::nextafter(f, dir > 0 ? std::numeric_limits<float>::infinity()
                                                            : -std::numeric_limits<float>::infinity()));
     }
-    return grid.Snap(x + dir * static_cast<double>(grid.step), axis);
+    // The next index whose value differs (several indices share a float where floats are
+    // coarser than the step).
+    return grid.Snap(x + dir * std::ceil(grid.Spacing(std::abs(x)) / grid.step) * static_cast<double>(grid.step), axis);
   };
   std::vector<Vec3> out;
   for (int dx = -1; dx <= 1; ++dx)
@@ -281,9 +283,10 @@ double SnapGrid::Snap(double x, int axis) const {
 }
 
 double SnapGrid::Spacing(double maxAbs) const {
-  if (kind == Kind::kQuantized) return step;
   const float f = std::max(static_cast<float>(std::abs(maxAbs)), std::numeric_limits<float>::min());
-  return static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity())) - static_cast<double>(f);
+  const double ulp = static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity())) - static_cast<double>(f);
+  // A quantized value is a float too: where floats are coarser than the step, they decide.
+  return kind == Kind::kQuantized ? std::max(static_cast<double>(step), ulp) : ulp;
 }
 
 SnapResult SnapToGrid(const Mesh& solid, const SnapGrid& grid, const SnapOptions& options) {

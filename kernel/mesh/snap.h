@@ -31,7 +31,8 @@ struct SnapGrid {
   // The grid value nearest x on axis `axis` (x within float32 range).
   double Snap(double x, int axis) const;
   // The largest distance between neighbouring grid values among coordinates of magnitude up to
-  // `maxAbs`: the float32 ulp at maxAbs, or `step`.
+  // `maxAbs`: the float32 ulp at maxAbs, or for kQuantized the larger of it and `step` (a
+  // quantized value is stored as a float32 sum).
   double Spacing(double maxAbs) const;
 };
 

@@ -163,7 +163,7 @@ TEST(Float32Export, PartAtCoordinates1e6) {
   const Mesh m = FromCsg(MovedCsg(SphereMinusCylindersCsg(32), {1e6, 1e6, 1e6}));
   ASSERT_TRUE(Validate(m).ValidSolid());
   EXPECT_FALSE(Validate(CastAndWeld(m)).ValidSolid());
-  for (const char* ext : {"stl", "glb"}) WriteReadCheck(m, ext, "far");
+  for (const char* ext : {"stl", "glb", "drc"}) WriteReadCheck(m, ext, "far");
   const SnapResult r = SnapToGrid(m, SnapGrid::Float32(), {.weldsEqualPositions = true});
   EXPECT_EQ(r.report.spacing, 0.0625);
   EXPECT_LE(r.report.maxVertexMove, 1.5 * 0.0625 * std::sqrt(3.0));

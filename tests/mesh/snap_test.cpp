@@ -49,6 +49,7 @@ TEST(SnapGrid, QuantizedValuesAreDracosFloatArithmetic) {
   EXPECT_EQ(g.Snap(1.2, 1), static_cast<double>(2.0f * step + 0.5f));
   EXPECT_EQ(g.Snap(9.0, 1), static_cast<double>(3.0f * step + 0.5f));  // clamped to the last index
   EXPECT_EQ(g.Spacing(100.0), static_cast<double>(step));
+  EXPECT_EQ(g.Spacing(1e7), 1.0);  // floats near 1e7 are 1 apart: coarser than the step
   EXPECT_THROW(SnapGrid::Quantized({0, 0, 0}, 1.0f, 31), InvalidInput);
 }
 

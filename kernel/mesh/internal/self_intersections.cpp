@@ -37,13 +37,13 @@ using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t, 
 
 P3 ToCgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 
-bool Intersect(const Mesh& mesh, const std::vector<std::uint32_t>& weld, std::uint32_t fa, std::uint32_t fb) {
+bool Intersect(const Mesh& mesh, std::uint32_t fa, std::uint32_t fb) {
   const Triangle& a = mesh.triangles[fa];
   const Triangle& b = mesh.triangles[fb];
   int sharedA[3], sharedB[3], shared = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (weld[a[i]] == weld[b[j]]) {
+      if (a[i] == b[j] || mesh.positions[a[i]] == mesh.positions[b[j]]) {  // by index or by exact position
         sharedA[shared] = i;
         sharedB[shared] = j;
         ++shared;
@@ -72,21 +72,6 @@ bool Intersect(const Mesh& mesh, const std::vector<std::uint32_t>& weld, std::ui
   }
 }
 
-// The first vertex at each exact position, for every vertex.
-std::vector<std::uint32_t> WeldByPosition(const Mesh& mesh) {
-  const std::size_t n = mesh.positions.size();
-  std::vector<std::uint32_t> order(n), weld(n);
-  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
-  auto key = [&](std::uint32_t i) {
-    const Vec3& p = mesh.positions[i];
-    return std::tuple(p.x(), p.y(), p.z(), i);
-  };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return key(x) < key(y); });
-  for (std::size_t k = 0; k < n; ++k)
-    weld[order[k]] = k > 0 && mesh.positions[order[k]] == mesh.positions[order[k - 1]] ? weld[order[k - 1]] : order[k];
-  return weld;
-}
-
 }  // namespace
 
 bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c) { return CGAL::collinear(ToCgal(a), ToCgal(b), ToCgal(c)); }
@@ -108,12 +93,11 @@ bool TriangleBox(const Mesh& mesh, std::size_t f, std::vector<Box>& boxes) {
 struct PairCollector {
   const Mesh& mesh;
   std::size_t maxPairs;
-  const std::vector<std::uint32_t>& weld;
   SelfIntersections result;
   void operator()(const Box& x, const Box& y) {
     auto fa = static_cast<std::uint32_t>(x.handle()), fb = static_cast<std::uint32_t>(y.handle());
     if (fa > fb) std::swap(fa, fb);
-    if (!Intersect(mesh, weld, fa, fb)) return;
+    if (!Intersect(mesh, fa, fb)) return;
     ++result.count;
     if (result.pairs.size() < maxPairs) result.pairs.emplace_back(fa, fb);
   }
@@ -125,26 +109,35 @@ SelfIntersections FindSelfIntersections(const Mesh& mesh, std::size_t maxPairs) 
   std::vector<Box> boxes;
   boxes.reserve(mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) TriangleBox(mesh, f, boxes);
-  const std::vector<std::uint32_t> weld = WeldByPosition(mesh);
-  PairCollector collect{mesh, maxPairs, weld, {}};
+  PairCollector collect{mesh, maxPairs, {}};
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), std::ref(collect));
   std::sort(collect.result.pairs.begin(), collect.result.pairs.end());
   return collect.result;
 }
 
 SelfIntersections FindSelfIntersections(const Mesh& mesh, std::span<const std::uint32_t> candidates, std::size_t maxPairs) {
-  // Candidates among themselves (each pair once), then candidates against the others.
+  // Candidates among themselves (each pair once), then candidates against the others: only
+  // those whose boxes meet the candidates' overall box (a cheap test before the exact
+  // degeneracy test of each box), since callers pass few candidates after the first round.
   std::vector<Box> chosen, others;
   chosen.reserve(candidates.size());
-  others.reserve(mesh.triangles.size() - std::min(mesh.triangles.size(), candidates.size()));
+  BBox reach;
+  for (std::uint32_t f : candidates)
+    for (std::uint32_t v : mesh.triangles[f]) reach.Add(mesh.positions[v]);
   std::size_t next = 0;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const bool isCandidate = next < candidates.size() && candidates[next] == f;
-    if (isCandidate) ++next;
-    TriangleBox(mesh, f, isCandidate ? chosen : others);
+    if (isCandidate) {
+      ++next;
+      TriangleBox(mesh, f, chosen);
+      continue;
+    }
+    const Triangle& t = mesh.triangles[f];
+    BBox box;
+    for (std::uint32_t v : t) box.Add(mesh.positions[v]);
+    if (box.Overlaps(reach)) TriangleBox(mesh, f, others);
   }
-  const std::vector<std::uint32_t> weld = WeldByPosition(mesh);
-  PairCollector collect{mesh, maxPairs, weld, {}};
+  PairCollector collect{mesh, maxPairs, {}};
   if (chosen.empty()) return collect.result;
   CGAL::box_self_intersection_d(chosen.begin(), chosen.end(), std::ref(collect));
   CGAL::box_intersection_d(chosen.begin(), chosen.end(), others.begin(), others.end(), std::ref(collect));
