@@ -35,11 +35,13 @@ PyValidationReport ToPython(const ValidationReport& r, const Mesh& mesh) {
   return out;
 }
 
-HausdorffOptions Options(double relativeError, double absoluteError, std::size_t maxRefinements) {
+HausdorffOptions Options(double relativeError, double absoluteError, std::size_t maxRefinements,
+                         double distanceRelativeError) {
   HausdorffOptions o;
   o.relativeError = relativeError;
   o.absoluteError = absoluteError;
   o.maxRefinements = maxRefinements;
+  o.distanceRelativeError = distanceRelativeError;
   return o;
 }
 
@@ -94,10 +96,12 @@ py::dict CompareDict(const MeshComparison& c) {
 #define GESTALT_HAUSDORFF_ARGS                                                                        \
   py::kw_only(), py::arg("relative_error") = HausdorffOptions{}.relativeError,                        \
       py::arg("absolute_error") = HausdorffOptions{}.absoluteError,                                   \
-      py::arg("max_refinements") = HausdorffOptions{}.maxRefinements
+      py::arg("max_refinements") = HausdorffOptions{}.maxRefinements,                                 \
+      py::arg("distance_relative_error") = HausdorffOptions{}.distanceRelativeError
 
 constexpr const char* kHausdorffOptionsDoc =
-    "Accuracy: upper - lower <= max(absolute_error, relative_error * bbox diagonal of both);\n"
+    "Accuracy: upper - lower <= max(absolute_error, relative_error * bbox diagonal of both,\n"
+    "2 * distance_relative_error * lower), so bound <= distance_relative_error * value with the last;\n"
     "max_refinements limits the work (the result then says converged=False).";
 
 void BindMeasures(py::module_& m) {
@@ -195,22 +199,22 @@ void BindHausdorff(py::module_& m) {
                ", converged=" + (r.converged ? "True" : "False") + ")";
       });
   m.def("hausdorff",
-        [](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements) {
+        [](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
           Checked(a, "hausdorff");
           Checked(b, "hausdorff");
           py::gil_scoped_release release;
-          return SymmetricHausdorff(a, b, Options(rel, abs, maxRefinements));
+          return SymmetricHausdorff(a, b, Options(rel, abs, maxRefinements, distRel));
         },
         py::arg("a"), py::arg("b"), GESTALT_HAUSDORFF_ARGS,
         (std::string("Symmetric Hausdorff distance max(h(a, b), h(b, a)) (a HausdorffResult).\n") +
          kHausdorffOptionsDoc)
             .c_str());
   m.def("one_sided_hausdorff",
-        [](const Mesh& from, const Mesh& to, double rel, double abs, std::size_t maxRefinements) {
+        [](const Mesh& from, const Mesh& to, double rel, double abs, std::size_t maxRefinements, double distRel) {
           Checked(from, "one_sided_hausdorff");
           Checked(to, "one_sided_hausdorff");
           py::gil_scoped_release release;
-          return OneSidedHausdorff(from, to, Options(rel, abs, maxRefinements));
+          return OneSidedHausdorff(from, to, Options(rel, abs, maxRefinements, distRel));
         },
         py::arg("from_mesh"), py::arg("to_mesh"), GESTALT_HAUSDORFF_ARGS,
         (std::string("One-sided h(from_mesh, to_mesh): the largest distance from a point of from_mesh to to_mesh.\n") +
@@ -227,15 +231,15 @@ void BindInfo(py::module_& m) {
   m.def("info_text", [](const Mesh& mesh) { return ToText(ComputeInfo(Checked(mesh, "info_text"))); },
         py::arg("mesh"), "The text of `gestalt info`.");
 
-  auto compare = [](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements) {
+  auto compare = [](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
     Checked(a, "compare");
     Checked(b, "compare");
     py::gil_scoped_release release;
-    return Compare(a, b, Options(rel, abs, maxRefinements));
+    return Compare(a, b, Options(rel, abs, maxRefinements, distRel));
   };
   m.def("compare",
-        [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements) {
-          return CompareDict(compare(a, b, rel, abs, maxRefinements));
+        [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
+          return CompareDict(compare(a, b, rel, abs, maxRefinements, distRel));
         },
         py::arg("a"), py::arg("b"), GESTALT_HAUSDORFF_ARGS,
         (std::string("The comparison of `gestalt compare --json` as a dict: volume_a, volume_b,\n"
@@ -244,13 +248,13 @@ void BindInfo(py::module_& m) {
          kHausdorffOptionsDoc)
             .c_str());
   m.def("compare_json",
-        [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements) {
-          return ToJson(compare(a, b, rel, abs, maxRefinements));
+        [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
+          return ToJson(compare(a, b, rel, abs, maxRefinements, distRel));
         },
         py::arg("a"), py::arg("b"), GESTALT_HAUSDORFF_ARGS, "The JSON text of `gestalt compare --json`.");
   m.def("compare_text",
-        [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements) {
-          return ToText(compare(a, b, rel, abs, maxRefinements));
+        [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
+          return ToText(compare(a, b, rel, abs, maxRefinements, distRel));
         },
         py::arg("a"), py::arg("b"), GESTALT_HAUSDORFF_ARGS, "The text of `gestalt compare`.");
 }

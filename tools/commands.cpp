@@ -1,11 +1,15 @@
 #include "tools/commands.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "io/mesh_io.h"
 #include "io/read_input.h"
 #include "kernel/core/error.h"
+#include "kernel/mesh/hausdorff.h"
 #include "kernel/mesh/info.h"
 #include "kernel/mesh/validate.h"
 
@@ -21,6 +25,15 @@ double ParsePositive(const std::string& flag, const std::string& text) {
   const double v = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0' || !(v > 0.0)) {
     throw UsageError(flag + " needs a positive number, got '" + text + "'");
+  }
+  return v;
+}
+
+double ParseNonNegative(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(v >= 0.0) || !std::isfinite(v)) {
+    throw UsageError(flag + " needs a number >= 0, got '" + text + "'");
   }
   return v;
 }
@@ -174,28 +187,78 @@ int Check(const Args& args) {
   return 1;
 }
 
+namespace {
+
+// The Hausdorff bracket of `c` refined until it decides `limit` (upper <= limit, or lower >
+// limit), or stops narrowing (the rounding allowance, or the work limit).
+void Decide(const Mesh& a, const Mesh& b, double limit, HausdorffOptions options, MeshComparison& c) {
+  for (;;) {
+    const HausdorffResult& h = c.hausdorff;
+    if (h.upper <= limit || h.lower > limit || !h.converged) return;
+    const double width = h.upper - h.lower;
+    options.relativeError = 0.0;
+    options.distanceRelativeError = 0.0;
+    options.absoluteError = width / 4;
+    const HausdorffResult next = SymmetricHausdorff(a, b, options);
+    if (!(next.upper - next.lower < width)) return;  // as narrow as it gets
+    c.hausdorff = next;
+  }
+}
+
+std::string G(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
 int Compare(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt compare A B [--json] [--rel-error E]\n"
+  if (WantsHelp(args, "usage: gestalt compare A B [--json] [--rel-error E] [--max-hausdorff D] [--max-volume-diff R]\n"
                       "Volumes and areas of A and B with their relative differences, and the symmetric Hausdorff\n"
-                      "distance, absolute and relative to the bbox diagonal of both, with its proven error bound\n"
-                      "(requested: E times the diagonal, default 1e-4). --json keys: volume_a, volume_b,\n"
-                      "rel_volume_diff, area_a, area_b, rel_area_diff, hausdorff, hausdorff_bound, hausdorff_rel,\n"
-                      "diagonal.\n"))
+                      "distance, absolute and relative to the bbox diagonal of both, with its proven error bound:\n"
+                      "by default at most 1% of the distance or 1e-9 of the diagonal, whichever is reached first;\n"
+                      "--rel-error E asks for E times the diagonal instead.\n"
+                      "Checks for CI (exit 1 when one fails, naming the figure on stderr; exit 0 when all pass):\n"
+                      "  --max-hausdorff D     the distance must be proven <= D (refined until the bound decides)\n"
+                      "  --max-volume-diff R   |volume A - volume B| / max(|volume A|, |volume B|) must be <= R\n"
+                      "--json keys: volume_a, volume_b, rel_volume_diff, area_a, area_b, rel_area_diff, hausdorff,\n"
+                      "hausdorff_bound, hausdorff_rel, diagonal.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--json"}, {"--rel-error"});
+  const Parsed p = Parse(args, {"--json"}, {"--rel-error", "--max-hausdorff", "--max-volume-diff"});
   ExpectPositional(p, 2, "two mesh files");
   HausdorffOptions options;
-  if (p.Has("--rel-error")) options.relativeError = ParsePositive("--rel-error", p.Value("--rel-error"));
+  options.relativeError = 1e-9;
+  options.distanceRelativeError = 0.01;
+  if (p.Has("--rel-error")) {
+    options.relativeError = ParsePositive("--rel-error", p.Value("--rel-error"));
+    options.distanceRelativeError = 0.0;
+  }
+  const double maxHausdorff = p.Has("--max-hausdorff") ? ParseNonNegative("--max-hausdorff", p.Value("--max-hausdorff")) : -1;
+  const double maxVolume = p.Has("--max-volume-diff") ? ParseNonNegative("--max-volume-diff", p.Value("--max-volume-diff")) : -1;
   const Mesh a = ReadAnyMesh(p.positional[0]);
   const Mesh b = ReadAnyMesh(p.positional[1]);
-  if (a.Empty() || b.Empty()) throw InvalidInput("compare: " + p.positional[a.Empty() ? 0 : 1] + " has no triangles");
-  const MeshComparison c = Compare(a, b, options);
+  if (a.Empty() || b.Empty()) throw InvalidInput(p.positional[a.Empty() ? 0 : 1] + " has no triangles");
+  MeshComparison c = Compare(a, b, options);
+  if (maxHausdorff >= 0) Decide(a, b, maxHausdorff, options, c);
   if (p.Has("--json")) {
     std::printf("%s\n", ToJson(c).c_str());
   } else {
     std::printf("%s", ToText(c).c_str());
   }
-  return 0;
+  std::vector<std::string> failed;
+  if (maxHausdorff >= 0 && c.hausdorff.upper > maxHausdorff) {
+    const HausdorffResult& h = c.hausdorff;
+    failed.push_back(h.lower > maxHausdorff
+                         ? "hausdorff " + G(h.value()) + " (at least " + G(h.lower) + ") exceeds --max-hausdorff " + G(maxHausdorff)
+                         : "hausdorff in [" + G(h.lower) + ", " + G(h.upper) + "] is not proven <= --max-hausdorff " +
+                               G(maxHausdorff) + (h.converged ? " (the bound cannot narrow further)" : " (work limit reached)"));
+  }
+  if (maxVolume >= 0 && c.relVolumeDiff > maxVolume) {
+    failed.push_back("relative volume difference " + G(c.relVolumeDiff) + " exceeds --max-volume-diff " + G(maxVolume));
+  }
+  for (const std::string& f : failed) std::fprintf(stderr, "gestalt compare: %s\n", f.c_str());
+  return failed.empty() ? 0 : 1;
 }
 
 }  // namespace gestalt::tools

@@ -16,7 +16,7 @@ constexpr const char* kUsage =
     "  info FILE [--json]          counts, bbox, area, volume, closed, manifold, genus\n"
     "  convert IN OUT [--ascii]    convert between STL, OBJ, PLY, OFF (format from extension)\n"
     "  check FILE                  exit 0 only for a valid closed 2-manifold; else list problems, exit 1\n"
-    "  compare A B [--json]        volumes, areas, symmetric Hausdorff distance\n"
+    "  compare A B [--json]        volumes, areas, Hausdorff distance; --max-hausdorff D, --max-volume-diff R for CI\n"
     "  render IN... -o OUT         draw meshes as SVG or PNG (hidden-line, painter, shaded, raycast-*, ...)\n"
     "  terrain -o OUT              fractal terrain (or a closed block) at a chordal tolerance\n"
     "  lsystem -o OUT --axiom W    an L-system's turtle tubes (--rule X=W, -n generations)\n"

@@ -56,6 +56,16 @@ using internal::ClosestHit;
 using internal::DistanceSample;
 using internal::TriangleBvh;
 
+// The refinement tolerance and the rounding allowance for meshes a and b.
+struct Accuracy {
+  double tol = 0.0;        // refine until upper - lower <= tol (before the allowance) ...
+  double distanceRel = 0.0;  // ... or <= 2 distanceRel lower (HausdorffOptions)
+  double allowance = 0.0;  // subtracted from lower and added to upper for rounding
+  // The refinement tolerance at lower bound l: with the allowance a on both ends, the result's
+  // upper - lower is (U + a) - (l - a) <= 2 r (l - a) when U - l <= 2 r l - 2 a (1 + r).
+  double Tol(double l) const { return std::max(tol, 2.0 * distanceRel * l - 2.0 * allowance * (1.0 + distanceRel)); }
+};
+
 class Direction {
  public:
   // The sample pass: distances of the used vertices of `from` and of its triangles' centroids.
@@ -104,14 +114,18 @@ class Direction {
   bool Converged() const { return converged_; }
   std::size_t Refinements() const { return refinements_; }
 
-  // Refines until every cell is within tol of max(Lower(), floor), or `budget` (sub-triangles
-  // still allowed) runs out.
-  void Refine(double floor, double tol, std::size_t& budget) {
-    MakeRoots(std::max(Lower(), floor) + tol);
+  // Refines until every cell is within acc.Tol(L) of L = max(Lower(), floor), or `budget`
+  // (sub-triangles still allowed) runs out.
+  void Refine(double floor, const Accuracy& acc, std::size_t& budget) {
+    const auto threshold_of = [&] {
+      const double l = std::max(Lower(), floor);
+      return l + acc.Tol(l);
+    };
+    MakeRoots(threshold_of());
     std::vector<HausdorffCell> batch;
     std::vector<HausdorffCell> children;
     for (;;) {
-      double threshold = std::max(Lower(), floor) + tol;
+      double threshold = threshold_of();
       if (heap_.empty()) break;
       if (heap_.front().upper <= threshold) {  // the largest is settled, so all are
         settled_ = std::max(settled_, heap_.front().upper);
@@ -134,7 +148,7 @@ class Direction {
       });
       refinements_ += children.size();
       for (std::size_t s = base; s < samples_.size(); ++s) NoteSample(static_cast<std::uint32_t>(s));
-      threshold = std::max(Lower(), floor) + tol;
+      threshold = threshold_of();
       for (const HausdorffCell& c : children) {
         if (c.upper <= threshold) {
           settled_ = std::max(settled_, c.upper);
@@ -226,13 +240,11 @@ void CheckOptions(const HausdorffOptions& o, const char* where) {
   if (!std::isfinite(o.absoluteError) || o.absoluteError < 0.0) {
     throw InvalidInput(std::string(where) + ": absoluteError must be finite and >= 0, got " + std::to_string(o.absoluteError));
   }
+  if (!(o.distanceRelativeError >= 0.0 && o.distanceRelativeError < 1.0)) {
+    throw InvalidInput(std::string(where) + ": distanceRelativeError must be in [0, 1), got " +
+                       std::to_string(o.distanceRelativeError));
+  }
 }
-
-// The refinement tolerance and the rounding allowance for meshes a and b.
-struct Accuracy {
-  double tol = 0.0;        // refine until upper - lower <= tol (before the allowance)
-  double allowance = 0.0;  // subtracted from lower and added to upper for rounding
-};
 
 Accuracy MakeAccuracy(const Mesh& a, const Mesh& b, const HausdorffOptions& o) {
   BBox box = a.Bounds();
@@ -242,6 +254,7 @@ Accuracy MakeAccuracy(const Mesh& a, const Mesh& b, const HausdorffOptions& o) {
   acc.allowance = eps::kHausdorffRoundoff * std::max(magnitude, box.Diagonal());
   const double requested = std::max({o.absoluteError, o.relativeError * box.Diagonal(), 4.0 * acc.allowance});
   acc.tol = requested - 2.0 * acc.allowance;  // the allowance widens both ends
+  acc.distanceRel = o.distanceRelativeError;
   return acc;
 }
 
@@ -265,7 +278,7 @@ HausdorffResult OneSidedHausdorff(const Mesh& from, const Mesh& to, const Hausdo
   const TriangleBvh tree(to);
   Direction dir(from, tree);
   std::size_t budget = options.maxRefinements;
-  dir.Refine(0.0, acc.tol, budget);
+  dir.Refine(0.0, acc, budget);
   return Finish(dir, acc.allowance);
 }
 
@@ -280,8 +293,8 @@ HausdorffResult SymmetricHausdorff(const Mesh& a, const Mesh& b, const Hausdorff
   Direction ba(b, *treeA);
   // Each direction needs refining only down to the larger of the two lower bounds.
   std::size_t budget = options.maxRefinements;
-  ab.Refine(ba.Lower(), acc.tol, budget);
-  ba.Refine(ab.Lower(), acc.tol, budget);
+  ab.Refine(ba.Lower(), acc, budget);
+  ba.Refine(ab.Lower(), acc, budget);
   const HausdorffResult rab = Finish(ab, acc.allowance), rba = Finish(ba, acc.allowance);
   HausdorffResult r = rab.lower >= rba.lower ? rab : rba;
   r.upper = std::max(rab.upper, rba.upper);

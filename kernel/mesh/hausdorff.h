@@ -22,9 +22,11 @@ namespace gestalt {
 
 struct HausdorffOptions {
   // Requested accuracy: upper - lower <= max(absoluteError, relativeError * bbox diagonal of
-  // both meshes together).
+  // both meshes together, 2 * distanceRelativeError * lower). The last term gives
+  // bound() <= distanceRelativeError * value() whatever the scale (`gestalt compare` asks for 1%).
   double relativeError = 1e-4;
   double absoluteError = 0.0;
+  double distanceRelativeError = 0.0;
   // Work limit: sub-triangles created by refinement (4 per split). The input triangles are
   // always examined, so 0 gives the bound from the corners alone.
   std::size_t maxRefinements = 50'000'000;

@@ -380,5 +380,24 @@ TEST(Hausdorff, ZeroErrorIsRaisedToTheRoundingAllowance) {
   EXPECT_LE(r.upper - r.lower, 4 * eps::kHausdorffRoundoff * 1.5);  // diagonal 1.5
 }
 
+// Given two tessellations of the unit sphere (their distance ~1e-3 on a diagonal of ~3.5),
+// when measured at the default diagonal-relative accuracy the bound is a large part of the
+// distance; when asked relative to the distance (the diagonal term made small, as `gestalt
+// compare` does: the loosest of the terms decides), then it is within 1% of it.
+TEST(Hausdorff, DistanceRelativeAccuracy) {
+  const Mesh a = UvSphere(1.0, 64, 32), b = UvSphere(1.0, 48, 24);
+  HausdorffOptions o;
+  const HausdorffResult coarse = SymmetricHausdorff(a, b, o);
+  EXPECT_GT(coarse.bound(), 0.01 * coarse.value());
+  o.relativeError = 1e-9;
+  o.distanceRelativeError = 0.01;
+  const HausdorffResult r = SymmetricHausdorff(a, b, o);
+  EXPECT_LE(r.bound(), 0.01 * r.value());
+  EXPECT_LE(r.lower, coarse.upper);  // both bracket the same exact value
+  EXPECT_GE(r.upper, coarse.lower);
+  o.distanceRelativeError = 1.0;  // a bad value is refused
+  EXPECT_THROW(SymmetricHausdorff(a, b, o), InvalidInput);
+}
+
 }  // namespace
 }  // namespace gestalt
