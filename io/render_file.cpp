@@ -14,7 +14,9 @@
 #include "render/hidden_line.h"
 #include "render/painter.h"
 #include "render/raster_lines.h"
+#include "render/color_model.h"
 #include "render/raycast.h"
+#include "render/shadow_map.h"
 #include "render/scene_render.h"
 #include "render/zbuffer.h"
 
@@ -78,38 +80,17 @@ void Rasterise(const Drawing& d, Image& image, const SvgOptions& svg) {
 
 }  // namespace
 
-RenderStyle ParseRenderStyle(const std::string& text) {
-  if (text == "hidden-line") return RenderStyle::kHiddenLine;
-  if (text == "hidden-dashed") return RenderStyle::kHiddenDashed;
-  if (text == "painter") return RenderStyle::kPainter;
-  if (text == "shaded") return RenderStyle::kShaded;
-  if (text == "silhouette") return RenderStyle::kSilhouette;
-  if (text == "raycast-depth") return RenderStyle::kRaycastDepth;
-  if (text == "raycast-normal") return RenderStyle::kRaycastNormal;
-  if (text == "raycast-id") return RenderStyle::kRaycastId;
-  throw InvalidInput("unknown render style '" + text +
-                     "' (hidden-line, hidden-dashed, painter, shaded, silhouette, raycast-depth, raycast-normal, raycast-id)");
-}
-
-const char* Name(RenderStyle style) {
-  switch (style) {
-    case RenderStyle::kHiddenLine: return "hidden-line";
-    case RenderStyle::kHiddenDashed: return "hidden-dashed";
-    case RenderStyle::kPainter: return "painter";
-    case RenderStyle::kShaded: return "shaded";
-    case RenderStyle::kSilhouette: return "silhouette";
-    case RenderStyle::kRaycastDepth: return "raycast-depth";
-    case RenderStyle::kRaycastNormal: return "raycast-normal";
-    case RenderStyle::kRaycastId: return "raycast-id";
-  }
-  return "hidden-dashed";
-}
-
 namespace {
 
 SvgOptions SvgFor(const RenderOptions& options) {
+  if (!(options.lineWidth > 0) || !std::isfinite(options.lineWidth))
+    throw InvalidInput("render: the line width must be positive, got " + std::to_string(options.lineWidth));
   SvgOptions svg;
   svg.drawHidden = options.style != RenderStyle::kHiddenLine;
+  svg.visibleWidth = options.lineWidth;
+  svg.outlineWidth = 1.4 * options.lineWidth;
+  svg.hiddenWidth = 0.6 * options.lineWidth;
+  svg.stroke = ToHex(options.lineColor);
   return svg;
 }
 
@@ -121,7 +102,7 @@ Drawing DrawingFor(const std::vector<const Mesh*>& objects, const Camera& camera
       lines.keepHidden = options.style == RenderStyle::kHiddenDashed;
       return HiddenLineDrawing(objects, camera, lines);
     case RenderStyle::kPainter:
-      return Paint(objects, camera).drawing;
+      return Paint(objects, camera, {.objectFills = options.objectColors}).drawing;
     case RenderStyle::kSilhouette: {
       if (objects.size() != 1) throw InvalidInput("render: the silhouette style draws one height field, got " +
                                                   std::to_string(objects.size()) + " meshes");
@@ -138,6 +119,41 @@ Drawing DrawingFor(const std::vector<const Mesh*>& objects, const Camera& camera
   throw InvalidInput(std::string("render: the ") + Name(options.style) + " style makes an image, not a drawing (write .png)");
 }
 
+// The shaded style: the z-buffer with the options' lights (or the headlight), ambient, material
+// per object, shadow maps and depth cueing over the framed model's depth range.
+Image ShadedImage(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
+  if (!(options.ambient >= 0) || !std::isfinite(options.ambient))
+    throw InvalidInput("render: the ambient intensity must be finite and >= 0");
+  Lighting lighting = Lighting::Headlight(options.towardEye, UpForViewDirection(options.towardEye));
+  if (!options.lights.empty()) lighting.lights = options.lights;
+  lighting.ambient = Vec3::Constant(options.ambient);
+  if (options.shadows != ShadowMode::kNone)
+    lighting = WithShadows(lighting, objects, {.resolution = 2048, .pcf = options.shadows == ShadowMode::kSoft ? 2 : 0});
+  if (options.depthCue) {
+    double nearest = INFINITY, farthest = -INFINITY;
+    for (const Mesh* m : objects)
+      for (const Vec3& p : m->positions) {
+        const double d = camera.CameraDepth(p);
+        nearest = std::min(nearest, d);
+        farthest = std::max(farthest, d);
+      }
+    lighting.depthCue = {.kind = DepthCue::Kind::kLinear, .farColor = Vec3::Ones(), .nearDepth = nearest,
+                         .farDepth = farthest, .sigmaNear = 1.0, .sigmaFar = 0.25};
+  }
+  ZBuffer z(camera);
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    Material material = options.material;
+    if (o < options.objectColors.size()) {
+      const Color& c = options.objectColors[o];
+      const Vec3 rgb(c.r, c.g, c.b);
+      material.ambient = material.ambient.cwiseProduct(rgb);
+      material.diffuse = material.diffuse.cwiseProduct(rgb);
+    }
+    z.Draw(*objects[o], lighting, {.shading = options.shading, .material = material});
+  }
+  return z.GetImage();
+}
+
 bool IsRaster(RenderStyle style) {
   return style == RenderStyle::kShaded || style == RenderStyle::kRaycastDepth || style == RenderStyle::kRaycastNormal ||
          style == RenderStyle::kRaycastId;
@@ -146,17 +162,14 @@ bool IsRaster(RenderStyle style) {
 Image ImageFor(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
   if (options.style == RenderStyle::kRaycastDepth) return Raycast(objects, camera).DepthImage();
   if (options.style == RenderStyle::kRaycastNormal) return Raycast(objects, camera).NormalImage();
-  if (options.style == RenderStyle::kRaycastId) return Raycast(objects, camera).ObjectImage();
+  if (options.style == RenderStyle::kRaycastId) return Raycast(objects, camera).ObjectImage(options.objectColors);
   if (!IsRaster(options.style)) {
     const Drawing d = DrawingFor(objects, camera, options);
     Image image(options.width, options.height, Color{1, 1, 1, 1});
     Rasterise(d, image, SvgFor(options));
     return image;
   }
-  ZBuffer z(camera);
-  const Lighting light = Lighting::Headlight(options.towardEye, UpForViewDirection(options.towardEye));
-  for (const Mesh* m : objects) z.Draw(*m, light, {.shading = Shading::kPhong});
-  return z.GetImage();
+  return ShadedImage(objects, camera, options);
 }
 
 Camera FrameScene(const Scene& scene, const RenderOptions& o) {

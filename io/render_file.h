@@ -1,6 +1,7 @@
 // Rendering meshes straight to a file: the one path shared by `gestalt render`, the examples
 // and the Python module. Picks the camera (FrameBox for a view direction), runs the style's
-// algorithm and writes SVG or PNG by the file's extension.
+// algorithm with the options of io/render_options.h and writes SVG or PNG by the file's
+// extension.
 #pragma once
 
 #include <string>
@@ -8,33 +9,11 @@
 
 #include "kernel/mesh/mesh.h"
 #include "kernel/scene/scene.h"
+#include "io/render_options.h"
 #include "render/drawing.h"
 #include "render/image.h"
 
 namespace gestalt {
-
-enum class RenderStyle {
-  kHiddenLine,    // visible edges only (analytic hidden-line removal, 6.2)
-  kHiddenDashed,  // visible edges, hidden ones dashed
-  kPainter,       // filled flat-shaded polygons back to front (6.3.1)
-  kShaded,        // z-buffer with Phong shading (6.3, 7.3)
-  kSilhouette,    // a height field's curves, front to back (6.3.2; one mesh on an x-y grid)
-  kRaycastDepth,  // visible-surface ray casting (6.1.1, BVH): camera depth as grey (PNG only)
-  kRaycastNormal, // ... the shading normal in camera coordinates as colour (PNG only)
-  kRaycastId,     // ... one colour per object (PNG only)
-};
-// "hidden-line", "hidden-dashed", "painter", "shaded", "silhouette", "raycast-depth",
-// "raycast-normal", "raycast-id"; throws InvalidInput otherwise.
-RenderStyle ParseRenderStyle(const std::string& text);
-const char* Name(RenderStyle style);
-
-struct RenderOptions {
-  Vec3 towardEye = Vec3(1, -1, 1);  // direction from the model toward the eye (iso)
-  RenderStyle style = RenderStyle::kHiddenDashed;
-  int width = 800;
-  int height = 600;
-  bool perspective = false;
-};
 
 // The vector drawing of a line or painter style (throws InvalidInput for kShaded).
 Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const RenderOptions& options);

@@ -44,7 +44,9 @@ void BindRender(py::module_& m) {
   m.def(
       "render",
       [](py::object meshes, const std::filesystem::path& path, const std::string& view, const std::string& style,
-         std::pair<int, int> size, bool perspective) {
+         std::pair<int, int> size, bool perspective, const std::vector<std::string>& colors, double lineWidth,
+         const std::string& lineColor, const std::string& shading, const std::vector<std::string>& lights,
+         double ambient, const std::string& material, const std::string& shadows, bool depthCue) {
         // Meshes as they are; every other solid result (Solid, Tessellated, CsgTree, ...) through
         // its Solid's rounded mesh, which `solids` keeps alive.
         std::vector<Solid> solids;
@@ -64,18 +66,27 @@ void BindRender(py::module_& m) {
             objects.push_back(&solids.back().ToMesh());
           }
         }
-        const RenderOptions options = MakeRenderOptions(view, style, size, perspective);
+        RenderOptions options = MakeRenderOptions(view, style, size, perspective);
+        ApplyShading({colors, lights, lineWidth, lineColor, shading, shadows, material, ambient, depthCue}, options);
         py::gil_scoped_release release;
         RenderToFile(objects, options, path.string());
       },
       py::arg("meshes"), py::arg("path"), py::kw_only(), py::arg("view") = "iso", py::arg("style") = "hidden-dashed",
       py::arg("size") = std::pair<int, int>(800, 600), py::arg("perspective") = false,
+      py::arg("colors") = std::vector<std::string>{}, py::arg("line_width") = 1.0, py::arg("line_color") = "#000000",
+      py::arg("shading") = "phong", py::arg("lights") = std::vector<std::string>{}, py::arg("ambient") = 1.0,
+      py::arg("material") = "", py::arg("shadows") = "none", py::arg("depth_cue") = false,
       "Draws a Mesh, Solid or any solid result, or a list of them (one object each), to path (.svg or\n"
       ".png; str or os.PathLike), as `gestalt render` does.\n"
       "view: iso, front, back, top, bottom, right, left or 'x,y,z' (direction from the model toward the eye).\n"
       "style: hidden-line, hidden-dashed, painter, shaded (needs .png), silhouette (one height-field mesh on\n"
       "a regular x-y grid, as terrain() makes), raycast-depth, raycast-normal or raycast-id (ray casting,\n"
-      "needs .png). size: (width, height).");
+      "needs .png). size: (width, height).\n"
+      "colors: one per mesh, '#rrggbb', 'hsv(h,s,v)' or 'hls(h,l,s)'. line_width, line_color: visible lines.\n"
+      "Shaded style: shading 'flat', 'gouraud' or 'phong'; lights as `gestalt render --light` takes them\n"
+      "('directional:x,y,z', 'point:x,y,z', 'spot:x,y,z:dx,dy,dz:cone[:exponent]', each optionally\n"
+      "'@colour'); ambient intensity; material 'ka,kd,ks,exponent'; shadows 'none', 'hard' or 'soft'\n"
+      "(per pixel with phong); depth_cue fades toward the background with depth.");
 
   m.def(
       "read_png",

@@ -3,8 +3,10 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "io/render_file.h"
+#include "render/color_model.h"
 #include "render/framing.h"
 
 namespace gestalt::python {
@@ -18,6 +20,27 @@ inline RenderOptions MakeRenderOptions(const std::string& view, const std::strin
   options.height = size.second;
   options.perspective = perspective;
   return options;
+}
+
+// The shading keywords of gestalt.render (the CLI's --color, --line-width, --light, ...).
+struct ShadingArgs {
+  std::vector<std::string> colors, lights;
+  double lineWidth = 1.0;
+  std::string lineColor = "#000000", shading = "phong", shadows = "none", material = "";
+  double ambient = 1.0;
+  bool depthCue = false;
+};
+
+inline void ApplyShading(const ShadingArgs& a, RenderOptions& options) {
+  for (const std::string& c : a.colors) options.objectColors.push_back(ParseColor(c));
+  for (const std::string& l : a.lights) options.lights.push_back(ParseLight(l));
+  options.lineWidth = a.lineWidth;
+  options.lineColor = ParseColor(a.lineColor);
+  options.shading = ParseShading(a.shading);
+  options.shadows = ParseShadows(a.shadows);
+  if (!a.material.empty()) options.material = ParseMaterial(a.material);
+  options.ambient = a.ambient;
+  options.depthCue = a.depthCue;
 }
 
 }  // namespace gestalt::python

@@ -102,6 +102,13 @@ Color ParseColor(const std::string& text) {
   throw InvalidInput(bad);
 }
 
+std::string ToHex(const Color& c) {
+  auto byte = [](float v) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return text;
+}
+
 Color ObjectColor(std::uint32_t i) { return FromHsv({std::fmod(137.507764 * i, 360.0), 0.55, 0.9}); }
 
 }  // namespace gestalt

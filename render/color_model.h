@@ -29,6 +29,9 @@ Hls ToHls(const Color& rgb);
 // colour; throws InvalidInput naming the text otherwise.
 Color ParseColor(const std::string& text);
 
+// "#rrggbb" of a colour (channels clamped to [0, 1], rounded to bytes).
+std::string ToHex(const Color& c);
+
 // A distinct colour for object i: hues the golden angle (137.5 degrees) apart, S 0.55, V 0.9.
 Color ObjectColor(std::uint32_t i);
 

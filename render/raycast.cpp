@@ -78,11 +78,13 @@ Image RaycastImage::NormalImage() const {
   return image;
 }
 
-Image RaycastImage::ObjectImage() const {
+Image RaycastImage::ObjectImage(const std::vector<Color>& colors) const {
   Image image(width, height, Color{1, 1, 1, 1});
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      if (object[Index(x, y)] != kNone) image.At(x, y) = ObjectColor(object[Index(x, y)]);
+    for (int x = 0; x < width; ++x) {
+      const std::uint32_t o = object[Index(x, y)];
+      if (o != kNone) image.At(x, y) = o < colors.size() ? colors[o] : ObjectColor(o);
+    }
   return image;
 }
 

@@ -28,8 +28,8 @@ struct RaycastImage {
   Image DepthImage() const;
   // Normals as colours ((n + 1) / 2 per channel, the normal-map convention).
   Image NormalImage() const;
-  // One colour per object (hues the golden angle apart), background white.
-  Image ObjectImage() const;
+  // One colour per object: colors[i] where given, else ObjectColor(i); background white.
+  Image ObjectImage(const std::vector<Color>& colors = {}) const;
 };
 
 struct RaycastOptions {

@@ -59,6 +59,7 @@ gestalt_gtest(test_io
   io/draco_test.cpp
   io/gltf_test.cpp
   io/threemf_test.cpp
+  io/render_options_test.cpp
 )
 
 # ---- Python: the module's pytest suite and the Python wheel example ------------------------

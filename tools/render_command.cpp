@@ -5,6 +5,7 @@
 #include "io/mesh_io.h"
 #include "io/read_input.h"
 #include "io/render_file.h"
+#include "render/color_model.h"
 #include "render/framing.h"
 #include "tools/commands.h"
 
@@ -12,7 +13,7 @@ namespace gestalt::tools {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: gestalt render IN... -o OUT.svg|OUT.png [--view V] [--style S] [--size WxH] [--perspective]\n"
+    "usage: gestalt render IN... -o OUT.svg|OUT.png [--view V] [--style S] [--size WxH] [--perspective] [options]\n"
     "Draws the meshes IN (each one object: their intersection lines are drawn too).\n"
     "  --view V      iso (default), front, back, top, bottom, right, left, or x,y,z: the direction\n"
     "                from the model toward the eye (z up; front looks along +y)\n"
@@ -24,6 +25,19 @@ constexpr const char* kHelp =
     "                object images; PNG only)\n"
     "  --size WxH    viewport in pixels (default 800x600)\n"
     "  --perspective a perspective camera instead of a parallel projection\n"
+    "  --color C     colour of the next object (repeat: one per IN, in order): #rrggbb, hsv(h,s,v)\n"
+    "                or hls(h,l,s) (h in degrees); painter fills, shaded and raycast-id colours\n"
+    "  --line-width W, --line-color C   visible line width in pixels (default 1) and colour\n"
+    "shaded style:\n"
+    "  --shading M   flat, gouraud or phong (default)\n"
+    "  --light L     a light (repeat for more; default a headlight and a key light):\n"
+    "                directional:X,Y,Z (toward the light), point:X,Y,Z or\n"
+    "                spot:X,Y,Z:DX,DY,DZ:CONE[:EXPONENT] (Warn spot, cone half angle in\n"
+    "                degrees), each optionally @COLOUR for its intensity\n"
+    "  --ambient A   ambient intensity (default 1)\n"
+    "  --material KA,KD,KS,N   reflection coefficients and Phong exponent (default 0.15,0.7,0.25,20)\n"
+    "  --shadows S   none (default), hard or soft (shadow maps, filtered 5x5; per pixel with phong)\n"
+    "  --depth-cue   fade toward the background with depth over the model\n"
     "SVG groups: <g class=\"visible\">, <g class=\"hidden\">; lines carry their kind as a class too\n"
     "(silhouette, crease, boundary, intersection).\n";
 
@@ -44,7 +58,9 @@ void ParseSize(const std::string& text, int& width, int& height) {
 
 int Render(const Args& args) {
   if (WantsHelp(args, kHelp)) return 0;
-  const Parsed p = Parse(args, {"--perspective"}, {"-o", "--view", "--style", "--size"});
+  const Parsed p = Parse(args, {"--perspective", "--depth-cue"},
+                         {"-o", "--view", "--style", "--size", "--color", "--line-width", "--line-color", "--shading",
+                          "--light", "--ambient", "--material", "--shadows"});
   if (p.positional.empty()) throw UsageError("expected at least one mesh file");
   if (!p.Has("-o")) throw UsageError("expected -o OUT.svg or -o OUT.png");
   RenderOptions options;
@@ -52,6 +68,17 @@ int Render(const Args& args) {
   if (p.Has("--style")) options.style = ParseRenderStyle(p.Value("--style"));
   if (p.Has("--size")) ParseSize(p.Value("--size"), options.width, options.height);
   options.perspective = p.Has("--perspective");
+  options.depthCue = p.Has("--depth-cue");
+  for (const auto& [name, value] : p.flags) {
+    if (name == "--color") options.objectColors.push_back(ParseColor(value));
+    if (name == "--light") options.lights.push_back(ParseLight(value));
+  }
+  if (p.Has("--line-width")) options.lineWidth = p.Number("--line-width", 1.0);
+  if (p.Has("--line-color")) options.lineColor = ParseColor(p.Value("--line-color"));
+  if (p.Has("--shading")) options.shading = ParseShading(p.Value("--shading"));
+  if (p.Has("--ambient")) options.ambient = p.Number("--ambient", 1.0);
+  if (p.Has("--material")) options.material = ParseMaterial(p.Value("--material"));
+  if (p.Has("--shadows")) options.shadows = ParseShadows(p.Value("--shadows"));
   std::vector<Mesh> meshes;
   for (const std::string& in : p.positional) meshes.push_back(ReadAnyMesh(in));
   std::vector<const Mesh*> objects;

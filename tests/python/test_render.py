@@ -60,3 +60,17 @@ def test_render_silhouette_of_a_tilted_plane_shows_every_curve_whole(tmp_path):
     assert sum(p.count("M") for p in paths) == 7
     with pytest.raises(gestalt.InvalidInput, match="one height field"):
         gestalt.render([mesh, mesh], str(path), style="silhouette")
+
+
+def test_render_shaded_takes_colours_lights_and_shadows(tmp_path):
+    # Given a unit cube seen from the front lit from the eye, when shaded with colors=["#0000ff"],
+    # ambient 0 and material kd 1, then its face's centre pixel is pure blue at full value.
+    cube = gestalt.box((1, 1, 1), center=True)
+    path = tmp_path / "blue.png"
+    gestalt.render(cube, str(path), view="front", style="shaded", size=(64, 48), colors=["#0000ff"],
+                   lights=["directional:0,-1,0"], ambient=0.0, material="0,1,0,1", shading="flat",
+                   shadows="soft", depth_cue=False)
+    img = gestalt.read_png(path)
+    assert tuple(img[24, 32]) == (0, 0, 255, 255)
+    with pytest.raises(gestalt.InvalidInput, match="light 'lamp'"):
+        gestalt.render(cube, str(path), style="shaded", lights=["lamp"])

@@ -177,8 +177,8 @@ def test_render_silhouette_draws_a_terrain_and_refuses_other_meshes(tmp_path):
     assert "evenly spaced" in one_line_error(run("render", str(bent), "-o", str(tmp_path / "b.svg"), "--style", "silhouette"))
 
 
-def png_pixels(path):
-    """The distinct RGB triples of a PNG gestalt wrote (8-bit RGBA, no interlace), via zlib."""
+def png_rows(path):
+    """The rows (bytes, RGBA) of a PNG gestalt wrote (8-bit RGBA, no interlace), via zlib."""
     import struct
     import zlib
     data = path.read_bytes()
@@ -204,7 +204,12 @@ def png_pixels(path):
             line[i] = (line[i] + pred) & 255
         rows.append(bytes(line))
         prev = line
-    return {row[i:i + 3] for row in rows for i in range(0, stride, 4)}
+    return rows
+
+
+def png_pixels(path):
+    """The distinct RGB triples of a PNG gestalt wrote."""
+    return {row[i:i + 3] for row in png_rows(path) for i in range(0, len(row), 4)}
 
 
 def test_render_raycast_styles_write_pngs_with_one_colour_per_object(cube, tmp_path):
@@ -224,6 +229,34 @@ def test_render_raycast_styles_write_pngs_with_one_colour_per_object(cube, tmp_p
         assert run("render", str(cube), "-o", str(path), "--style", style, "--size", "80x60").returncode == 0
         assert len(png_pixels(path)) > 2
     assert "image" in one_line_error(run("render", str(cube), "-o", str(tmp_path / "x.svg"), "--style", "raycast-id"))
+
+
+def test_render_shaded_options_lights_shadows_colours(cube, tmp_path):
+    # Given a cube over a wide thin slab lit from above, when shaded with hard shadows, then
+    # more of the picture is dark than without (the cube's shadow on the slab); a colour given
+    # per object shows (the cube's pixels red-dominant); bad values are refused by name.
+    slab = tmp_path / "slab.off"
+    lines = CUBE_OFF.splitlines()
+    scaled = []
+    for line in lines[2:10]:
+        x, y, z = (float(v) for v in line.split())
+        scaled.append(f"{8 * x - 3.5} {8 * y - 3.5} {0.2 * z - 1.5}")
+    slab.write_text("\n".join(lines[:2] + scaled + lines[10:]) + "\n")
+    def dark(path):
+        return sum(1 for row in png_rows(path) for i in range(0, len(row), 4) if max(row[i:i + 3]) < 60)
+    common = ["render", str(cube), str(slab), "--style", "shaded", "--size", "160x120", "--view", "1,-1,1.5",
+              "--light", "directional:0.2,0.1,1", "--ambient", "0.3", "--color", "#ff0000", "--color", "hsv(0,0,0.9)"]
+    plain, shadowed = tmp_path / "plain.png", tmp_path / "shadow.png"
+    assert run(*common, "-o", str(plain)).returncode == 0
+    r = run(*common, "-o", str(shadowed), "--shadows", "hard", "--material", "0.3,0.7,0.2,10")
+    assert r.returncode == 0, r.stderr
+    assert dark(shadowed) > dark(plain) + 100
+    reds = sum(1 for row in png_rows(plain) for i in range(0, len(row), 4) if row[i] > 2 * row[i + 1] + 40)
+    assert reds > 60
+    for flag, value in (("--light", "sun:1,1,1"), ("--shadows", "yes"), ("--shading", "smooth"), ("--color", "red"),
+                        ("--material", "1,2")):
+        err = one_line_error(run(*common, "-o", str(tmp_path / "x.png"), flag, value))
+        assert value in err, err
 
 
 def test_render_refuses_bad_arguments(cube, tmp_path):
