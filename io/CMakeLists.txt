@@ -21,7 +21,10 @@ add_library(gestalt_io STATIC
   internal/byte_stream.cpp
   internal/text_scanner.cpp
   internal/csg_syntax.cpp
+  internal/csg_polyhedron.cpp
   csg_reader.cpp
+  surface.cpp
+  scad_input.cpp
   read_input.cpp
 )
 add_library(gestalt::io ALIAS gestalt_io)

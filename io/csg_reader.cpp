@@ -1,7 +1,9 @@
 // The .csg reader: the syntax tree (internal/csg_syntax.h) turned into CSG trees and 2D shapes.
 #include "io/csg_reader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -9,13 +11,17 @@
 #include <set>
 #include <sstream>
 
+#include "io/internal/csg_arguments.h"
+#include "io/internal/csg_polyhedron.h"
 #include "io/internal/csg_syntax.h"
+#include "io/surface.h"
 #include "io/mesh_io.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/primitives.h"
+#include "kernel/ops/minkowski.h"
 #include "kernel/shape2d/extrude.h"
-#include "kernel/shape2d/internal/triangulate.h"
+#include "kernel/shape2d/projection.h"
 
 namespace gestalt {
 namespace {
@@ -26,106 +32,42 @@ using internal::CsgPlace;
 using internal::CsgValue;
 using Kind = CsgValue::Kind;
 
-// What a node evaluates to.
+// What a node evaluates to. `csgProblem` (a polyhedron OpenSCAD cannot convert for booleans)
+// makes a boolean or a union of several objects leave it out, as OpenSCAD does.
 struct Geometry {
   enum class Dim { kNone, k2d, k3d };
   Dim dim = Dim::kNone;
   CsgTree tree;
   Shape2d shape;
-  static Geometry Of(CsgTree t) { return {Dim::k3d, std::move(t), {}}; }
-  static Geometry Of(Shape2d s) { return {Dim::k2d, {}, std::move(s)}; }
+  std::string csgProblem;
+  bool open = false;  // with csgProblem: no solid at all (an open polyhedron)
+  CsgPlace place;
+  static Geometry Of(CsgTree t) { return {Dim::k3d, std::move(t), {}, {}, false, {}}; }
+  static Geometry Of(Shape2d s) { return {Dim::k2d, {}, std::move(s), {}, false, {}}; }
 };
 
-// A node's arguments by name, each read once; names not in the node's list are errors.
-class Arguments {
- public:
-  Arguments(const CsgNode& node, const std::string& file, std::initializer_list<const char*> known,
-            std::initializer_list<const char*> positional = {})
-      : node_(node), file_(file) {
-    std::set<std::string> names(known.begin(), known.end());
-    std::vector<std::string> order(positional.begin(), positional.end());
-    std::size_t nextPositional = 0;
-    for (const CsgArgument& a : node.arguments) {
-      std::string name = a.name;
-      if (name.empty()) {
-        if (nextPositional >= order.size()) Fail(a.place, node.name + "() takes no further positional argument");
-        name = order[nextPositional++];
-      }
-      if (!names.count(name)) Fail(a.place, "unknown argument '" + name + "' for " + node.name + "()");
-      if (byName_.count(name)) Fail(a.place, "argument '" + name + "' given twice");
-      byName_[name] = &a;
-    }
-  }
-  [[noreturn]] void Fail(const CsgPlace& at, const std::string& message) const {
-    throw ParseError(FileLocation{.file = file_, .line = at.line, .column = at.column}, message);
-  }
-  const CsgValue* Find(const char* name) const {
-    auto it = byName_.find(name);
-    if (it == byName_.end() || it->second->value.kind == Kind::kUndef) return nullptr;
-    return &it->second->value;
-  }
-  [[noreturn]] void WrongType(const CsgValue& v, const char* name, const char* expected) const {
-    Fail(v.place, "argument '" + std::string(name) + "' of " + node_.name + "(): expected " + expected + ", found " +
-                      internal::ToString(v.kind));
-  }
-  double Number(const char* name, double fallback) const {
-    const CsgValue* v = Find(name);
-    if (!v) return fallback;
-    if (v->kind != Kind::kNumber) WrongType(*v, name, "a number");
-    return v->number;
-  }
-  bool Has(const char* name) const { return Find(name) != nullptr; }
-  bool Bool(const char* name, bool fallback) const {
-    const CsgValue* v = Find(name);
-    if (!v) return fallback;
-    if (v->kind != Kind::kBool) WrongType(*v, name, "true or false");
-    return v->boolean;
-  }
-  std::string String(const char* name) const {
-    const CsgValue* v = Find(name);
-    if (!v) return {};
-    if (v->kind != Kind::kString) WrongType(*v, name, "a string");
-    return v->text;
-  }
-  // A vector of `n` numbers, or a number repeated (when `scalarOk`).
-  std::vector<double> Numbers(const CsgValue& v, const char* name, std::size_t n, bool scalarOk) const {
-    if (v.kind == Kind::kNumber && scalarOk) return std::vector<double>(n, v.number);
-    if (v.kind != Kind::kVector || (n > 0 && v.items.size() != n)) {
-      WrongType(v, name, n == 2 ? "a vector of 2 numbers" : n == 3 ? "a vector of 3 numbers" : n == 4 ? "a vector of 4 numbers" : "a vector of numbers");
-    }
-    std::vector<double> out;
-    for (const CsgValue& item : v.items) {
-      if (item.kind != Kind::kNumber) Fail(item.place, "argument '" + std::string(name) + "': expected a number, found " + internal::ToString(item.kind));
-      out.push_back(item.number);
-    }
-    return out;
-  }
-  OpenScadFragments Fragments() const {
-    OpenScadFragments f;
-    f.fn = Number("$fn", 0.0);
-    f.fa = Number("$fa", 12.0);
-    f.fs = Number("$fs", 2.0);
-    return f;
-  }
-  const CsgPlace& Place() const { return node_.place; }
-
- private:
-  const CsgNode& node_;
-  const std::string& file_;
-  std::map<std::string, const CsgArgument*> byName_;
-};
+using Arguments = internal::CsgArguments;
 
 #define GESTALT_FRAGMENT_ARGS "$fn", "$fa", "$fs"
+
+bool Finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
 
 class Builder {
  public:
   Builder(std::string file, std::string baseDirectory, const CsgReadOptions& options)
-      : file_(std::move(file)), base_(std::move(baseDirectory)), options_(options) {}
+      : file_(std::move(file)), base_(std::move(baseDirectory)), options_(options) {
+    warn_ = [this](const CsgPlace& at, const std::string& message) { Warn(at, message); };
+  }
 
   CsgDesign Build(const std::vector<CsgNode>& nodes) {
-    const Geometry g = Group(nodes, CsgPlace{1, 1}, "the top level");
+    const Geometry g = Group(nodes, CsgPlace{1, 1});
     CsgDesign d;
     if (g.dim == Geometry::Dim::k3d) {
+      if (g.open) Fail(g.place, "polyhedron(): " + g.csgProblem + ": no solid can be made of it");
       d.dimension = CsgDesign::Dimension::k3d;
       d.tree = g.tree;
     } else if (g.dim == Geometry::Dim::k2d) {
@@ -139,44 +81,98 @@ class Builder {
   [[noreturn]] void Fail(const CsgPlace& at, const std::string& message) const {
     throw ParseError(FileLocation{.file = file_, .line = at.line, .column = at.column}, message);
   }
+  void Warn(const CsgPlace& at, const std::string& message) const {
+    const std::string text = file_ + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": warning: " + message;
+    if (options_.warn) {
+      options_.warn(text);
+    } else {
+      std::fprintf(stderr, "%s\n", text.c_str());
+    }
+  }
   std::string Where(const CsgNode& n) const {
     return file_ + ":" + std::to_string(n.place.line) + ":" + std::to_string(n.place.column) + ": " + n.name + "()";
   }
   bool Tolerant() const { return options_.tolerance > 0.0; }
   Solid Evaluate(const CsgTree& t) const { return t.Evaluate({.cache = options_.cache}); }
+  Arguments Args(const CsgNode& n, std::initializer_list<const char*> known, std::initializer_list<const char*> positional = {}) const {
+    return Arguments(n, file_, warn_, known, positional);
+  }
 
-  // The children combined as OpenSCAD's implicit union; skipped ('%', '*') and empty ones left out.
+  // The children that are not skipped ('%', '*'), evaluated.
   std::vector<Geometry> Children(const std::vector<CsgNode>& nodes) {
     std::vector<Geometry> out;
     for (const CsgNode& n : nodes) {
       if (n.modifier == '%' || n.modifier == '*') continue;
       out.push_back(Node(n));
+      out.back().place = n.place;
     }
     return out;
   }
-  Geometry Combine(std::vector<Geometry> parts, const CsgPlace& at, const std::string& what) {
-    std::vector<CsgTree> trees;
-    std::vector<Shape2d> shapes;
+  // OpenSCAD's rule for an operation's children (GeometryEvaluator::applyToChildren): the
+  // first child with geometry sets the dimension; children of the other dimension are
+  // ignored with a warning. With `csg` (an operation that converts its children for CGAL:
+  // more than one child), polyhedra OpenSCAD cannot convert are left out too. Returns the
+  // kept children; a child left out of a difference's first place empties it (`firstLost`).
+  std::vector<Geometry> SameDimension(std::vector<Geometry> parts, const std::string& what, bool* firstLost = nullptr) {
+    std::vector<Geometry> out;
+    Geometry::Dim dim = Geometry::Dim::kNone;
+    std::size_t withGeometry = 0;
+    for (const Geometry& g : parts) withGeometry += g.dim != Geometry::Dim::kNone;
+    bool first = true;
     for (Geometry& g : parts) {
-      if (g.dim == Geometry::Dim::k3d) trees.push_back(std::move(g.tree));
-      if (g.dim == Geometry::Dim::k2d) shapes.push_back(std::move(g.shape));
+      if (g.dim == Geometry::Dim::kNone) continue;
+      if (dim == Geometry::Dim::kNone) dim = g.dim;
+      if (g.dim != dim) {
+        Warn(g.place, std::string("ignoring ") + (g.dim == Geometry::Dim::k2d ? "2D" : "3D") + " object in " + what +
+                          " (its first object is " + (dim == Geometry::Dim::k2d ? "2D" : "3D") + "; mixing 2D and 3D objects is not supported)");
+        continue;
+      }
+      if (withGeometry > 1 && !g.csgProblem.empty()) {
+        Warn(g.place, "polyhedron() left out of " + what + ": " + g.csgProblem + " (as OpenSCAD, which cannot convert it)");
+        if (first && firstLost) *firstLost = true;
+        first = false;
+        continue;
+      }
+      first = false;
+      out.push_back(std::move(g));
     }
-    if (!trees.empty() && !shapes.empty()) {
-      Fail(at, "mixing 2D and 3D objects in " + what + " is not supported (as in OpenSCAD)");
+    return out;
+  }
+  Geometry Combine(std::vector<Geometry> parts, const std::string& what) {
+    parts = SameDimension(std::move(parts), what);
+    if (parts.empty()) return {};
+    if (parts.size() == 1) return parts[0];
+    if (parts[0].dim == Geometry::Dim::k3d) {
+      std::vector<CsgTree> trees;
+      for (Geometry& g : parts) trees.push_back(std::move(g.tree));
+      return Geometry::Of(CsgTree::Union(std::move(trees)));
     }
-    if (!trees.empty()) return Geometry::Of(trees.size() == 1 ? trees[0] : CsgTree::Union(std::move(trees)));
-    if (!shapes.empty()) return Geometry::Of(shapes.size() == 1 ? shapes[0] : UnionAll(shapes));
-    return {};
+    std::vector<Shape2d> shapes;
+    for (Geometry& g : parts) shapes.push_back(std::move(g.shape));
+    return Geometry::Of(UnionAll(shapes));
   }
-  Geometry Group(const std::vector<CsgNode>& nodes, const CsgPlace& at, const std::string& what) {
-    return Combine(Children(nodes), at, what);
+  Geometry Group(const std::vector<CsgNode>& nodes, const CsgPlace& at) {
+    Geometry g = Combine(Children(nodes), "the top level");
+    g.place = g.csgProblem.empty() ? at : g.place;
+    return g;
   }
+  Geometry GroupOf(const CsgNode& n) {
+    Geometry g = Combine(Children(n.children), n.name + "()");
+    if (g.csgProblem.empty()) g.place = n.place;
+    return g;
+  }
+  // The children of a 2D operation (extrusions, offset): 3D ones ignored with a warning.
   Shape2d Children2d(const CsgNode& n) {
-    Geometry g = Group(n.children, n.place, n.name + "()");
-    if (g.dim == Geometry::Dim::k3d) Fail(n.place, n.name + "() needs 2D children, found 3D ones");
-    return g.shape;
+    std::vector<Geometry> parts;
+    for (Geometry& g : Children(n.children)) {
+      if (g.dim == Geometry::Dim::k3d) {
+        Warn(g.place, "ignoring 3D object in the 2D operation " + n.name + "()");
+        continue;
+      }
+      parts.push_back(std::move(g));
+    }
+    return Combine(std::move(parts), n.name + "()").shape;
   }
-
   Geometry Node(const CsgNode& n) {
     try {
       return NodeUnchecked(n);
@@ -192,10 +188,10 @@ class Builder {
   Geometry NodeUnchecked(const CsgNode& n) {
     const std::string& k = n.name;
     if (k == "group" || k == "union" || k == "render" || k == "color") {
-      if (k == "render") Arguments(n, file_, {"convexity"});
-      if (k == "color") Arguments(n, file_, {"c", "alpha"}, {"c", "alpha"});
-      if (k == "group" || k == "union") Arguments(n, file_, {});
-      return Group(n.children, n.place, k + "()");
+      if (k == "render") Args(n, {"convexity"});
+      if (k == "color") Args(n, {"c", "alpha"}, {"c", "alpha"});
+      if (k == "group" || k == "union") Args(n, {});
+      return GroupOf(n);
     }
     if (k == "difference" || k == "intersection") return Boolean(n);
     if (k == "multmatrix") return Multmatrix(n);
@@ -209,95 +205,120 @@ class Builder {
     if (k == "linear_extrude") return LinearExtrude2(n);
     if (k == "rotate_extrude") return RotateExtrude2(n);
     if (k == "hull") return Hull(n);
-    if (k == "minkowski") return Minkowski(n);
+    if (k == "minkowski") return MinkowskiNode(n);
     if (k == "offset") return Offset2(n);
     if (k == "import") return Import(n);
+    if (k == "resize") return Resize(n);
+    if (k == "surface") return Surface(n);
+    if (k == "projection") return ProjectionNode(n);
     static const std::map<std::string, std::string> kUnsupported = {
         {"text", "text() needs font rendering"},
-        {"surface", "surface() (height maps) is not implemented"},
-        {"projection", "projection() is not implemented"},
-        {"resize", "resize() is not implemented"},
         {"fill", "fill() is not implemented"},
         {"roof", "roof() is not implemented"},
     };
     if (auto it = kUnsupported.find(k); it != kUnsupported.end()) Fail(n.place, "unsupported: " + it->second);
     Fail(n.place, "unknown node '" + k + "': expected one of group, union, difference, intersection, multmatrix, "
                   "color, render, cube, sphere, cylinder, polyhedron, square, circle, polygon, linear_extrude, "
-                  "rotate_extrude, hull, minkowski, offset, import");
+                  "rotate_extrude, hull, minkowski, offset, import, resize, surface, projection");
   }
 
   Geometry Boolean(const CsgNode& n) {
-    Arguments(n, file_, {});
-    std::vector<Geometry> parts;
-    for (const CsgNode& c : n.children) {
-      if (c.modifier == '%' || c.modifier == '*') continue;
-      Geometry g = Node(c);
-      if (g.dim != Geometry::Dim::kNone) parts.push_back(std::move(g));
-    }
-    if (parts.empty()) return {};
-    const bool is2d = parts[0].dim == Geometry::Dim::k2d;
-    for (const Geometry& g : parts) {
-      if ((g.dim == Geometry::Dim::k2d) != is2d) Fail(n.place, "mixing 2D and 3D objects in " + n.name + "() is not supported");
-    }
+    Args(n, {});
+    bool firstLost = false;
+    std::vector<Geometry> parts = SameDimension(Children(n.children), n.name + "()", &firstLost);
     const bool diff = n.name == "difference";
-    if (is2d) {
+    if (parts.empty() || (diff && firstLost)) return {};
+    if (parts.size() == 1) return parts[0];
+    if (parts[0].dim == Geometry::Dim::k2d) {
       Shape2d acc = parts[0].shape;
       for (std::size_t i = 1; i < parts.size(); ++i) acc = diff ? Difference(acc, parts[i].shape) : Intersection(acc, parts[i].shape);
       return Geometry::Of(acc);
     }
     std::vector<CsgTree> rest;
     for (std::size_t i = 1; i < parts.size(); ++i) rest.push_back(parts[i].tree);
-    if (rest.empty()) return parts[0];
     if (diff) return Geometry::Of(CsgTree::Difference(parts[0].tree, std::move(rest)));
     rest.insert(rest.begin(), parts[0].tree);
     return Geometry::Of(CsgTree::Intersection(std::move(rest)));
   }
 
+  // multmatrix: OpenSCAD keeps the identity's entry where a row or an entry is missing or not
+  // a number, and removes the object (with a warning) for a matrix with inf or NaN, or one
+  // that flattens it (determinant 0 of the 3x3 part in 3D, of the 2x2 part in 2D).
   Geometry Multmatrix(const CsgNode& n) {
-    Arguments a(n, file_, {"m"}, {"m"});
+    Arguments a = Args(n, {"m"}, {"m"});
     const CsgValue* v = a.Find("m");
     Mat4 m = Mat4::Identity();
     if (v) {
-      if (v->kind != Kind::kVector || v->items.size() < 3 || v->items.size() > 4) a.WrongType(*v, "m", "a 4x4 matrix (a vector of 3 or 4 rows)");
-      for (std::size_t r = 0; r < v->items.size(); ++r) {
-        const std::vector<double> row = a.Numbers(v->items[r], "m", 4, false);
-        for (int c = 0; c < 4; ++c) m(Eigen::Index(r), c) = row[std::size_t(c)];
+      if (v->kind != Kind::kVector) a.WrongType(*v, "m", "a 4x4 matrix (a vector of rows)");
+      for (std::size_t r = 0; r < std::min<std::size_t>(v->items.size(), 4); ++r) {
+        const CsgValue& row = v->items[r];
+        if (row.kind != Kind::kVector) continue;
+        for (std::size_t c = 0; c < std::min<std::size_t>(row.items.size(), 4); ++c) {
+          if (row.items[c].kind == Kind::kNumber) m(Eigen::Index(r), Eigen::Index(c)) = row.items[c].number;
+        }
       }
     }
-    if (!m.allFinite()) Fail(n.place, "multmatrix(): the matrix is not finite");
-    Geometry g = Group(n.children, n.place, "multmatrix()");
-    if (g.dim == Geometry::Dim::k3d) return Geometry::Of(g.tree.Transformed(Transform::FromMatrix(m)));
-    if (g.dim == Geometry::Dim::k2d) {
-      Affine2d t;
-      t.linear << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
-      t.translation = Vec2(m(0, 3), m(1, 3));
-      return Geometry::Of(g.shape.Transformed(t));
+    Geometry g = GroupOf(n);
+    if (g.dim == Geometry::Dim::kNone) return g;
+    if (!m.allFinite()) {
+      Warn(n.place, "the transformation matrix contains NaN or infinity: object removed (as OpenSCAD)");
+      return {};
     }
-    return g;
+    if (g.dim == Geometry::Dim::k3d) {
+      if (m.topLeftCorner<3, 3>().determinant() == 0.0) {
+        Warn(n.place, "scaling a 3D object with 0: object removed (as OpenSCAD)");
+        return {};
+      }
+      Geometry out = g;
+      out.tree = g.tree.Transformed(Transform::FromMatrix(m));
+      return out;
+    }
+    Affine2d t;
+    t.linear << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
+    t.translation = Vec2(m(0, 3), m(1, 3));
+    if (t.linear.determinant() == 0.0) {
+      Warn(n.place, "scaling a 2D object with 0: object removed (as OpenSCAD)");
+      return {};
+    }
+    return Geometry::Of(g.shape.Transformed(t));
   }
 
   CsgTree LeafOf(const Mesh& mesh) { return CsgTree::Leaf(Solid(mesh)); }
+  Geometry NotFinite(const CsgNode& n) {
+    Warn(n.place, n.name + "() with an infinite or NaN size makes nothing (as OpenSCAD)");
+    return {};
+  }
 
   Geometry Cube(const CsgNode& n) {
-    Arguments a(n, file_, {"size", "center"}, {"size", "center"});
+    Arguments a = Args(n, {"size", "center"}, {"size", "center"});
     std::vector<double> s{1, 1, 1};
-    if (const CsgValue* v = a.Find("size")) s = a.Numbers(*v, "size", 3, true);
+    if (const CsgValue* v = a.Find("size")) {
+      bool numbers = v->kind == Kind::kNumber || (v->kind == Kind::kVector && v->items.size() == 3);
+      for (const CsgValue& item : v->items) numbers &= item.kind == Kind::kNumber;
+      if (numbers) {
+        s = a.Numbers(*v, "size", 3, true);
+      } else {
+        Warn(v->place, "cube(): size is not a number or a vector of 3 numbers: cube(size = 1) (as OpenSCAD)");
+      }
+    }
     const bool center = a.Bool("center", false);
+    if (!Finite(s)) return NotFinite(n);
     if (s[0] <= 0 || s[1] <= 0 || s[2] <= 0) return {};  // OpenSCAD makes nothing
     return Geometry::Of(LeafOf(Box(Vec3(s[0], s[1], s[2]), center)));
   }
 
   Geometry Sphere(const CsgNode& n) {
-    Arguments a(n, file_, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
+    Arguments a = Args(n, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
     double r = a.Number("r", 1.0);
     if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
+    if (!std::isfinite(r)) return NotFinite(n);
     if (!(r > 0.0)) return {};
     if (Tolerant()) return Geometry::Of(LeafOf(gestalt::Sphere(r, Tolerance::Chordal(std::min(options_.tolerance, r / 2))).mesh));
     return Geometry::Of(LeafOf(OpenScadSphere(r, a.Fragments())));
   }
 
   Geometry Cylinder(const CsgNode& n) {
-    Arguments a(n, file_, {"h", "r", "r1", "r2", "d", "d1", "d2", "center", GESTALT_FRAGMENT_ARGS}, {"h", "r1", "r2", "center"});
+    Arguments a = Args(n, {"h", "r", "r1", "r2", "d", "d1", "d2", "center", GESTALT_FRAGMENT_ARGS}, {"h", "r1", "r2", "center"});
     const double h = a.Number("h", 1.0);
     double r = a.Number("r", 1.0);
     if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
@@ -305,6 +326,7 @@ class Builder {
     if (a.Has("d1")) r1 = a.Number("d1", 2.0) / 2.0;
     if (a.Has("d2")) r2 = a.Number("d2", 2.0) / 2.0;
     const bool center = a.Bool("center", false);
+    if (!Finite({h, r1, r2})) return NotFinite(n);
     if (!(h > 0.0) || r1 < 0 || r2 < 0 || (r1 <= 0 && r2 <= 0)) return {};
     if (Tolerant()) {
       const double rmax = std::max(r1, r2);
@@ -315,86 +337,86 @@ class Builder {
     return Geometry::Of(LeafOf(OpenScadCylinder(h, r1, r2, center, a.Fragments())));
   }
 
+  // polyhedron(): OpenSCAD reports bad points or indices as errors and makes nothing; so do we
+  // (with a warning). The mesh is repaired as internal/csg_polyhedron.h says.
   Geometry Polyhedron(const CsgNode& n) {
-    Arguments a(n, file_, {"points", "faces", "triangles", "convexity"}, {"points", "faces", "convexity"});
+    Arguments a = Args(n, {"points", "faces", "triangles", "convexity"}, {"points", "faces", "convexity"});
     const CsgValue* pv = a.Find("points");
-    if (!pv) Fail(n.place, "polyhedron(): expected a 'points' argument");
-    std::vector<Vec3> points;
-    if (pv->kind != Kind::kVector) a.WrongType(*pv, "points", "a vector of 3D points");
-    for (const CsgValue& p : pv->items) {
-      const std::vector<double> c = a.Numbers(p, "points", 3, false);
-      points.emplace_back(c[0], c[1], c[2]);
-    }
     const CsgValue* fv = a.Find("faces");
     if (!fv) fv = a.Find("triangles");
-    if (!fv) Fail(n.place, "polyhedron(): expected a 'faces' argument");
-    if (fv->kind != Kind::kVector) a.WrongType(*fv, "faces", "a vector of faces (vectors of point indices)");
-    Mesh mesh;
-    mesh.positions = points;
+    auto nothing = [&](const CsgPlace& at, const std::string& why) {
+      Warn(at, "polyhedron(): " + why + ": nothing made (as OpenSCAD)");
+      return Geometry{};
+    };
+    if (!pv || pv->kind != Kind::kVector) return nothing(n.place, "'points' is not a vector of 3D points");
+    if (!fv || fv->kind != Kind::kVector) return nothing(n.place, "'faces' is not a vector of faces");
+    std::vector<Vec3> points;
+    for (const CsgValue& p : pv->items) {
+      bool ok = p.kind == Kind::kVector && p.items.size() == 3;
+      for (std::size_t i = 0; ok && i < 3; ++i) ok = p.items[i].kind == Kind::kNumber && std::isfinite(p.items[i].number);
+      if (!ok) return nothing(p.place, "point " + std::to_string(points.size()) + " is not a vector of 3 finite numbers");
+      points.emplace_back(p.items[0].number, p.items[1].number, p.items[2].number);
+    }
+    std::vector<std::vector<std::uint32_t>> faces;
     for (const CsgValue& f : fv->items) {
-      const std::vector<double> idx = a.Numbers(f, "faces", 0, false);
+      if (f.kind != Kind::kVector) return nothing(f.place, "a face is not a vector of point indices");
       std::vector<std::uint32_t> face;
-      for (double d : idx) {
-        if (d < 0 || d >= double(points.size()) || d != std::floor(d)) {
-          Fail(f.place, "polyhedron(): face index " + std::to_string(d) + " is not a point index (" + std::to_string(points.size()) + " points)");
+      for (const CsgValue& i : f.items) {
+        const double d = i.kind == Kind::kNumber ? i.number : -1.0;
+        if (!(d >= 0) || d >= double(points.size()) || d != std::floor(d)) {
+          char text[32];
+          std::snprintf(text, sizeof text, "%g", d);
+          return nothing(i.place, std::string("point index ") + (i.kind == Kind::kNumber ? text : internal::ToString(i.kind)) +
+                                      " out of bounds (" + std::to_string(points.size()) + " points)");
         }
         face.push_back(std::uint32_t(d));
       }
-      if (face.size() < 3) Fail(f.place, "polyhedron(): a face needs at least 3 points");
-      // OpenSCAD's faces are clockwise seen from outside: reversed here.
-      std::reverse(face.begin(), face.end());
-      AppendPolygon(mesh, face, f.place);
+      faces.push_back(std::move(face));
     }
-    return Geometry::Of(LeafOf(mesh));
-  }
-
-  // A planar polygon face triangulated in its plane (Newell normal).
-  void AppendPolygon(Mesh& mesh, const std::vector<std::uint32_t>& face, const CsgPlace& at) {
-    if (face.size() == 3) {
-      mesh.triangles.push_back({face[0], face[1], face[2]});
-      return;
-    }
-    Vec3 normal = Vec3::Zero();
-    for (std::size_t i = 0; i < face.size(); ++i) {
-      const Vec3& p = mesh.positions[face[i]];
-      const Vec3& q = mesh.positions[face[(i + 1) % face.size()]];
-      normal += Vec3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()), (p.x() - q.x()) * (p.y() + q.y()));
-    }
-    if (!(normal.norm() > 0)) Fail(at, "polyhedron(): a face has no area");
-    normal.normalize();
-    const Vec3 u = (std::fabs(normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal).normalized();
-    const Vec3 v = normal.cross(u);
-    std::vector<Vec2> flat;
-    for (std::uint32_t i : face) flat.emplace_back(mesh.positions[i].dot(u), mesh.positions[i].dot(v));
-    for (const auto& t : internal::TriangulateContours({flat})) mesh.triangles.push_back({face[t[0]], face[t[1]], face[t[2]]});
+    internal::PolyhedronMesh p = internal::BuildPolyhedron(points, faces);
+    for (const std::string& note : p.notes) Warn(n.place, "polyhedron(): " + note);
+    if (p.mesh.triangles.empty()) return {};
+    Geometry g = p.closed ? Geometry::Of(LeafOf(p.mesh)) : Geometry{Geometry::Dim::k3d, {}, {}, {}, true, {}};
+    g.csgProblem = p.csgProblem;
+    g.place = n.place;
+    return g;
   }
 
   Geometry Square2(const CsgNode& n) {
-    Arguments a(n, file_, {"size", "center"}, {"size", "center"});
+    Arguments a = Args(n, {"size", "center"}, {"size", "center"});
     std::vector<double> s{1, 1};
     if (const CsgValue* v = a.Find("size")) s = a.Numbers(*v, "size", 2, true);
+    if (!Finite(s)) return NotFinite(n);
     if (s[0] <= 0 || s[1] <= 0) return {};
     return Geometry::Of(Square(Vec2(s[0], s[1]), a.Bool("center", false)));
   }
 
   Geometry Circle2(const CsgNode& n) {
-    Arguments a(n, file_, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
+    Arguments a = Args(n, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
     double r = a.Number("r", 1.0);
     if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
+    if (!std::isfinite(r)) return NotFinite(n);
     if (!(r > 0.0)) return {};
     if (Tolerant()) return Geometry::Of(Circle(r, Tolerance::Chordal(std::min(options_.tolerance, r / 2))));
     return Geometry::Of(Circle(r, a.Fragments()));
   }
 
   Geometry Polygon2(const CsgNode& n) {
-    Arguments a(n, file_, {"points", "paths", "convexity"}, {"points", "paths", "convexity"});
+    Arguments a = Args(n, {"points", "paths", "convexity"}, {"points", "paths", "convexity"});
     const CsgValue* pv = a.Find("points");
-    if (!pv) Fail(n.place, "polygon(): expected a 'points' argument");
-    if (pv->kind != Kind::kVector) a.WrongType(*pv, "points", "a vector of 2D points");
+    if (!pv || pv->kind != Kind::kVector) {
+      Warn(n.place, "polygon(): 'points' is not a vector of 2D points: nothing made (as OpenSCAD)");
+      return {};
+    }
     std::vector<Vec2> points;
     for (const CsgValue& p : pv->items) {
-      const std::vector<double> c = a.Numbers(p, "points", 2, false);
-      points.emplace_back(c[0], c[1]);
+      bool ok = p.kind == Kind::kVector && p.items.size() == 2;
+      for (std::size_t i = 0; ok && i < 2; ++i) ok = p.items[i].kind == Kind::kNumber && std::isfinite(p.items[i].number);
+      if (!ok) {
+        Warn(p.place, "polygon(): point " + std::to_string(points.size()) + " is not a vector of 2 finite numbers: nothing made (as OpenSCAD)");
+        return {};
+      }
+      points.emplace_back(p.items[0].number, p.items[1].number);
     }
     std::vector<std::vector<int>> paths;
     if (const CsgValue* qv = a.Find("paths")) {
@@ -415,22 +437,22 @@ class Builder {
   }
 
   Geometry LinearExtrude2(const CsgNode& n) {
-    Arguments a(n, file_, {"height", "v", "center", "convexity", "twist", "slices", "scale", "file", "layer", "origin", "segments", GESTALT_FRAGMENT_ARGS},
-                {"height"});
+    Arguments a = Args(n, {"height", "v", "center", "convexity", "twist", "slices", "scale", "file", "layer", "origin", "segments", "timestamp", GESTALT_FRAGMENT_ARGS},
+                       {"height"});
     if (a.Has("file")) Fail(n.place, "unsupported: linear_extrude(file = ...) reads DXF, which is not implemented");
     LinearExtrudeOptions o;
     o.height = a.Number("height", 100.0);
     o.center = a.Bool("center", false);
     o.twist = a.Number("twist", 0.0);
-    o.slices = a.Has("slices") ? int(a.Number("slices", 1.0)) : 0;
-    if (o.slices < 0) o.slices = 0;
+    o.slices = a.Has("slices") ? int(std::clamp(a.Number("slices", 1.0), 0.0, 1e6)) : 0;
     if (const CsgValue* s = a.Find("scale")) {
       const std::vector<double> sc = a.Numbers(*s, "scale", 2, true);
-      o.scale = Vec2(sc[0], sc[1]);
+      o.scale = Vec2(std::max(sc[0], 0.0), std::max(sc[1], 0.0));
     }
     o.fragments = a.Fragments();
     if (Tolerant()) o.chordal = options_.tolerance;
     const Shape2d shape = Children2d(n);
+    if (!std::isfinite(o.height) || !std::isfinite(o.twist) || !o.scale.allFinite()) return NotFinite(n);
     if (shape.Empty() || !(o.height > 0.0)) return {};
     const Solid s = LinearExtrude(shape, o);
     if (s.Empty()) return {};
@@ -438,34 +460,40 @@ class Builder {
   }
 
   Geometry RotateExtrude2(const CsgNode& n) {
-    Arguments a(n, file_, {"angle", "convexity", "file", "layer", "origin", "scale", GESTALT_FRAGMENT_ARGS});
+    Arguments a = Args(n, {"angle", "convexity", "file", "layer", "origin", "scale", "timestamp", GESTALT_FRAGMENT_ARGS});
     if (a.Has("file")) Fail(n.place, "unsupported: rotate_extrude(file = ...) reads DXF, which is not implemented");
     RotateExtrudeOptions o;
     o.angle = a.Number("angle", 360.0);
     o.fragments = a.Fragments();
     if (Tolerant()) o.chordal = options_.tolerance;
     const Shape2d shape = Children2d(n);
+    if (!std::isfinite(o.angle)) return NotFinite(n);
     if (shape.Empty() || o.angle == 0.0) return {};
-    if (o.angle > 360.0) o.angle = 360.0;
-    if (o.angle < -360.0) o.angle = -360.0;
+    o.angle = std::clamp(o.angle, -360.0, 360.0);
     const Solid s = RotateExtrude(shape, o);
     if (s.Empty()) return {};
     return Geometry::Of(CsgTree::Leaf(s));
   }
 
-  std::vector<Geometry> NonEmptyChildren(const CsgNode& n) {
+  // The children of hull() and minkowski(), by OpenSCAD's dimension rule. OpenSCAD takes
+  // these operands' vertices as they are, so a repaired polyhedron counts; an open one is left
+  // out (with a warning: OpenSCAD would hull its points).
+  std::vector<Geometry> OperandsOf(const CsgNode& n) {
     std::vector<Geometry> parts;
-    for (Geometry& g : Children(n.children))
-      if (g.dim != Geometry::Dim::kNone) parts.push_back(std::move(g));
-    for (const Geometry& g : parts) {
-      if (g.dim != parts[0].dim) Fail(n.place, "mixing 2D and 3D objects in " + n.name + "() is not supported");
+    for (Geometry& g : Children(n.children)) {
+      if (g.open) {
+        Warn(g.place, "polyhedron() left out of " + n.name + "(): " + g.csgProblem);
+        continue;
+      }
+      g.csgProblem.clear();
+      parts.push_back(std::move(g));
     }
-    return parts;
+    return SameDimension(std::move(parts), n.name + "()");
   }
 
   Geometry Hull(const CsgNode& n) {
-    Arguments(n, file_, {});
-    const std::vector<Geometry> parts = NonEmptyChildren(n);
+    Args(n, {});
+    const std::vector<Geometry> parts = OperandsOf(n);
     if (parts.empty()) return {};
     if (parts[0].dim == Geometry::Dim::k2d) {
       std::vector<Contour2d> all;
@@ -482,48 +510,25 @@ class Builder {
     return Geometry::Of(CsgTree::Leaf(h));
   }
 
-  Geometry Minkowski(const CsgNode& n) {
-    Arguments(n, file_, {"convexity"});
-    const std::vector<Geometry> parts = NonEmptyChildren(n);
+  Geometry MinkowskiNode(const CsgNode& n) {
+    Args(n, {"convexity"});
+    const std::vector<Geometry> parts = OperandsOf(n);
     if (parts.empty()) return {};
     if (parts.size() == 1) return parts[0];
     if (parts[0].dim == Geometry::Dim::k2d) {
-      Shape2d acc;
-      for (std::size_t i = 0; i < parts.size(); ++i) {
-        const Shape2d& s = parts[i].shape;
-        const double area = s.Area(), hullArea = ConvexHull2d(s).Area();
-        if (std::fabs(hullArea - area) > 1e-9 * std::fabs(hullArea)) {
-          Fail(n.place, "unsupported: minkowski() of a non-convex 2D operand (only convex operands are implemented)");
-        }
-        acc = i == 0 ? s : MinkowskiConvex2d(acc, s);
-      }
+      Shape2d acc = parts[0].shape;
+      for (std::size_t i = 1; i < parts.size(); ++i) acc = Minkowski2d(acc, parts[i].shape);
       return Geometry::Of(acc);
     }
-    std::vector<Vec3> acc;
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      const Solid s = Evaluate(parts[i].tree);
-      const Solid h = ConvexHull(s);
-      if (std::fabs(h.Volume() - s.Volume()) > 1e-9 * std::fabs(h.Volume())) {
-        Fail(n.place, "unsupported: minkowski() of a non-convex operand (only convex operands are implemented)");
-      }
-      const std::vector<Vec3>& pts = h.ToMesh().positions;
-      if (i == 0) {
-        acc = pts;
-        continue;
-      }
-      std::vector<Vec3> sums;
-      sums.reserve(acc.size() * pts.size());
-      for (const Vec3& p : acc)
-        for (const Vec3& q : pts) sums.push_back(p + q);
-      acc = ConvexHull(sums).ToMesh().positions;
-    }
-    const Solid result = ConvexHull(acc);
+    std::vector<CsgTree> trees;
+    for (const Geometry& g : parts) trees.push_back(g.tree);
+    const Solid result = Minkowski(trees, {.evaluate = {.cache = options_.cache}});
     if (result.Empty()) return {};
     return Geometry::Of(CsgTree::Leaf(result));
   }
 
   Geometry Offset2(const CsgNode& n) {
-    Arguments a(n, file_, {"r", "delta", "chamfer", GESTALT_FRAGMENT_ARGS}, {"r"});
+    Arguments a = Args(n, {"r", "delta", "chamfer", GESTALT_FRAGMENT_ARGS}, {"r"});
     OffsetOptions o;
     if (a.Has("r")) {
       o.kind = OffsetOptions::Kind::kRound;
@@ -537,30 +542,143 @@ class Builder {
     o.fragments = a.Fragments();
     if (Tolerant()) o.chordal = options_.tolerance;
     const Shape2d shape = Children2d(n);
+    if (!std::isfinite(o.amount)) return NotFinite(n);
     if (shape.Empty()) return {};
     const Shape2d out = Offset(shape, o);
     if (out.Empty()) return {};
     return Geometry::Of(out);
   }
 
-  Geometry Import(const CsgNode& n) {
-    Arguments a(n, file_, {"file", "layer", "origin", "scale", "convexity", "timestamp", "id", "dpi", "center", GESTALT_FRAGMENT_ARGS}, {"file"});
-    const std::string name = a.String("file");
-    if (name.empty()) Fail(n.place, "import(): expected a 'file' argument");
+  std::string PathOf(const std::string& name) const {
     std::filesystem::path p(name);
     if (p.is_relative()) p = std::filesystem::path(base_) / p;
-    std::string ext = p.extension().string();
+    return p.string();
+  }
+
+  Geometry Import(const CsgNode& n) {
+    Arguments a = Args(n, {"file", "layer", "origin", "scale", "convexity", "timestamp", "id", "dpi", "center", GESTALT_FRAGMENT_ARGS}, {"file"});
+    const std::string name = a.String("file");
+    if (name.empty()) {
+      Warn(n.place, "import() without a file: nothing made (as OpenSCAD)");
+      return {};
+    }
+    const std::string path = PathOf(name);
+    std::string ext = std::filesystem::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".stl" && ext != ".off") Fail(n.place, "unsupported: import of '" + ext + "' files (STL and OFF are implemented)");
-    Mesh mesh = ReadMesh(p.string());
+    if (ext != ".stl" && ext != ".off" && ext != ".3mf") Fail(n.place, "unsupported: import of '" + ext + "' files (STL, OFF and 3MF are implemented)");
+    Mesh mesh = ReadMesh(path);
     if (mesh.Empty()) return {};
     return Geometry::Of(LeafOf(mesh));
+  }
+
+  // resize(newsize, auto): OpenSCAD's PolySet::resize: scale factor newsize / size per axis
+  // where newsize > 0, else 1, or with auto that of the largest newsize's axis.
+  Geometry Resize(const CsgNode& n) {
+    Arguments a = Args(n, {"newsize", "auto", "convexity"});
+    std::vector<double> size{0, 0, 0};
+    if (const CsgValue* v = a.Find("newsize")) size = a.Numbers(*v, "newsize", 3, true);
+    std::vector<bool> autosize{false, false, false};
+    if (const CsgValue* v = a.Find("auto")) {
+      if (v->kind == Kind::kVector) {
+        for (std::size_t i = 0; i < std::min<std::size_t>(3, v->items.size()); ++i) autosize[i] = a.Truth(v->items[i], "auto");
+      } else {
+        autosize.assign(3, a.Truth(*v, "auto"));
+      }
+    }
+    Geometry g = GroupOf(n);
+    if (g.dim == Geometry::Dim::kNone) return g;
+    const int dims = g.dim == Geometry::Dim::k3d ? 3 : 2;
+    BBox box;
+    if (dims == 3) {
+      if (g.open) return g;
+      box = Evaluate(g.tree).Bounds();
+    } else {
+      box = g.shape.Bounds();
+    }
+    if (box.Empty()) return g;
+    const Vec3 extent = box.max - box.min;
+    int largest = 0;
+    for (int i = 1; i < dims; ++i)
+      if (size[std::size_t(i)] > size[std::size_t(largest)]) largest = i;
+    Vec3 scale(1, 1, 1);
+    for (int i = 0; i < dims; ++i)
+      if (size[std::size_t(i)] > 0) scale[i] = size[std::size_t(i)] / extent[i];
+    Vec3 factor = scale;
+    for (int i = 0; i < dims; ++i)
+      if (autosize[std::size_t(i)] && !(size[std::size_t(i)] > 0)) factor[i] = scale[largest];
+    if (!factor.allFinite() || factor.prod() == 0.0) {
+      Warn(n.place, "resize() of an object without extent along a resized axis: object left as it is");
+      return g;
+    }
+    if (dims == 3) {
+      Geometry out = g;
+      out.tree = g.tree.Transformed(Transform::Scale(factor));
+      return out;
+    }
+    Affine2d t;
+    t.linear << factor.x(), 0, 0, factor.y();
+    return Geometry::Of(g.shape.Transformed(t));
+  }
+
+  Geometry Surface(const CsgNode& n) {
+    Arguments a = Args(n, {"file", "center", "invert", "convexity", "timestamp"}, {"file"});
+    const std::string name = a.String("file");
+    if (name.empty()) {
+      Warn(n.place, "surface() without a file: nothing made (as OpenSCAD)");
+      return {};
+    }
+    const HeightMap map = ReadHeightMap(PathOf(name), a.Bool("invert", false), [&](const std::string& m) { Warn(n.place, m); });
+    const Mesh mesh = SurfaceMesh(map, a.Bool("center", false));
+    if (mesh.Empty()) return {};
+    return Geometry::Of(LeafOf(mesh));
+  }
+
+  Geometry ProjectionNode(const CsgNode& n) {
+    Arguments a = Args(n, {"cut", "convexity"});
+    const bool cut = a.Bool("cut", false);
+    std::vector<Geometry> parts;
+    for (Geometry& g : Children(n.children)) {
+      if (g.dim == Geometry::Dim::k2d) {
+        Warn(g.place, "ignoring 2D object in the 3D operation projection()");
+        continue;
+      }
+      parts.push_back(std::move(g));
+    }
+    const Geometry g = Combine(std::move(parts), "projection()");
+    if (g.dim != Geometry::Dim::k3d || g.open) return {};
+    const Shape2d s = Projection(Evaluate(g.tree), cut);
+    if (s.Empty()) return {};
+    return Geometry::Of(s);
   }
 
   std::string file_;
   std::string base_;
   CsgReadOptions options_;
+  internal::CsgWarn warn_;
 };
+
+// OpenSCAD reading a .csg takes `inf` and `nan` for unknown variables (undef, with a warning),
+// and so -inf and -nan too ("undefined operation (-undefined)").
+void UndefineNonFinite(CsgValue& v, const std::string& file, const CsgReadOptions& o) {
+  if (v.kind == Kind::kNumber && !std::isfinite(v.number)) {
+    v.kind = Kind::kUndef;
+    const std::string text = file + ":" + std::to_string(v.place.line) + ":" + std::to_string(v.place.column) +
+                             ": warning: a non-finite number (inf or nan) is read as undef, as OpenSCAD reads a .csg";
+    if (o.warn) {
+      o.warn(text);
+    } else {
+      std::fprintf(stderr, "%s\n", text.c_str());
+    }
+  }
+  for (CsgValue& item : v.items) UndefineNonFinite(item, file, o);
+}
+
+void UndefineNonFinite(std::vector<CsgNode>& nodes, const std::string& file, const CsgReadOptions& o) {
+  for (CsgNode& n : nodes) {
+    for (internal::CsgArgument& a : n.arguments) UndefineNonFinite(a.value, file, o);
+    UndefineNonFinite(n.children, file, o);
+  }
+}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -577,7 +695,8 @@ CsgDesign ReadCsgDesignFromMemory(std::string_view text, const std::string& name
   if (options.tolerance < 0.0 || !std::isfinite(options.tolerance)) {
     throw InvalidInput("ReadCsg: the tolerance must be positive and finite (or 0 for OpenSCAD's tessellation)");
   }
-  const std::vector<internal::CsgNode> nodes = internal::ParseCsg(text, name);
+  std::vector<internal::CsgNode> nodes = internal::ParseCsg(text, name);
+  if (options.nonFiniteAsUndef) UndefineNonFinite(nodes, name, options);
   return Builder(name, baseDirectory, options).Build(nodes);
 }
 

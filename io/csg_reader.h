@@ -2,9 +2,11 @@
 // (2D) and evaluated.
 //
 // Nodes: group, union, difference, intersection, multmatrix, color, render, cube, sphere,
-// cylinder, polyhedron, square, circle, polygon, linear_extrude, rotate_extrude, hull, offset,
-// minkowski (operands that are convex: the hull of the pairwise vertex sums; others are
-// refused), import of STL and OFF (a relative path against the .csg file's folder). Modifiers:
+// cylinder, polyhedron (repaired as internal/csg_polyhedron.h says), square, circle, polygon,
+// linear_extrude, rotate_extrude, hull, offset, minkowski (any operands, 2D and 3D:
+// kernel/ops/minkowski.h, Minkowski2d), resize (with auto), surface (io/surface.h),
+// projection (cut and shadow: kernel/shape2d/projection.h), import of STL, OFF and 3MF (a
+// relative path against the .csg file's folder). Modifiers:
 // '%' (background) and '*' (disabled) subtrees are left out, as OpenSCAD renders them; '#' and
 // '!' are read as plain nodes. Circles, spheres, cylinders and extrusions follow OpenSCAD
 // 2021.01's $fn / $fa / $fs rules vertex for vertex, so a file gives the vertices OpenSCAD
@@ -12,13 +14,21 @@
 // (primitives.h with Tolerance::Chordal(tolerance); circles, arcs of offset(r), rotate_extrude
 // and twisted linear_extrude with chords within it).
 //
-// Errors: a malformed file, an unknown node or argument, a wrong argument type or value give a
-// ParseError at file:line:column saying what was expected; nodes gestalt does not implement
-// (text, surface, projection, import of DXF / SVG, resize, ...) a ParseError starting
-// "unsupported:". A boolean that cannot give a valid solid is a GeometryError naming the node
-// and its place. No input crashes the reader.
+// OpenSCAD's leniency, each case with a warning at file:line:column: unknown arguments are
+// ignored; the first child with geometry sets an operation's dimension and children of the
+// other dimension are ignored (also at the top level); a multmatrix with inf or NaN or a zero
+// determinant removes its object; the .csg's inf and nan are read as OpenSCAD reads them
+// (CsgReadOptions::nonFiniteAsUndef), and where they stay numbers, primitives with inf or NaN
+// sizes make nothing; polyhedron() with bad points or indices makes nothing, one OpenSCAD cannot convert
+// for booleans is left out of them (standing alone it is repaired, or refused if open).
+//
+// Errors: a malformed file, a wrong argument type or value give a ParseError at
+// file:line:column saying what was expected; nodes gestalt does not implement (text, import
+// of DXF / SVG, ...) a ParseError starting "unsupported:". A boolean that cannot give a valid
+// solid is a GeometryError naming the node and its place. No input crashes the reader.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -31,10 +41,17 @@ namespace gestalt {
 struct CsgReadOptions {
   double tolerance = 0.0;  // > 0: our own tessellation with this chordal tolerance
   CsgCache* cache = nullptr;  // optional, shared between evaluations
+  // OpenSCAD itself reads the `inf` and `nan` its .csg export writes as unknown variables,
+  // that is undef (so cube(size = [inf, 1, 1]) is a unit cube): true reads them so. False
+  // reads them as the numbers the .scad computed (OpenSCAD's evaluation of the .scad: a
+  // primitive with an infinite size makes nothing), as ReadScadDesign does.
+  bool nonFiniteAsUndef = true;
+  // Receives each warning ("file:line:column: warning: ..."); null: printed to stderr.
+  std::function<void(const std::string&)> warn = {};
 };
 
-// What a .csg file describes. OpenSCAD renders one dimension: a top level of only 2D
-// nodes is a 2D design (`shape`), otherwise 3D (`tree`); mixing them is an error.
+// What a .csg file describes. OpenSCAD renders one dimension, the first top-level object's:
+// a 2D design (`shape`) or 3D (`tree`); objects of the other dimension are ignored.
 struct CsgDesign {
   enum class Dimension { kEmpty, k2d, k3d };
   Dimension dimension = Dimension::kEmpty;

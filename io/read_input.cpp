@@ -6,6 +6,7 @@
 #include "io/bpt_reader.h"
 #include "io/csg_reader.h"
 #include "io/mesh_io.h"
+#include "io/scad_input.h"
 
 namespace gestalt {
 
@@ -18,6 +19,7 @@ bool IsCsgPath(const std::string& path) {
 
 Mesh ReadAnyMesh(const std::string& path, const InputOptions& options) {
   if (IsCsgPath(path)) return ReadCsgMesh(path, {.tolerance = options.tolerance});
+  if (IsScadPath(path)) return ReadScadSolid(path, {.defines = options.defines}, {.tolerance = options.tolerance}).ToMesh();
   // .bpt Bézier patches: tessellated crack-free to the chordal tolerance (1e-3 by default).
   if (path.size() >= 4) {
     std::string ext = path.substr(path.size() - 4);

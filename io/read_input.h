@@ -1,7 +1,8 @@
 // Reading any supported input into a Mesh: mesh files (mesh_io.h) and OpenSCAD .csg designs
-// (csg_reader.h, evaluated). What the `gestalt` commands read.
+// (csg_reader.h, evaluated) and .scad models (scad_input.h, through openscad). What the `gestalt` commands read.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "kernel/mesh/mesh.h"
@@ -10,11 +11,13 @@ namespace gestalt {
 
 struct InputOptions {
   double tolerance = 0.0;  // .csg: > 0 uses gestalt's tessellation (CsgReadOptions); .bpt: chordal (default 1e-3)
+  std::map<std::string, std::string> defines;  // .scad: OpenSCAD's -D name=value
 };
 
 // True when the path names a .csg file (case-insensitive extension).
 bool IsCsgPath(const std::string& path);
-// ReadCsgMesh for .csg, ReadBptAsMesh for .bpt, ReadMesh for everything else.
+// ReadCsgMesh for .csg, ReadScadSolid for .scad (scad_input.h), ReadBptAsMesh for .bpt,
+// ReadMesh for everything else.
 Mesh ReadAnyMesh(const std::string& path, const InputOptions& options = {});
 
 }  // namespace gestalt

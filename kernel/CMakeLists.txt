@@ -47,6 +47,8 @@ add_library(gestalt_kernel STATIC
   csg/fast/polygon_triangulation.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
+  shape2d/projection.cpp
+  ops/minkowski.cpp
   surface/bezier_surface.cpp
   surface/bicubic_patch.cpp
   surface/nurbs_surface.cpp

@@ -5,9 +5,11 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 
 #include "io/csg_reader.h"
+#include "io/scad_input.h"
 #include "kernel/core/error.h"
 #include "kernel/csg/csg_tree.h"
 #include "kernel/csg/solid.h"
@@ -150,6 +152,12 @@ void BindCsg(py::module_& m) {
       }, py::arg("path"), py::arg("tolerance") = py::none(),
       "Reads an OpenSCAD .csg file into a Solid: OpenSCAD's tessellation, or ours within `tolerance`.\n"
       "A 2D design raises InvalidInput; a bad file ParseError with file, line and column.");
+  m.def("read_scad", [](const std::filesystem::path& path, const std::map<std::string, std::string>& defines, std::optional<double> tolerance) {
+        return ReadScadSolid(path.string(), {.defines = defines}, {.tolerance = tolerance.value_or(0.0)});
+      }, py::arg("path"), py::arg("defines") = std::map<std::string, std::string>{}, py::arg("tolerance") = py::none(),
+      "Reads an OpenSCAD .scad model into a Solid: the installed openscad exports its .csg (cached by\n"
+      "content and defines; `defines` are its -D name=value, values in OpenSCAD syntax, e.g. {'n': '3'}),\n"
+      "then read as read_csg does. OpenSCAD's errors raise Error with its message and line.");
 }
 
 }  // namespace gestalt::python

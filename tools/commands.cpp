@@ -49,6 +49,17 @@ int ParseBits(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
+InputOptions InputFrom(const Parsed& p) {
+  InputOptions input;
+  for (const auto& [flag, value] : p.flags) {
+    if (flag != "-D") continue;
+    const std::size_t eq = value.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("-D needs name=value (an OpenSCAD assignment), got '" + value + "'");
+    input.defines[value.substr(0, eq)] = value.substr(eq + 1);
+  }
+  return input;
+}
+
 bool Parsed::Has(const std::string& name) const {
   for (const auto& f : flags)
     if (f.first == name) return true;
@@ -111,9 +122,9 @@ int Info(const Args& args) {
                       "2-manifold), components, euler, open_edges, boundary_loops, non_manifold_edges,\n"
                       "non_manifold_vertices.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--json"}, {});
+  const Parsed p = Parse(args, {"--json"}, {"-D"});
   ExpectPositional(p, 1, "one mesh file");
-  const MeshInfo info = ComputeInfo(ReadAnyMesh(p.positional[0]));
+  const MeshInfo info = ComputeInfo(ReadAnyMesh(p.positional[0], InputFrom(p)));
   if (p.Has("--json")) {
     std::printf("%s\n", ToJson(info).c_str());
   } else {
@@ -126,14 +137,15 @@ int Convert(const Args& args) {
   if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T] [--draco-bits B]\n"
                       "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off .3mf .gltf .glb .drc;\n"
                       "IN may also be an OpenSCAD .csg file, evaluated with OpenSCAD's $fn/$fa/$fs tessellation, or\n"
-                      "with gestalt's own within chordal tolerance T when --tolerance is given).\n"
+                      "with gestalt's own within chordal tolerance T when --tolerance is given, or a .scad model, exported\n"
+                      "to .csg by the installed openscad (cached; -D name=value passed to it, repeatable)).\n"
                       "STL and PLY are written binary unless --ascii is given. Draco quantizes positions to B bits\n"
                       "(default 14; 0 keeps float32 exactly): within half of (largest bounding-box side) / (2^B - 1).\n"))
     return 0;
-  const Parsed p = Parse(args, {"--ascii"}, {"--tolerance", "--draco-bits"});
+  const Parsed p = Parse(args, {"--ascii"}, {"--tolerance", "--draco-bits", "-D"});
   ExpectPositional(p, 2, "an input and an output file");
   MeshFormatFromPath(p.positional[1]);  // refuse an unknown output format before reading
-  InputOptions input;
+  InputOptions input = InputFrom(p);
   if (p.Has("--tolerance")) input.tolerance = ParsePositive("--tolerance", p.Value("--tolerance"));
   const Mesh mesh = ReadAnyMesh(p.positional[0], input);
   MeshWriteOptions output{.binary = !p.Has("--ascii")};
@@ -162,9 +174,9 @@ int Check(const Args& args) {
                       "duplicate or self-intersecting triangles. Otherwise lists each problem (with indices and\n"
                       "coordinates) and exits 1.\n"))
     return 0;
-  const Parsed p = Parse(args, {}, {});
+  const Parsed p = Parse(args, {}, {"-D"});
   ExpectPositional(p, 1, "one mesh file");
-  const Mesh mesh = ReadAnyMesh(p.positional[0]);
+  const Mesh mesh = ReadAnyMesh(p.positional[0], InputFrom(p));
   const ValidationReport r = Validate(mesh);
   if (r.ValidSolid()) {
     std::printf("%s: valid closed 2-manifold (%zu vertices, %zu triangles)\n", p.positional[0].c_str(),
@@ -225,7 +237,7 @@ int Compare(const Args& args) {
                       "--json keys: volume_a, volume_b, rel_volume_diff, area_a, area_b, rel_area_diff, hausdorff,\n"
                       "hausdorff_bound, hausdorff_rel, diagonal.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--json"}, {"--rel-error", "--max-hausdorff", "--max-volume-diff"});
+  const Parsed p = Parse(args, {"--json"}, {"--rel-error", "--max-hausdorff", "--max-volume-diff", "-D"});
   ExpectPositional(p, 2, "two mesh files");
   HausdorffOptions options;
   options.relativeError = 1e-9;
@@ -236,8 +248,8 @@ int Compare(const Args& args) {
   }
   const double maxHausdorff = p.Has("--max-hausdorff") ? ParseNonNegative("--max-hausdorff", p.Value("--max-hausdorff")) : -1;
   const double maxVolume = p.Has("--max-volume-diff") ? ParseNonNegative("--max-volume-diff", p.Value("--max-volume-diff")) : -1;
-  const Mesh a = ReadAnyMesh(p.positional[0]);
-  const Mesh b = ReadAnyMesh(p.positional[1]);
+  const Mesh a = ReadAnyMesh(p.positional[0], InputFrom(p));
+  const Mesh b = ReadAnyMesh(p.positional[1], InputFrom(p));
   if (a.Empty() || b.Empty()) throw InvalidInput(p.positional[a.Empty() ? 0 : 1] + " has no triangles");
   MeshComparison c = Compare(a, b, options);
   if (maxHausdorff >= 0) Decide(a, b, maxHausdorff, options, c);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "io/read_input.h"
+
 namespace gestalt::tools {
 
 // A wrong command line: main prints it with the usage hint and exits 2.
@@ -29,6 +31,8 @@ struct Parsed {
 Parsed Parse(const Args& args, const std::vector<std::string>& switches, const std::vector<std::string>& valued);
 // Prints `text` and returns true when args ask for --help.
 bool WantsHelp(const Args& args, const char* text);
+// The reading options of an input file: -D name=value (for .scad models), repeatable.
+InputOptions InputFrom(const Parsed& p);
 
 int Info(const Args& args);
 int Convert(const Args& args);

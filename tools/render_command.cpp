@@ -60,7 +60,7 @@ int Render(const Args& args) {
   if (WantsHelp(args, kHelp)) return 0;
   const Parsed p = Parse(args, {"--perspective", "--depth-cue"},
                          {"-o", "--view", "--style", "--size", "--color", "--line-width", "--line-color", "--shading",
-                          "--light", "--ambient", "--material", "--shadows"});
+                          "--light", "--ambient", "--material", "--shadows", "-D"});
   if (p.positional.empty()) throw UsageError("expected at least one mesh file");
   if (!p.Has("-o")) throw UsageError("expected -o OUT.svg or -o OUT.png");
   RenderOptions options;
@@ -80,7 +80,7 @@ int Render(const Args& args) {
   if (p.Has("--material")) options.material = ParseMaterial(p.Value("--material"));
   if (p.Has("--shadows")) options.shadows = ParseShadows(p.Value("--shadows"));
   std::vector<Mesh> meshes;
-  for (const std::string& in : p.positional) meshes.push_back(ReadAnyMesh(in));
+  for (const std::string& in : p.positional) meshes.push_back(ReadAnyMesh(in, InputFrom(p)));
   std::vector<const Mesh*> objects;
   for (const Mesh& m : meshes) objects.push_back(&m);
   RenderToFile(objects, options, p.Value("-o"));

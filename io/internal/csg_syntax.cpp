@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "io/internal/text_scanner.h"
 #include "kernel/core/error.h"
@@ -186,8 +187,8 @@ class Parser {
       const char* end = text_.data() + text_.size();
       double value = 0.0;
       const auto [ptr, ec] = std::from_chars(begin, end, value);
+      // OpenSCAD writes a computed infinity or NaN as inf, -inf, nan or -nan.
       if (ec != std::errc() || ptr == begin || (ptr < end && IsIdent(*ptr))) Expected("a number");
-      if (!std::isfinite(value)) Fail(v.place, "the number is not finite");
       pos_ = std::size_t(ptr - text_.data());
       v.kind = CsgValue::Kind::kNumber;
       v.number = value;
@@ -201,6 +202,11 @@ class Parser {
         return v;
       }
       if (id == "undef") return v;
+      if (id == "inf" || id == "nan") {
+        v.kind = CsgValue::Kind::kNumber;
+        v.number = id == "inf" ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
+        return v;
+      }
       Fail(v.place, "expected a value (number, true, false, undef, string or vector), found '" + id + "'");
     }
     Expected("a value (number, true, false, undef, string or vector)");

@@ -3,7 +3,9 @@
 #include "kernel/shape2d/extrude.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -19,6 +21,13 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kGridFine = 1.0 / double(1 << 20);  // OpenSCAD's GRID_FINE
 
+// True when b is a with the opposite orientation.
+bool Opposite(const Triangle& a, const Triangle& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a[0] == b[k] && a[1] == b[(k + 2) % 3] && a[2] == b[(k + 1) % 3]) return true;
+  return false;
+}
+
 // A triangle soup welded by exact position; triangles that collapse are dropped.
 class SoupBuilder {
  public:
@@ -27,11 +36,29 @@ class SoupBuilder {
     if (i == j || j == k || i == k) return;
     triangles_.push_back({i, j, k});
   }
-  // A closed mesh, turned outward if it came out inside out.
+  // A closed mesh, turned outward if it came out inside out. Pairs of one triangle in both
+  // orientations (a fin of no thickness: two walls meeting where a scale of 0 flattens the top
+  // to a segment) cancel.
   Solid Finish(const char* where) {
     Mesh mesh;
     mesh.positions = welder_.TakePositions();
-    mesh.triangles = std::move(triangles_);
+    std::map<std::array<std::uint32_t, 3>, std::vector<std::size_t>> byCorners;
+    for (std::size_t i = 0; i < triangles_.size(); ++i) {
+      std::array<std::uint32_t, 3> key = triangles_[i];
+      std::sort(key.begin(), key.end());
+      byCorners[key].push_back(i);
+    }
+    std::vector<bool> cancelled(triangles_.size(), false);
+    for (const auto& [key, list] : byCorners) {
+      for (std::size_t a = 0; a < list.size(); ++a) {
+        for (std::size_t b = a + 1; b < list.size() && !cancelled[list[a]]; ++b) {
+          if (cancelled[list[b]] || !Opposite(triangles_[list[a]], triangles_[list[b]])) continue;
+          cancelled[list[a]] = cancelled[list[b]] = true;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < triangles_.size(); ++i)
+      if (!cancelled[i]) mesh.triangles.push_back(triangles_[i]);
     if (mesh.Empty()) return {};
     if (SignedVolume(mesh) < 0.0) mesh = mesh.Flipped();
     try {
@@ -149,6 +176,25 @@ int LinearExtrudeSlices(const Shape2d& shape, const LinearExtrudeOptions& o) {
   return 1;
 }
 
+// The images of the contours' vertices under `map`, a map onto a line (a zero scale), with
+// images closer than 1e-12 of the line's extent made one point (sorted along the line).
+std::map<std::pair<double, double>, Vec2> MergedTop(const std::vector<Contour2d>& contours, const Eigen::Matrix2d& map) {
+  std::vector<std::pair<Vec2, Vec2>> images;  // (vertex, image)
+  for (const Contour2d& c : contours)
+    for (const Vec2& v : c) images.emplace_back(v, map * v);
+  const int axis = map.row(0).isZero() ? 1 : 0;  // the coordinate that varies
+  std::sort(images.begin(), images.end(), [axis](const auto& a, const auto& b) { return a.second[axis] < b.second[axis]; });
+  double extent = 0.0;
+  for (const auto& [v, p] : images) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+  std::map<std::pair<double, double>, Vec2> out;
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    Vec2 p = images[i].second;
+    if (i > 0 && (p - images[i - 1].second).norm() <= 1e-12 * extent) p = out.at({images[i - 1].first.x(), images[i - 1].first.y()});
+    out[{images[i].first.x(), images[i].first.y()}] = p;
+  }
+  return out;
+}
+
 Solid LinearExtrude(const Shape2d& shape, const LinearExtrudeOptions& o) {
   const char* where = "linear_extrude";
   CheckFinite(o.height, "height", where);
@@ -172,32 +218,46 @@ Solid LinearExtrude(const Shape2d& shape, const LinearExtrudeOptions& o) {
     maps.push_back(SliceMatrix(o, j, n));
     heights.push_back(j == n ? h2 : h1 + (h2 - h1) * j / n);
   }
+  // A top scaled to a segment: its points, which lie on one line, merged where they are equal
+  // up to the rounding of the rotation (cos(90 degrees) is 6e-17 in radians), so the walls
+  // meeting there share their vertices.
+  const bool flatTop = o.scale.x() == 0.0 || o.scale.y() == 0.0;
+  std::map<std::pair<double, double>, Vec2> top;
+  if (flatTop) top = MergedTop(contours, maps[n]);
   auto at = [&](const Vec2& v, int j) {
-    const Vec2 p = maps[j] * v;
+    const Vec2 p = j == n && flatTop ? top.at({v.x(), v.y()}) : Vec2(maps[j] * v);
     return Vec3(p.x(), p.y(), heights[j]);
   };
-  // Caps: the region's triangles, bottom reversed.
+  // Caps: the region's triangles, bottom reversed; a top without area has none.
   std::vector<Vec2> flat;
   for (const Contour2d& c : contours) flat.insert(flat.end(), c.begin(), c.end());
   for (const auto& t : internal::TriangulateContours(contours)) {
     soup.Add(at(flat[t[0]], 0), at(flat[t[2]], 0), at(flat[t[1]], 0));
-    soup.Add(at(flat[t[0]], n), at(flat[t[1]], n), at(flat[t[2]], n));
+    if (!flatTop) soup.Add(at(flat[t[0]], n), at(flat[t[1]], n), at(flat[t[2]], n));
   }
-  // Sides: OpenSCAD's add_slice.
+  // Sides: OpenSCAD 2021.01's add_slice. Each side quad is split along its shorter diagonal in
+  // xy; diagonals equal to 1e-12 (symmetric shapes, a vertex on the twist's axis) by the
+  // contour's orientation and the twist's direction (what openscad's output shows; its exact
+  // comparison of the rounded lengths decides the same on the cases tried, ours cannot see its
+  // rounding); except into a top with a zero scale, where
+  // the longer diagonal keeps the two walls meeting there from forming ears of no thickness.
   for (int j = 0; j < n; ++j) {
+    const double rot1 = o.twist * j / n, rot2 = o.twist * (j + 1) / n;
+    const bool backTwist = rot2 <= rot1;
+    const bool anyZero = j + 1 == n && flatTop;
     for (const Contour2d& c : contours) {
       const bool positive = ContourArea(c) > 0.0;
+      const bool flip = !positive != backTwist;
       for (std::size_t i = 0; i < c.size(); ++i) {
         const Vec2& a = c[i];
         const Vec2& b = c[(i + 1) % c.size()];
-        const Vec3 prev1 = at(a, j), prev2 = at(a, j + 1), curr1 = at(b, j), curr2 = at(b, j + 1);
-        // Outward for a counter-clockwise contour: (prev1, curr1, curr2), (prev1, curr2, prev2).
-        // Each side quad is split along its shorter diagonal, which is what openscad 2021.01's
-        // output shows for twisted and non-uniformly scaled sides; diagonals equal to 1e-12
-        // (symmetric shapes) split prev1-curr2 on outer contours, prev2-curr1 on holes.
-        const double d1 = (prev1 - curr2).squaredNorm(), d2 = (prev2 - curr1).squaredNorm();
+        const Vec2 p1 = maps[j] * a, p2 = maps[j + 1] * a, c1 = maps[j] * b, c2 = maps[j + 1] * b;
+        const double d1 = (p1 - c2).squaredNorm(), d2 = (c1 - p2).squaredNorm();
         const bool tie = std::fabs(d1 - d2) <= 1e-12 * std::max(d1, d2);
-        if (tie ? positive : d1 < d2) {
+        const bool splitFirst = tie ? !flip : d1 < d2;
+        const Vec3 prev1 = at(a, j), prev2 = at(a, j + 1), curr1 = at(b, j), curr2 = at(b, j + 1);
+        // Outward for a counter-clockwise contour.
+        if (splitFirst != anyZero) {
           soup.Add(prev1, curr1, curr2);
           soup.Add(prev1, curr2, prev2);
         } else {

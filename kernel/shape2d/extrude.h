@@ -4,8 +4,10 @@
 // against the real program by tests/conformance/) and return closed, outward-oriented,
 // 2-manifold Solids; vertices at one position (a profile touching the axis, a top scaled to a
 // point) are welded and the triangles that collapse dropped. Caps are constrained Delaunay
-// triangulations of the region. A shape that cannot give a valid solid (contours that touch
-// in a point, a scale that flattens the top to a segment) throws GeometryError from Solid.
+// triangulations of the region; a top scaled to a segment (a scale of 0 in x or y) has none,
+// and wall triangles that meet there in both orientations cancel. A shape that cannot give a
+// valid solid (contours that touch in a point, a segment top whose two sides' vertices do not
+// match, as for a shape not symmetric about it) throws GeometryError from Solid.
 #pragma once
 
 #include "kernel/csg/solid.h"

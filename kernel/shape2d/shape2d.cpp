@@ -50,7 +50,12 @@ cl::Paths ToPaths(const Shape2d& shape, const Grid2d& grid, const char* where) {
 Shape2d FromPaths(const cl::Paths& paths, const Grid2d& grid) {
   std::vector<Contour2d> contours;
   contours.reserve(paths.size());
-  for (const cl::Path& p : paths) {
+  for (const cl::Path& given : paths) {
+    // As OpenSCAD 2021.01's ClipperUtils::toPolygon2d: CleanPolygon (default distance 1.415
+    // grid steps) drops vertices that nearly repeat their neighbour or lie on the line through
+    // their neighbours, and so the slivers a union of many polygons leaves along its outline.
+    cl::Path p;
+    cl::CleanPolygon(given, p);
     if (p.size() < 3) continue;
     Contour2d c;
     c.reserve(p.size());
@@ -83,6 +88,13 @@ bool HasOppositeEdges(const cl::Paths& paths) {
 Shape2d Clip(const cl::Paths& subject, const cl::Paths& clip, cl::ClipType type, cl::PolyFillType fill,
              const Grid2d& grid, const char* where) {
   cl::Paths out;
+  // Clipper reports no solution for input without area (it has no scanbeam): that is empty.
+  auto hasArea = [](const cl::Paths& paths) {
+    for (const cl::Path& p : paths)
+      if (cl::Area(p) != 0.0) return true;
+    return false;
+  };
+  if (!hasArea(subject) && (type != cl::ctUnion || !hasArea(clip))) return {};
   try {
     cl::Clipper c;
     c.StrictlySimple(true);
@@ -246,6 +258,36 @@ Shape2d MinkowskiConvex2d(const Shape2d& a, const Shape2d& b) {
       for (const auto& cb : b.Contours())
         for (const Vec2& q : cb) sums.push_back(p + q);
   return ConvexHull2d(Shape2d({sums}));
+}
+
+Shape2d Minkowski2d(const Shape2d& a, const Shape2d& b, const Grid2d& grid) {
+  CheckGrid(grid, "Minkowski2d");
+  const cl::Paths lhs = ToPaths(a.Normalized(grid), grid, "Minkowski2d");
+  const cl::Paths rhs = ToPaths(b.Normalized(grid), grid, "Minkowski2d");
+  if (lhs.empty() || rhs.empty()) return {};
+  cl::Paths terms;
+  // The outlines convolved pairwise (Clipper's quads, each turned counter-clockwise) ...
+  for (const cl::Path& q : rhs) {
+    for (const cl::Path& p : lhs) {
+      cl::Paths sum;
+      cl::MinkowskiSum(p, q, sum, true);
+      terms.insert(terms.end(), sum.begin(), sum.end());
+    }
+  }
+  // ... and the insides: each operand moved by a vertex of each outer outline of the other.
+  auto fill = [&terms](const cl::Paths& x, const cl::Paths& y) {
+    for (const cl::Path& q : y) {
+      if (q.empty() || !cl::Orientation(q)) continue;
+      for (const cl::Path& p : x) {
+        cl::Path moved;
+        for (const cl::IntPoint& v : p) moved.emplace_back(v.X + q[0].X, v.Y + q[0].Y);
+        terms.push_back(std::move(moved));
+      }
+    }
+  };
+  fill(lhs, rhs);
+  fill(rhs, lhs);
+  return Clip(terms, {}, cl::ctUnion, cl::pftNonZero, grid, "Minkowski2d");
 }
 
 Shape2d Square(const Vec2& size, bool center) {

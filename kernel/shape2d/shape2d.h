@@ -87,6 +87,11 @@ Shape2d Offset(const Shape2d& shape, const OffsetOptions& options, const Grid2d&
 Shape2d ConvexHull2d(const Shape2d& shape);
 // Minkowski sum of two shapes whose regions are convex: hull of the pairwise vertex sums.
 Shape2d MinkowskiConvex2d(const Shape2d& a, const Shape2d& b);
+// Minkowski sum of any two shapes, as OpenSCAD 2021.01 computes it: the union (non-zero) of
+// Clipper's convolution of every outline of `a` with every outline of `b`, and of each
+// operand moved by the first vertex of every outer outline of the other (which fills the
+// inside). Both operands are snapped to the grid first.
+Shape2d Minkowski2d(const Shape2d& a, const Shape2d& b, const Grid2d& grid = {});
 
 // square(size, center): [0, size] or centred. Throws InvalidInput for a non-positive size.
 Shape2d Square(const Vec2& size, bool center = false);

@@ -108,8 +108,9 @@ TEST(CsgReaderTest, HullAndMinkowski) {
   EXPECT_NEAR(Volume("linear_extrude(height = 1, center = false, convexity = 1, scale = [1, 1], $fn = 0, $fa = 12, $fs = 2) {"
                      " hull() { square(size = 1); multmatrix([[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) { square(size = 1); } } }"),
               3.0, 1e-12);
-  ExpectParseError("minkowski() {\n difference() { cube(size = 3); cube(size = 1); }\n cube(size = 1);\n}", 1, 1,
-                   "unsupported: minkowski() of a non-convex");
+  // a non-convex operand: the 3-cube minus the unit cube at its corner, grown by 0.5 on every
+  // side by the centred unit cube: [-0.5, 3.5]^3 minus the corner [-0.5, 0.5]^3
+  EXPECT_NEAR(Volume("minkowski() {\n difference() { cube(size = 3); cube(size = 1); }\n cube(size = 1, center = true);\n}"), 63.0, 1e-9);
 }
 
 TEST(CsgReaderTest, ImportRelativeToTheCsgFolder) {
@@ -153,18 +154,14 @@ TEST(CsgReaderTest, ErrorsHaveLineAndColumn) {
   ExpectParseError("cube(size = 1)", 1, 15, "expected ';' or '{'");
   ExpectParseError("cube(size = 1;", 1, 14, "expected ',' or ')'");
   ExpectParseError("union() {\n cube(size = 1);\n", 3, 1, "expected '}' closing union()");
-  ExpectParseError("cube(size = \"big\");", 1, 13, "expected a vector of 3 numbers, found a string");
-  ExpectParseError("cube(size = [1, 2]);", 1, 13, "expected a vector of 3 numbers");
-  ExpectParseError("cube(center = 1);", 1, 15, "expected true or false, found a number");
-  ExpectParseError("cube(sise = 1);", 1, 6, "unknown argument 'sise'");
   ExpectParseError("sphere(r = foo);", 1, 12, "found 'foo'");
   ExpectParseError("sphere(r = 1e999);", 1, 12, "expected a number");
   ExpectParseError("\n\n   text(text = \"A\", size = 10);", 3, 4, "unsupported: text()");
   ExpectParseError("import(file = \"x.dxf\");", 1, 1, "unsupported: import of '.dxf'");
-  ExpectParseError("polyhedron(points = [[0, 0, 0]], faces = [[0, 1, 2]]);", 1, 43, "face index");
-  ExpectParseError("group() { cube(size = 1); square(size = 1); }", 1, 1, "mixing 2D and 3D");
-  ExpectParseError("linear_extrude(height = 1) { cube(size = 1); }", 1, 1, "needs 2D children");
   ExpectParseError("rotate_extrude() { square(size = [2, 2], center = true); }", 1, 1, "crosses the axis");
+  ExpectParseError("cube(center = \"yes\");", 1, 15, "expected true or false, found a string");
+  ExpectParseError("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2]]);", 1, 1,
+                   "polyhedron(): the mesh is not closed");
   ExpectParseError("/* never closed", 1, 1, "unterminated comment");
   ExpectParseError("cube(size = 1); 42", 1, 17, "expected a module name");
   // deep nesting is refused, not a stack overflow

@@ -1,6 +1,7 @@
 """Solids with operators, the CSG tree, 2D shapes, extrusions and the .csg reader."""
 import math
 import os
+import shutil
 
 import pytest
 
@@ -68,3 +69,13 @@ def test_read_csg(tmp_path):
     with pytest.raises(gestalt.ParseError) as e:
         gestalt.read_csg(str(bad))
     assert e.value.line == 2 and e.value.column == 3
+
+
+@pytest.mark.skipif(shutil.which("openscad") is None, reason="openscad is not installed")
+def test_read_scad(tmp_path, monkeypatch):
+    # Given a .scad with a parameter: -D through `defines`, cached .csg in XDG_CACHE_HOME
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    p = tmp_path / "p.scad"
+    p.write_text("n = 1;\ncube(n);\n")
+    assert gestalt.read_scad(str(p)).volume == pytest.approx(1.0, abs=1e-12)
+    assert gestalt.read_scad(str(p), defines={"n": "2"}).volume == pytest.approx(8.0, abs=1e-12)

@@ -315,3 +315,36 @@ def test_voxelize_brackets_the_volume_and_writes_a_valid_solid(cube, tmp_path):
     open_off = tmp_path / "open.off"
     open_off.write_text(CUBE_OFF.replace("8 12 0", "8 11 0").rsplit("3 3 4 7", 1)[0])
     assert "open" in one_line_error(run("voxelize", str(open_off), str(out)))
+
+
+openscad_missing = subprocess.run(["sh", "-c", "command -v openscad"], capture_output=True).returncode != 0
+
+
+@pytest.mark.skipif(openscad_missing, reason="openscad is not installed")
+def test_scad_end_to_end(tmp_path):
+    # Given a .scad model with a parameter, a 2D object that OpenSCAD ignores and a timestamp'd
+    # surface: convert, info, check and compare read it through openscad's .csg export.
+    (tmp_path / "h.dat").write_text("1 2\n3 4\n")
+    scad = tmp_path / "part.scad"
+    scad.write_text('n = 2;\ncube(n);\nsquare(9);\ntranslate([5, 0, 0]) surface(file = "h.dat");\n')
+    env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "cache"))
+    stl = tmp_path / "part.stl"
+
+    def gestalt(*args):
+        return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=120, env=env)
+
+    r = gestalt("convert", str(scad), str(stl), "-D", "n=3")
+    assert r.returncode == 0, r.stderr
+    assert "warning: ignoring 2D object in the top level" in r.stderr
+    info = json.loads(gestalt("info", "--json", str(stl)).stdout)
+    assert info["closed"] and abs(info["volume"] - (27 + 2.5)) < 1e-5
+    assert json.loads(gestalt("info", "--json", str(scad)).stdout)["volume"] == pytest.approx(8 + 2.5, abs=1e-12)
+    assert gestalt("check", str(scad), "-D", "n=3").returncode == 0
+    c = json.loads(gestalt("compare", "--json", str(scad), str(stl), "-D", "n=3").stdout)
+    assert c["rel_volume_diff"] < 1e-6
+    # OpenSCAD's own error, with its line
+    bad = tmp_path / "bad.scad"
+    bad.write_text("cube(1);\ncube(2)\n")
+    r = gestalt("info", str(bad))
+    assert r.returncode == 2 and "syntax error" in r.stderr and "bad.scad, line" in r.stderr, r.stderr
+    assert gestalt("info", str(scad), "-D", "novalue").returncode != 0

@@ -1,0 +1,172 @@
+#include "io/internal/csg_polyhedron.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "kernel/core/error.h"
+#include "kernel/shape2d/internal/triangulate.h"
+
+namespace gestalt::internal {
+namespace {
+
+// Newell's normal of a polygon (zero for one without area).
+Vec3 NewellNormal(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& face) {
+  Vec3 n = Vec3::Zero();
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    const Vec3& a = p[face[i]];
+    const Vec3& b = p[face[(i + 1) % face.size()]];
+    n += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
+  }
+  return n;
+}
+
+// A counter-clockwise polygon (about `normal`) as triangles: in its plane with the
+// constrained triangulation, or as a fan where that fails (a face far from planar whose
+// projection crosses itself).
+void Triangulate(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& face, const Vec3& normal,
+                 std::vector<Triangle>& out) {
+  if (face.size() == 3) {
+    out.push_back({face[0], face[1], face[2]});
+    return;
+  }
+  const Vec3 n = normal.normalized();
+  const Vec3 u = (std::fabs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
+  const Vec3 v = n.cross(u);
+  std::vector<Vec2> flat;
+  for (std::uint32_t i : face) flat.emplace_back(p[i].dot(u), p[i].dot(v));
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  try {
+    tris = TriangulateContours({flat});
+  } catch (const GeometryError&) {
+    tris.clear();
+  }
+  if (tris.size() != face.size() - 2) {
+    tris.clear();
+    for (std::uint32_t i = 1; i + 1 < face.size(); ++i) tris.push_back({0, i, i + 1});
+  }
+  for (const auto& t : tris) out.push_back({face[t[0]], face[t[1]], face[t[2]]});
+}
+
+using Edge = std::pair<std::uint32_t, std::uint32_t>;
+
+struct Topology {
+  std::map<Edge, std::vector<std::size_t>> edgeTriangles;  // undirected edge -> triangles
+  bool manifold = true;                                    // every edge in exactly two triangles
+};
+
+Topology Build(const std::vector<Triangle>& tris) {
+  Topology t;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = tris[i][k], b = tris[i][(k + 1) % 3];
+      t.edgeTriangles[{std::min(a, b), std::max(a, b)}].push_back(i);
+    }
+  }
+  for (const auto& [e, list] : t.edgeTriangles) t.manifold &= list.size() == 2;
+  return t;
+}
+
+bool HasDirectedEdge(const Triangle& t, std::uint32_t a, std::uint32_t b) {
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == a && t[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+// Orients each connected component consistently (breadth first from its first triangle);
+// false when a component cannot be oriented (a Moebius-like surface).
+bool OrientComponents(std::vector<Triangle>& tris, const Topology& topo, std::vector<int>& component) {
+  component.assign(tris.size(), -1);
+  int next = 0;
+  for (std::size_t seed = 0; seed < tris.size(); ++seed) {
+    if (component[seed] >= 0) continue;
+    std::vector<std::size_t> queue{seed};
+    component[seed] = next;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const Triangle t = tris[queue[q]];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        for (std::size_t other : topo.edgeTriangles.at({std::min(a, b), std::max(a, b)})) {
+          if (other == queue[q]) continue;
+          const bool same = HasDirectedEdge(tris[other], a, b);  // consistent neighbours run b -> a
+          if (component[other] < 0) {
+            if (same) std::reverse(tris[other].begin(), tris[other].end());
+            component[other] = next;
+            queue.push_back(other);
+          } else if (same) {
+            return false;
+          }
+        }
+      }
+    }
+    ++next;
+  }
+  return true;
+}
+
+}  // namespace
+
+PolyhedronMesh BuildPolyhedron(const std::vector<Vec3>& points, const std::vector<std::vector<std::uint32_t>>& faces) {
+  PolyhedronMesh out;
+  // Corners at one position are one vertex (OpenSCAD indexes its polygon soup by position).
+  std::map<std::array<double, 3>, std::uint32_t> byPosition;
+  std::vector<std::uint32_t> vertexOf(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::array<double, 3> key{points[i].x() + 0.0, points[i].y() + 0.0, points[i].z() + 0.0};
+    auto [it, added] = byPosition.emplace(key, std::uint32_t(out.mesh.positions.size()));
+    if (added) out.mesh.positions.push_back(points[i]);
+    vertexOf[i] = it->second;
+  }
+  std::size_t dropped = 0;
+  for (const auto& given : faces) {
+    std::vector<std::uint32_t> face;
+    for (auto it = given.rbegin(); it != given.rend(); ++it) {  // reversed: counter-clockwise outside
+      const std::uint32_t v = vertexOf[*it];
+      if (face.empty() || face.back() != v) face.push_back(v);
+    }
+    while (face.size() > 1 && face.front() == face.back()) face.pop_back();
+    const Vec3 normal = face.size() >= 3 ? NewellNormal(out.mesh.positions, face) : Vec3::Zero();
+    if (face.size() < 3 || !(normal.norm() > 0.0)) {
+      ++dropped;
+      continue;
+    }
+    Triangulate(out.mesh.positions, face, normal, out.mesh.triangles);
+  }
+  if (dropped > 0) out.notes.push_back(std::to_string(dropped) + " face(s) without area dropped");
+  std::vector<Triangle>& tris = out.mesh.triangles;
+  const Topology topo = Build(tris);
+  if (tris.empty() || !topo.manifold) {
+    out.csgProblem = "the mesh is not closed (edges not shared by exactly two faces)";
+    return out;
+  }
+  const std::vector<Triangle> given = tris;
+  std::vector<int> component;
+  if (!OrientComponents(tris, topo, component)) {
+    out.csgProblem = "the faces cannot be oriented consistently";
+    return out;
+  }
+  if (tris != given) {
+    out.csgProblem = "the faces are not oriented consistently (OpenSCAD: the given mesh is not closed)";
+    out.notes.push_back("faces re-oriented consistently");
+  }
+  // Each component outward: its signed volume positive.
+  const int components = component.empty() ? 0 : *std::max_element(component.begin(), component.end()) + 1;
+  std::vector<double> volume(std::size_t(components), 0.0);
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const Vec3 &a = out.mesh.positions[tris[i][0]], &b = out.mesh.positions[tris[i][1]], &c = out.mesh.positions[tris[i][2]];
+    volume[std::size_t(component[i])] += a.dot(b.cross(c)) / 6.0;
+  }
+  bool flipped = false;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    if (volume[std::size_t(component[i])] < 0.0) {
+      std::swap(tris[i][1], tris[i][2]);
+      flipped = true;
+    }
+  }
+  if (flipped) out.notes.push_back("faces oriented inward turned outward");
+  out.closed = true;
+  return out;
+}
+
+}  // namespace gestalt::internal
