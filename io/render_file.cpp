@@ -128,7 +128,8 @@ Image ShadedImage(const std::vector<const Mesh*>& objects, const Camera& camera,
   if (!options.lights.empty()) lighting.lights = options.lights;
   lighting.ambient = Vec3::Constant(options.ambient);
   if (options.shadows != ShadowMode::kNone)
-    lighting = WithShadows(lighting, objects, {.resolution = 2048, .pcf = options.shadows == ShadowMode::kSoft ? 2 : 0});
+    lighting = options.shadows == ShadowMode::kSoft ? WithShadows(lighting, objects, {.resolution = 1024, .pcf = 3})
+                                                    : WithShadows(lighting, objects, {.resolution = 2048, .pcf = 0});
   if (options.depthCue) {
     double nearest = INFINITY, farthest = -INFINITY;
     for (const Mesh* m : objects)

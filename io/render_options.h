@@ -47,7 +47,7 @@ struct RenderOptions {
   // The shaded style: the shading model (7.4), the lights (empty: a headlight and a key light,
   // Lighting::Headlight), the ambient intensity, the material (ambient, diffuse, specular,
   // exponent; objectColors tint its ambient and diffuse terms), shadow maps (7.5.1: hard, or
-  // filtered 5x5; evaluated where the shading model evaluates light: per pixel with Phong, at
+  // filtered 7x7; evaluated where the shading model evaluates light: per pixel with Phong, at
   // the corners with Gouraud, once per triangle flat) and linear depth cueing toward the
   // background over the model's depth (7.2.5).
   Shading shading = Shading::kPhong;

@@ -79,7 +79,9 @@ ShadowMap::ShadowMap(const Light& light, const std::vector<const Mesh*>& objects
 double ShadowMap::Test(const Map& map, const Vec3& point, const Vec3& normal) const {
   const Camera& c = map.camera;
   const double size = c.IsPerspective() ? map.texelPerDepth * std::max(c.CameraDepth(point), 0.0) : map.texel;
-  const Vec3 q = point + options_.bias * size * normal;
+  // Filtered tests look pcf texels aside, where a surface tilted to the light is nearer to it:
+  // the offset grows by a texel and a half per texel of filter radius.
+  const Vec3 q = point + (options_.bias + 1.5 * options_.pcf) * size * normal;
   const double depth = c.CameraDepth(q);
   if (!(depth > 0)) return 1.0;  // behind the light's map
   const Vec3 pixel = c.ToPixel(q);

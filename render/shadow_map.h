@@ -7,7 +7,8 @@
 // Remark 7.23.2 (a point of the surface falls between a map's reference points and shadows
 // itself) is countered by moving P toward the light along its normal by `bias` texels before
 // the test (the lecture's shift toward the light, scaled by the texel's size at P so it is
-// the same at every distance). Hard shadows test one texel; percentage-closer filtering
+// the same at every distance; 1.5 texels more per texel of filter radius, as the filter looks
+// that far aside). Hard shadows test one texel; percentage-closer filtering
 // (Reeves et al. 1987) averages the tests of the (2 pcf + 1)^2 texels round it, a penumbra
 // about 2 pcf + 1 texels wide.
 #pragma once

@@ -36,7 +36,7 @@ constexpr const char* kHelp =
     "                degrees), each optionally @COLOUR for its intensity\n"
     "  --ambient A   ambient intensity (default 1)\n"
     "  --material KA,KD,KS,N   reflection coefficients and Phong exponent (default 0.15,0.7,0.25,20)\n"
-    "  --shadows S   none (default), hard or soft (shadow maps, filtered 5x5; per pixel with phong)\n"
+    "  --shadows S   none (default), hard or soft (shadow maps, filtered 7x7; per pixel with phong)\n"
     "  --depth-cue   fade toward the background with depth over the model\n"
     "SVG groups: <g class=\"visible\">, <g class=\"hidden\">; lines carry their kind as a class too\n"
     "(silhouette, crease, boundary, intersection).\n";
