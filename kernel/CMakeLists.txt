@@ -43,6 +43,7 @@ add_library(gestalt_kernel STATIC
   csg/fast/ear_clip.cpp
   csg/fast/hole_bridge.cpp
   csg/fast/loop_normalize.cpp
+  csg/fast/node_grid.cpp
   csg/fast/orient2d.cpp
   csg/fast/polygon_triangulation.cpp
   shape2d/shape2d.cpp

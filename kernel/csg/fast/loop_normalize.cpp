@@ -15,43 +15,44 @@ namespace {
 
 std::uint64_t Key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
 
-// Appends `loop` cut at each vertex met a second time (the part since its first visit is a
+}  // namespace
+
+// Appends loop_ cut at each vertex met a second time (the part since its first visit is a
 // closed loop of its own).
-void AddCutAtRepeats(const std::vector<std::uint32_t>& loop, NormalizedLoops& out,
-                     std::vector<std::uint32_t>& stack,
-                     std::unordered_map<std::uint32_t, std::size_t>& onStack) {
+void LoopNormalizer::AddCutAtRepeats(NormalizedLoops& out) {
   auto add = [&](const std::uint32_t* first, std::size_t count) {
     if (count < 3) return;
     const std::size_t begin = out.indices.size();
     out.indices.insert(out.indices.end(), first, first + count);
     out.ranges.push_back({begin, out.indices.size()});
   };
-  stack.clear();
-  onStack.clear();
-  for (const std::uint32_t idx : loop) {
-    const auto it = onStack.find(idx);
-    if (it == onStack.end()) {
-      onStack.emplace(idx, stack.size());
-      stack.push_back(idx);
+  stack_.clear();
+  onStack_.clear();
+  for (const std::uint32_t idx : loop_) {
+    const auto it = onStack_.find(idx);
+    if (it == onStack_.end()) {
+      onStack_.emplace(idx, stack_.size());
+      stack_.push_back(idx);
       continue;
     }
     const std::size_t k = it->second;
-    add(stack.data() + k, stack.size() - k);
-    for (std::size_t i = k + 1; i < stack.size(); ++i) onStack.erase(stack[i]);
-    stack.resize(k + 1);
+    add(stack_.data() + k, stack_.size() - k);
+    for (std::size_t i = k + 1; i < stack_.size(); ++i) onStack_.erase(stack_[i]);
+    stack_.resize(k + 1);
   }
-  add(stack.data(), stack.size());
+  add(stack_.data(), stack_.size());
 }
 
-}  // namespace
-
-void NormalizeLoops(std::span<const std::vector<std::uint32_t>> loops, NormalizedLoops& out) {
+void LoopNormalizer::Run(std::span<const std::vector<std::uint32_t>> loops, NormalizedLoops& out) {
   out.indices.clear();
   out.ranges.clear();
   // Edge records of all loops, repeats a, a merged.
-  std::vector<std::uint32_t> tail;
-  std::vector<int> succ;
-  std::vector<std::size_t> loopStart;
+  auto& tail = tail_;
+  auto& succ = succ_;
+  auto& loopStart = loopStart_;
+  tail.clear();
+  succ.clear();
+  loopStart.clear();
   for (const auto& loop : loops) {
     const std::size_t begin = tail.size();
     for (const std::uint32_t idx : loop) {
@@ -66,9 +67,10 @@ void NormalizeLoops(std::span<const std::vector<std::uint32_t>> loops, Normalize
   }
   loopStart.push_back(tail.size());
   const int edgeCount = static_cast<int>(tail.size());
-  std::vector<std::uint32_t> sorted = tail;
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) {
+  sorted_.assign(tail.begin(), tail.end());
+  std::sort(sorted_.begin(), sorted_.end());
+  out.repeats = std::adjacent_find(sorted_.begin(), sorted_.end()) != sorted_.end();
+  if (!out.repeats) {
     for (std::size_t l = 0; l + 1 < loopStart.size(); ++l) {
       if (loopStart[l + 1] - loopStart[l] < 3) continue;
       const std::size_t begin = out.indices.size();
@@ -77,14 +79,18 @@ void NormalizeLoops(std::span<const std::vector<std::uint32_t>> loops, Normalize
     }
     return;
   }
-  std::vector<std::uint32_t> head(edgeCount);
-  std::vector<int> pred(edgeCount);
+  auto& head = head_;
+  auto& pred = pred_;
+  head.resize(edgeCount);
+  pred.resize(edgeCount);
   for (int e = 0; e < edgeCount; ++e) {
     head[e] = tail[succ[e]];
     pred[succ[e]] = e;
   }
-  std::vector<char> alive(edgeCount, 1);
-  std::unordered_map<std::uint64_t, int> byKey;
+  auto& alive = alive_;
+  alive.assign(edgeCount, 1);
+  auto& byKey = byKey_;
+  byKey.clear();
   for (int e = 0; e < edgeCount; ++e) byKey.emplace(Key(tail[e], head[e]), e);
   auto link = [&](int a, int b) {
     succ[a] = b;
@@ -111,17 +117,15 @@ void NormalizeLoops(std::span<const std::vector<std::uint32_t>> loops, Normalize
     byKey.erase(Key(tail[e2], head[e2]));
   }
   // Walk the cycles of the remaining records.
-  std::vector<char> walked(edgeCount, 0);
-  std::vector<std::uint32_t> loop, stack;
-  std::unordered_map<std::uint32_t, std::size_t> onStack;
+  walked_.assign(edgeCount, 0);
   for (int e = 0; e < edgeCount; ++e) {
-    if (!alive[e] || walked[e]) continue;
-    loop.clear();
-    for (int f = e; !walked[f]; f = succ[f]) {
-      walked[f] = 1;
-      loop.push_back(tail[f]);
+    if (!alive[e] || walked_[e]) continue;
+    loop_.clear();
+    for (int f = e; !walked_[f]; f = succ[f]) {
+      walked_[f] = 1;
+      loop_.push_back(tail[f]);
     }
-    AddCutAtRepeats(loop, out, stack, onStack);
+    AddCutAtRepeats(out);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,7 @@ namespace gestalt::internal {
 struct NormalizedLoops {
   std::vector<std::uint32_t> indices;                     // the loops, back to back
   std::vector<std::pair<std::size_t, std::size_t>> ranges;  // [begin, end) of each loop
+  bool repeats = false;  // some vertex index occurred twice in the input loops
 };
 
 // Rewrites `loops` (cycles of vertex indices) into `out`, keeping the chain sum of their
@@ -21,6 +23,20 @@ struct NormalizedLoops {
 // and b -> a (in one loop or two: a spike, a slit, loops touching along an edge) is removed
 // and the loops reconnected at a and at b; every loop passing a vertex twice is then cut there
 // into two. Each resulting loop has at least 3 distinct indices; cycles of 2 vanish.
-void NormalizeLoops(std::span<const std::vector<std::uint32_t>> loops, NormalizedLoops& out);
+// Keeps its buffers between calls.
+class LoopNormalizer {
+ public:
+  void Run(std::span<const std::vector<std::uint32_t>> loops, NormalizedLoops& out);
+
+ private:
+  void AddCutAtRepeats(NormalizedLoops& out);
+
+  std::vector<std::uint32_t> tail_, head_, sorted_, loop_, stack_;
+  std::vector<int> succ_, pred_;
+  std::vector<std::size_t> loopStart_;
+  std::vector<char> alive_, walked_;
+  std::unordered_map<std::uint64_t, int> byKey_;
+  std::unordered_map<std::uint32_t, std::size_t> onStack_;
+};
 
 }  // namespace gestalt::internal

@@ -4,7 +4,7 @@
 #pragma once
 
 #include <cstdint>
-#include <unordered_set>
+#include <algorithm>
 #include <vector>
 
 #include "kernel/core/vec.h"
@@ -25,22 +25,65 @@ struct CycleNode {
 
 using CycleArena = std::vector<CycleNode>;
 
-// Directed edges seen so far (loop edges, bridges, output triangles' edges), as a -> b keys.
-// A triangle is only cut off when the edge it adds is new in both directions: that keeps
-// every directed edge of the output unique whatever the geometry says.
+// Directed edges seen so far (loop edges, bridges, output triangles' edges), as a -> b keys in
+// an open-addressing hash table. A triangle is only cut off when the edge it adds is new in
+// both directions: that keeps every directed edge of the output unique whatever the geometry.
 class EdgeSet {
  public:
+  // Empties the set, sized for about `expected` edges (it grows as needed).
+  void Reset(std::size_t expected) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * expected) capacity *= 2;
+    slots_.assign(capacity, kEmpty);
+    used_ = 0;
+  }
+  void Add(std::uint32_t a, std::uint32_t b) {
+    if (2 * (used_ + 1) > slots_.size()) Grow();
+    if (Insert(Key(a, b))) ++used_;
+  }
+  bool HasEither(std::uint32_t a, std::uint32_t b) const {
+    return Find(Key(a, b)) || Find(Key(b, a));
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // a -> a is never an edge
   static std::uint64_t Key(std::uint32_t a, std::uint32_t b) {
     return (std::uint64_t{a} << 32) | b;
   }
-  void Add(std::uint32_t a, std::uint32_t b) { edges_.insert(Key(a, b)); }
-  bool HasEither(std::uint32_t a, std::uint32_t b) const {
-    return edges_.count(Key(a, b)) != 0 || edges_.count(Key(b, a)) != 0;
+  std::size_t Slot(std::uint64_t key) const {  // MurmurHash3's 64-bit finalizer
+    key ^= key >> 33;
+    key *= 0xff51afd7ed558ccdull;
+    key ^= key >> 33;
+    key *= 0xc4ceb9fe1a85ec53ull;
+    key ^= key >> 33;
+    return static_cast<std::size_t>(key) & (slots_.size() - 1);
   }
-  void Clear() { edges_.clear(); }
+  bool Find(std::uint64_t key) const {
+    if (slots_.empty()) return false;
+    for (std::size_t i = Slot(key);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i] == key) return true;
+      if (slots_[i] == kEmpty) return false;
+    }
+  }
+  bool Insert(std::uint64_t key) {  // false when present already
+    for (std::size_t i = Slot(key);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i] == key) return false;
+      if (slots_[i] == kEmpty) {
+        slots_[i] = key;
+        return true;
+      }
+    }
+  }
+  void Grow() {
+    std::vector<std::uint64_t> old(std::max<std::size_t>(16, 2 * slots_.size()), kEmpty);
+    old.swap(slots_);
+    for (const std::uint64_t key : old) {
+      if (key != kEmpty) Insert(key);
+    }
+  }
 
- private:
-  std::unordered_set<std::uint64_t> edges_;
+  std::vector<std::uint64_t> slots_;
+  std::size_t used_ = 0;
 };
 
 // Exact orientation of three nodes' positions.
@@ -70,10 +113,5 @@ inline bool LocallyInside(const CycleArena& nodes, int a, const Vec2& q) {
 // hole_bridge.cpp.
 bool JoinHole(CycleArena& nodes, int outer, int hole, bool sharedIndices, EdgeSet* edges);
 
-// Cuts the cycles listed in `starts` into triangles appended to `out` (ear clipping, best ear
-// first; ear_clip.cpp). `guardEdges`: check each new edge against it (needed when vertex
-// indices repeat), or null. Consumes the cycles.
-void ClipEars(CycleArena& nodes, const std::vector<int>& starts, double epsilon,
-              EdgeSet* guardEdges, std::vector<Triangle>& out);
 
 }  // namespace gestalt::internal

@@ -22,9 +22,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <unordered_map>
 
 #include "kernel/core/error.h"
+#include "kernel/csg/fast/ear_clip.h"
 #include "kernel/csg/fast/loop_normalize.h"
 #include "kernel/csg/fast/polygon_cycles.h"
 
@@ -192,14 +192,26 @@ int AddCycle(CycleArena& nodes, const NormalizedLoops& w, const std::vector<Vec2
   return first;
 }
 
+// The general path's buffers, kept per thread between calls (most calls are small, and their
+// allocations would cost as much as their work).
+struct Scratch : NormalizedLoops {
+  LoopNormalizer normalizer;
+  std::vector<SimpleLoop> loops;
+  std::vector<Vec2> pts;
+  std::vector<int> owner, starts, holes;
+  CycleArena nodes;
+  EdgeSet guard;
+  EarClipper clipper;
+};
+
 std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
                                          std::span<const std::vector<std::uint32_t>> loops,
                                          const Projection& proj, double epsilon) {
-  struct Work : NormalizedLoops {
-    std::vector<SimpleLoop> loops;
-  } w;
-  NormalizeLoops(loops, w);
-  std::vector<Vec2> pts(w.indices.size());
+  thread_local Scratch w;
+  w.normalizer.Run(loops, w);
+  w.loops.clear();
+  std::vector<Vec2>& pts = w.pts;
+  pts.resize(w.indices.size());
   for (std::size_t i = 0; i < w.indices.size(); ++i) pts[i] = proj(positions[w.indices[i]]);
   for (const auto& [begin, end] : w.ranges) {
     SimpleLoop loop;
@@ -228,7 +240,8 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
 
   // Innermost containing outer of each hole (-1: none).
   const int loopCount = static_cast<int>(w.loops.size());
-  std::vector<int> owner(loopCount, -1);
+  std::vector<int>& owner = w.owner;
+  owner.assign(loopCount, -1);
   for (int h = 0; h < loopCount; ++h) {
     if (w.loops[h].kind != SimpleLoop::kHole) continue;
     for (int o = 0; o < loopCount; ++o) {
@@ -238,23 +251,22 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
     }
   }
 
-  std::vector<std::uint32_t> sorted = w.indices;
-  std::sort(sorted.begin(), sorted.end());
-  const bool repeats = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+  const bool repeats = w.repeats;
   const bool anyHole = std::any_of(owner.begin(), owner.end(), [](int o) { return o >= 0; });
-  EdgeSet guard;
   EdgeSet* guardPtr = nullptr;
   if (repeats || anyHole) {
-    guardPtr = &guard;
+    guardPtr = &w.guard;
+    w.guard.Reset(3 * w.indices.size());
     for (const auto& [begin, end] : w.ranges) {
-      for (std::size_t i = begin; i < end; ++i) guard.Add(w.indices[i], w.indices[i + 1 < end ? i + 1 : begin]);
+      for (std::size_t i = begin; i < end; ++i) w.guard.Add(w.indices[i], w.indices[i + 1 < end ? i + 1 : begin]);
     }
   }
 
-  CycleArena nodes;
-  nodes.reserve(w.indices.size() + 2 * loopCount);
-  std::vector<int> starts;
-  std::vector<int> holes;
+  CycleArena& nodes = w.nodes;
+  nodes.clear();
+  std::vector<int>& starts = w.starts;
+  starts.clear();
+  std::vector<int>& holes = w.holes;
   for (int l = 0; l < loopCount; ++l) {
     const SimpleLoop& loop = w.loops[l];
     if (loop.kind == SimpleLoop::kHole && owner[l] >= 0) continue;  // joined below
@@ -279,7 +291,7 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
   }
   std::vector<Triangle> out;
   out.reserve(w.indices.size() + 2 * loopCount);
-  ClipEars(nodes, starts, epsilon, guardPtr, out);
+  w.clipper.Run(nodes, starts, epsilon, guardPtr, out);
   return out;
 }
 
