@@ -143,10 +143,15 @@ class EarClipper::State {
       const double len = std::abs(edge[e].x()) + std::abs(edge[e].y());
       slack[e] = len * (epsilon_ + 1e-14 * len);
     }
+    const double minX = std::min({a.x(), b.x(), d.x()}) - epsilon_;
+    const double maxX = std::max({a.x(), b.x(), d.x()}) + epsilon_;
+    const double minY = std::min({a.y(), b.y(), d.y()}) - epsilon_;
+    const double maxY = std::max({a.y(), b.y(), d.y()}) + epsilon_;
     bool near = false;
     const bool inside = grid_.Any(a, b, d, epsilon_, [&](int q) {
       if (!alive_[q] || q == p || q == c || q == n) return false;
       const Vec2& pq = N(q).p;
+      if (pq.x() < minX || pq.x() > maxX || pq.y() < minY || pq.y() > maxY) return false;
       for (int e = 0; e < 3; ++e) {
         const Vec2 r = pq - *corner[e];
         const double cross = edge[e].x() * r.y() - edge[e].y() * r.x();

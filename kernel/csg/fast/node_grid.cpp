@@ -16,13 +16,13 @@ void NodeGrid::Build(const CycleArena& nodes, const std::vector<int>& ids) {
   const double w = hi_.x() - lo_.x();
   const double h = hi_.y() - lo_.y();
   nx_ = ny_ = 1;
-  if (ids.size() > 32 && w > 0.0 && h > 0.0 && std::isfinite(w * h)) {
+  if (ids.size() > 12 && w > 0.0 && h > 0.0 && std::isfinite(w * h)) {
     const double cells = static_cast<double>(ids.size()) / 2.0;
     nx_ = std::clamp(static_cast<int>(std::ceil(std::sqrt(cells * w / h))), 1, 1024);
     ny_ = std::clamp(static_cast<int>(std::ceil(cells / nx_)), 1, 1024);
-  } else if (ids.size() > 32 && w > 0.0 && std::isfinite(w)) {
+  } else if (ids.size() > 12 && w > 0.0 && std::isfinite(w)) {
     nx_ = std::min(1024, static_cast<int>(ids.size() / 2));
-  } else if (ids.size() > 32 && h > 0.0 && std::isfinite(h)) {
+  } else if (ids.size() > 12 && h > 0.0 && std::isfinite(h)) {
     ny_ = std::min(1024, static_cast<int>(ids.size() / 2));
   }
   cellW_ = nx_ > 1 ? w / nx_ : w;

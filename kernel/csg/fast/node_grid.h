@@ -14,7 +14,7 @@ namespace gestalt::internal {
 class NodeGrid {
  public:
   // Sorts `ids` into about ids.size() / 2 square-ish cells over their bounding box (one cell
-  // for up to 32 nodes).
+  // for up to 12 nodes).
   void Build(const CycleArena& nodes, const std::vector<int>& ids);
 
   // Calls visit(id) for each node in the cells the triangle a, b, c expanded by `margin` may

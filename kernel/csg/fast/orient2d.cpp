@@ -49,10 +49,13 @@ int Orient2dSignExact(const Vec2& a, const Vec2& b, const Vec2& c) {
   TwoSum(a.y(), -c.y(), acy[0], acy[1]);
   TwoSum(b.x(), -c.x(), bcx[0], bcx[1]);
   TwoSum(b.y(), -c.y(), bcy[0], bcy[1]);
+  // Exact differences (nearby points: Sterbenz) need the heads' four product terms only.
+  const bool exactDifferences = acx[1] == 0.0 && acy[1] == 0.0 && bcx[1] == 0.0 && bcy[1] == 0.0;
+  const int tails = exactDifferences ? 1 : 2;
   double terms[16];
   int count = 0;
-  for (int i = 0; i < 2; ++i) {
-    for (int j = 0; j < 2; ++j) {
+  for (int i = 0; i < tails; ++i) {
+    for (int j = 0; j < tails; ++j) {
       const double plus = acx[i] * bcy[j];
       terms[count++] = plus;
       terms[count++] = std::fma(acx[i], bcy[j], -plus);
@@ -63,8 +66,8 @@ int Orient2dSignExact(const Vec2& a, const Vec2& b, const Vec2& c) {
   }
   double expansion[17];  // nonoverlapping, increasing magnitude, no zeros
   int length = 0;
-  for (const double term : terms) {
-    double q = term;
+  for (int t = 0; t < count; ++t) {
+    double q = terms[t];
     int kept = 0;
     for (int k = 0; k < length; ++k) {
       double sum, err;
