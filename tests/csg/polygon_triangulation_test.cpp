@@ -67,6 +67,18 @@ struct Input {
   }
 };
 
+std::string Describe(const std::vector<Vec3>& pos, const Loops& loops) {
+  std::ostringstream o;
+  o.precision(17);
+  o << std::scientific;
+  for (std::size_t i = 0; i < pos.size(); ++i) o << "\n  p" << i << " " << pos[i].transpose();
+  for (const auto& l : loops) {
+    o << "\n  loop";
+    for (const auto v : l) o << " " << v;
+  }
+  return o.str();
+}
+
 // Signed area of triangle t seen from unit normal n.
 double SignedArea(const std::vector<Vec3>& pos, const Triangle& t, const Vec3& n) {
   return 0.5 * (pos[t[1]] - pos[t[0]]).cross(pos[t[2]] - pos[t[0]]).dot(n);
@@ -471,6 +483,129 @@ TEST(TriangulateLoops, ALoopCrossingItselfBy1em15InvertsOnlyThatMuch) {
   EXPECT_LE(s.invertedHeight, 4 * depth);
 }
 
+// A comb: the rectangle [0, 10] x [0, 4] with `teeth` triangular notches from the top whose
+// tips end at y = tip[i] (negative: the loop crosses its bottom edge by that much).
+Poly2 Comb(const std::vector<double>& tips) {
+  const int teeth = static_cast<int>(tips.size());
+  Poly2 p{{0, 0}, {10, 0}, {10, 4}};
+  for (int i = teeth - 1; i >= 0; --i) {
+    const double x0 = 10.0 * i / teeth + 0.2, x1 = 10.0 * (i + 1) / teeth - 0.2;
+    p.push_back({x1, 4});
+    p.push_back({(x0 + x1) / 2, tips[i]});
+    p.push_back({x0, 4});
+  }
+  p.push_back({0, 4});
+  return p;
+}
+
+TEST(TriangulateLoops, CombsTouchingOrCrossingByLessThanEpsilonInvertOnlyThatMuch) {
+  // Given combs whose teeth end delta above, on, or delta below the bottom edge (delta from
+  // 1e-15 to 1e-10, below epsilon = 1e-9), in random planes.
+  std::mt19937_64 rng(18);
+  double worstRatio = 0;
+  for (int iter = 0; iter < 300; ++iter) {
+    const double delta = std::pow(10.0, -15 + 5 * std::uniform_real_distribution<double>(0, 1)(rng));
+    std::uniform_int_distribution<int> teeth(1, 8), side(-1, 1);
+    std::vector<double> tips(teeth(rng));
+    for (double& t : tips) t = side(rng) * delta;
+    const Poly2 comb = Comb(tips);
+    const Plane pl = RandomPlane(rng);
+    Input in;
+    in.normal = pl.n;
+    in.Add(comb, pl);
+    const auto t = in.Run(1e-9);
+    // Then the triangulation is valid by indices, its area is the loop's, and an inverted
+    // triangle is no thicker than a small multiple of the crossing depth (plus the plane's
+    // rounding, ~1e-14 here).
+    ASSERT_EQ(CombinatorialViolation(in.loops, t, static_cast<long>(comb.size()) - 2), "");
+    const AreaStats s = Areas(in.positions, t, in.normal);
+    EXPECT_NEAR(s.sum, static_cast<double>(Area(comb)), 1e-11);
+    const double ratio = s.invertedHeight / (delta + 1e-14);
+    worstRatio = std::max(worstRatio, ratio);
+    EXPECT_LE(s.invertedHeight, 4 * delta + 1e-13) << "iteration " << iter << " delta " << delta;
+  }
+  std::printf("combs: thickest inverted triangle / (crossing depth + 1e-14) = %.3g\n", worstRatio);
+}
+
+// The square [0, 10]^2 with `holes` square holes in a row, each reaching to delta times a
+// random -1, 0 or 1 past the outer's bottom edge, the last past its right edge; `gap`
+// between neighbours (negative: they overlap).
+std::vector<Poly2> TouchingHoles(std::mt19937_64& rng, int holes, double delta, double gap) {
+  std::uniform_int_distribution<int> side(-1, 1);
+  std::vector<Poly2> polys{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}};
+  const double w = 9.0 / holes;
+  for (int h = 0; h < holes; ++h) {
+    const double x0 = 1.0 + h * w + (h > 0 ? gap / 2 : 0.0);
+    const double x1 = h + 1 < holes ? 1.0 + (h + 1) * w - gap / 2 : 10.0 - side(rng) * delta;
+    const double b = -side(rng) * delta;
+    polys.push_back(Reversed({{x0, b}, {x1, b}, {x1, 5}, {x0, 5}}));
+  }
+  return polys;
+}
+
+struct TouchResult {
+  AreaStats stats;
+  long double area = 0;
+};
+
+TouchResult RunTouching(const std::vector<Poly2>& polys, const Plane& pl, const std::string& what) {
+  Input in;
+  in.normal = pl.n;
+  TouchResult r;
+  for (const Poly2& p : polys) {
+    in.Add(p, pl);
+    r.area += Area(p);
+  }
+  const auto t = in.Run(1e-9);
+  EXPECT_EQ(CombinatorialViolation(in.loops, t), "") << what;
+  r.stats = Areas(in.positions, t, in.normal);
+  EXPECT_NEAR(r.stats.sum, static_cast<double>(r.area), 1e-11) << what;
+  return r;
+}
+
+TEST(TriangulateLoops, HolesTouchingOrCrossingTheirOuterByLessThanEpsilonInvertOnlyThatMuch) {
+  // Given the square with 1..4 holes 0.2 apart that reach delta past, onto, or delta short of
+  // its bottom and right edges (delta 1e-15 .. 1e-10 < epsilon), in random planes.
+  std::mt19937_64 rng(19);
+  double worstRatio = 0;
+  int thick = 0;
+  for (int iter = 0; iter < 400; ++iter) {
+    const double delta = std::pow(10.0, -15 + 5 * std::uniform_real_distribution<double>(0, 1)(rng));
+    const int holes = std::uniform_int_distribution<int>(1, 4)(rng);
+    const auto r = RunTouching(TouchingHoles(rng, holes, delta, 0.2), RandomPlane(rng),
+                               "iteration " + std::to_string(iter));
+    // Then with one hole inverted triangles are no thicker than a few crossing depths (plus
+    // rounding). With several, whose bridges run along the outer's touched edges, a few
+    // cases still fold (a known weakness, counted).
+    const bool thin = r.stats.invertedHeight <= 4 * delta + 1e-13;
+    if (holes == 1) {
+      EXPECT_TRUE(thin) << "iteration " << iter << " delta " << delta << " inverted height "
+                        << r.stats.invertedHeight;
+      worstRatio = std::max(worstRatio, r.stats.invertedHeight / (delta + 1e-14));
+    }
+    thick += !thin;
+  }
+  std::printf("one hole at the outer: thickest inverted triangle / (depth + 1e-14) = %.3g; "
+              "cases with a thicker inverted triangle: %d of 400\n", worstRatio, thick);
+}
+
+TEST(TriangulateLoops, HolesTouchingEachOtherStayCombinatoriallyValid) {
+  // Given neighbour holes overlapping, touching or apart by delta (a known weakness: a hole
+  // bridged across a neighbour it overlaps can give inverted triangles as large as the holes;
+  // only validity and the area are promised, the inversion is measured).
+  std::mt19937_64 rng(20);
+  double worst = 0;
+  for (int iter = 0; iter < 300; ++iter) {
+    const double delta = std::pow(10.0, -15 + 5 * std::uniform_real_distribution<double>(0, 1)(rng));
+    const int holes = std::uniform_int_distribution<int>(2, 4)(rng);
+    const double gap = std::uniform_int_distribution<int>(-1, 1)(rng) * delta;
+    const auto r = RunTouching(TouchingHoles(rng, holes, delta, gap), RandomPlane(rng),
+                               "iteration " + std::to_string(iter));
+    worst = std::max(worst, r.stats.invertedHeight);
+  }
+  std::printf("holes touching each other: thickest inverted triangle %.3g (holes 2.25..4.5 wide)\n", worst);
+}
+
 TEST(TriangulateLoops, NestedOuterInHoleInOuter) {
   // Given squares of side 20 (outer), 16 (hole), 12 (outer), 8 (hole), all centred, listed
   // innermost first, in a random plane.
@@ -505,17 +640,6 @@ TEST(TriangulateLoops, TenThousandVertexLoopsWithHoles) {
   CheckValid({{{-4, -4}, {4, -4}, {4, 4}, {-4, 4}}, circle}, RandomPlane(rng), "cylinder 1e4");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("two 1e4-vertex cases, triangulated and checked: %.3f s\n", seconds);
-}
-
-std::string Describe(const std::vector<Vec3>& pos, const Loops& loops) {
-  std::ostringstream o;
-  o.precision(17);
-  for (std::size_t i = 0; i < pos.size(); ++i) o << "\n  p" << i << " " << pos[i].transpose();
-  for (const auto& l : loops) {
-    o << "\n  loop";
-    for (const auto v : l) o << " " << v;
-  }
-  return o.str();
 }
 
 // Index patterns that disjoint regions produce (stars with holes, holes touching their outer

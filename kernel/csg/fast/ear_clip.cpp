@@ -17,9 +17,12 @@
 //
 // When no valid ear is left before the last triangle (epsilon-invalid input: a slightly
 // self-crossing loop, a zero-area sliver, a hole outside its outer), every ear is re-examined
-// (a blocking vertex may have gone), then the least bad ear is cut: the least inverted one
-// among those failing only convexity, or the smallest among convex ears failing only the
-// emptiness test, so inverted triangles stay as thin as the input's own inversion. If every
+// (a blocking vertex may have gone), then the least bad ear is cut: first a flat one (its
+// tip within epsilon of the new edge: harmless), then the one of least area among the
+// inverted ones, the convex ones holding a vertex or larger than the rest of the cycle (a
+// fold), and those only within epsilon of a vertex (exactly valid, counted at half their
+// area: where a polygon crosses itself by less than epsilon an edge can pass through such an
+// ear with no vertex in it), so inverted triangles stay as thin as the input's inversion. If every
 // ear fails the guard, the cycle is split at a vertex it passes twice (no new edge), else
 // along a chord new in both directions; only a cycle whose every chord already exists forces
 // a repeated edge (an index pattern no set of disjoint regions produces).
@@ -119,6 +122,21 @@ class EarClipper::State {
     grid_.Build(*nodes_, reflex_);
   }
 
+  // Twice the cycle's signed area, and the rounding allowed when comparing ears with it.
+  void MeasureArea(int start) {
+    area2_ = 0.0;
+    Vec2 lo = N(start).p, hi = lo;
+    int n = start;
+    do {
+      area2_ += Cross(N(start).p, N(n).p, N(N(n).next).p);
+      lo = lo.cwiseMin(N(n).p);
+      hi = hi.cwiseMax(N(n).p);
+      n = N(n).next;
+    } while (n != start);
+    const double size = (hi - lo).norm();
+    areaSlack_ = 1e-9 * size * size + 4.0 * epsilon_ * size;
+  }
+
   void PushQueue(const QueuedEar& ear) {
     heap_.push_back(ear);
     std::push_heap(heap_.begin(), heap_.end());
@@ -187,7 +205,15 @@ class EarClipper::State {
     const Vec2& d = N(n).p;
     const double cross = Cross(a, b, d);
     if (Orient(*nodes_, p, c, n) <= 0) {
-      s.fallback = std::isfinite(cross) ? std::min(cross, 0.0) : -1e300;
+      // Flat within epsilon: harmless, the first choice once no ear is left; else by area.
+      const double height = std::abs(cross) / (d - a).norm();
+      s.fallback = !std::isfinite(cross) ? -1e300
+                   : height <= epsilon_  ? 8.0 - (epsilon_ > 0.0 ? height / epsilon_ : 0.0)
+                                         : -std::abs(cross);
+      return s;
+    }
+    if (Folds(cross)) {  // larger than what is left: the cycle overlaps itself
+      s.fallback = std::isfinite(cross) ? area2_ - cross : -1e300;
       return s;
     }
     const Blocking blocking = Blocker(p, c, n, s.blocker);
@@ -205,7 +231,7 @@ class EarClipper::State {
     if (sliver) priority -= 2.0;
     if (!std::isfinite(priority)) priority = -3.0;
     if (blocking == Blocking::kNear) {
-      s.fallback = 4.0 + priority;  // exactly valid: the first choice once no ear is left
+      s.fallback = -0.5 * cross;  // exactly valid, yet the polygon may cross itself here
       return s;
     }
     s.valid = true;
@@ -236,9 +262,14 @@ class EarClipper::State {
     waitHead_[q] = -1;
   }
 
+  // Whether an ear of twice the area `cross` is larger than the cycle's remaining area, which
+  // no ear of a simple cycle is (rounding allowed for).
+  bool Folds(double cross) const { return cross > area2_ + areaSlack_; }
+
   void Cut(int c) {
     const int p = N(c).prev;
     const int n = N(c).next;
+    area2_ -= Cross(N(p).p, N(c).p, N(n).p);
     out_->push_back({Index(p), Index(c), Index(n)});
     if (guard_ != nullptr) {
       guard_->Add(Index(n), Index(p));
@@ -392,6 +423,7 @@ class EarClipper::State {
     }
     if (m > 3) {
       BuildReflexIndex(start);
+      MeasureArea(start);
       heap_.clear();
       int n = start;
       do {
@@ -413,6 +445,7 @@ class EarClipper::State {
       const int p = N(c).prev;
       const int n = N(c).next;
       if (guard_ != nullptr && guard_->HasEither(Index(p), Index(n))) continue;
+      if (Folds(Cross(N(p).p, N(c).p, N(n).p))) continue;  // looked at again if none is left
       CutAndUpdate(c, start, m);
     }
     if (m < 3) {
@@ -443,6 +476,8 @@ class EarClipper::State {
   EdgeSet* guard_ = nullptr;
   double epsilon_ = 0.0;
   double epsilon2_ = 0.0;
+  double area2_ = 0.0;  // twice the signed area of the cycle being clipped
+  double areaSlack_ = 0.0;
   std::vector<int> pending_;
   std::vector<int> version_;
   std::vector<char> alive_;

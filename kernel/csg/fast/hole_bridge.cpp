@@ -9,11 +9,16 @@
 // the triangle at a smaller angle). Holes are joined in decreasing order of their largest x,
 // so the ray never meets a hole not yet joined. Where a vertex has several nodes (bridge
 // ends), the node whose wedge contains M is taken, so bridges to one vertex do not cross.
-// When the ray meets nothing (M outside the cycle: epsilon-invalid input), or the bridge's edge
-// exists already (repeated indices), M is bridged to the nearest node that gives a new edge,
-// which keeps the result combinatorially valid.
+// When the ray meets nothing (M just outside the cycle: epsilon-invalid input) the hole's other
+// vertices are tried in decreasing x. The bridge found is checked against every edge of the
+// cycle and of the hole, and against both ends' wedges (exact); when none was found, it is
+// defective (epsilon-invalid input: holes overlapping by less than epsilon, touching their
+// outer along an edge), or its edge exists already (repeated indices), M is bridged to the
+// node among its 32 nearest with the fewest defects and a new edge, which keeps the result
+// combinatorially valid and its inverted part near the input's own.
 // A hole sharing a vertex index v with the cycle is joined at v without a bridge: the cycle
 // u -> v -> w and the hole x -> v -> y become u -> v -> y ... x -> v -> w.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -129,25 +134,74 @@ int VisibleNode(const CycleArena& nodes, int outer, int m) {
   return first;
 }
 
-// The nearest node whose bridge edge to m would be new, preferring one whose wedge contains
-// m; -1 when every such edge exists (repeated indices only).
-int NearestFreeNode(const CycleArena& nodes, int outer, int m, const EdgeSet* edges) {
-  int best = -1;
-  bool bestInside = false;
-  double bestDist = 0.0;
+// Edges of the cycle through `start` that the segment m-p crosses or touches away from its
+// ends, or that run along it from one of its ends (exact decisions).
+int Crossings(const CycleArena& nodes, int start, const Vec2& m, const Vec2& p) {
+  int count = 0;
+  int e = start;
+  do {
+    const Vec2& a = nodes[e].p;
+    const Vec2& b = nodes[nodes[e].next].p;
+    e = nodes[e].next;
+    const int oa = Orient2dSign(m, p, a), ob = Orient2dSign(m, p, b);
+    if (oa * ob > 0) continue;
+    if (oa == 0 && ob == 0) {  // collinear: overlapping if the spans share more than a point
+      const Vec2 d = p - m;
+      const double ta = (a - m).dot(d), tb = (b - m).dot(d), len = d.squaredNorm();
+      if (std::max(ta, tb) > 0.0 && std::min(ta, tb) < len && ta != tb) ++count;
+      continue;
+    }
+    if (a == m || a == p || b == m || b == p) continue;
+    const int om = Orient2dSign(a, b, m), op = Orient2dSign(a, b, p);
+    if (om * op > 0) continue;
+    ++count;
+  } while (e != start);
+  return count;
+}
+
+// Whether q lies strictly inside the region's wedge at node a.
+bool StrictlyInside(const CycleArena& nodes, int a, const Vec2& q) {
+  const Vec2& pa = nodes[a].p;
+  const Vec2& prev = nodes[nodes[a].prev].p;
+  const Vec2& next = nodes[nodes[a].next].p;
+  const int leftOfIn = Orient2dSign(prev, pa, q);
+  const int leftOfOut = Orient2dSign(pa, next, q);
+  if (Orient2dSign(prev, pa, next) > 0) return leftOfIn > 0 && leftOfOut > 0;
+  return leftOfIn > 0 || leftOfOut > 0;
+}
+
+// What is wrong with the bridge m-p (0: nothing): edges of the cycle or of the hole it
+// crosses, and each end whose wedge it does not enter strictly.
+int BridgeDefects(const CycleArena& nodes, int outer, int hole, int m, int p) {
+  return Crossings(nodes, outer, nodes[m].p, nodes[p].p) +
+         Crossings(nodes, hole, nodes[m].p, nodes[p].p) +
+         (StrictlyInside(nodes, p, nodes[m].p) ? 0 : 1) +
+         (StrictlyInside(nodes, m, nodes[p].p) ? 0 : 1);
+}
+
+// The node for a bridge from m when the first choice is defective (epsilon-invalid input:
+// a hole overlapping another, or touching its outer): among the 32 nearest nodes whose bridge
+// edge would be new, the one with the fewest defects, then the nearest. -1 when there is none.
+int LeastDefectiveNode(const CycleArena& nodes, int outer, int hole, int m, const EdgeSet* edges) {
+  std::vector<std::pair<double, int>> near;
   int n = outer;
   do {
     if (edges == nullptr || !edges->HasEither(nodes[n].index, nodes[m].index)) {
-      const bool inside = LocallyInside(nodes, n, nodes[m].p);
-      const double dist = (nodes[n].p - nodes[m].p).squaredNorm();
-      if (best < 0 || (inside && !bestInside) || (inside == bestInside && dist < bestDist)) {
-        best = n;
-        bestInside = inside;
-        bestDist = dist;
-      }
+      near.push_back({(nodes[n].p - nodes[m].p).squaredNorm(), n});
     }
     n = nodes[n].next;
   } while (n != outer);
+  const std::size_t keep = std::min<std::size_t>(32, near.size());
+  std::partial_sort(near.begin(), near.begin() + keep, near.end());
+  int best = -1;
+  int bestDefects = 0;
+  for (std::size_t i = 0; i < keep; ++i) {
+    const int defects = BridgeDefects(nodes, outer, hole, m, near[i].second);
+    if (best < 0 || defects < bestDefects) {
+      best = near[i].second;
+      bestDefects = defects;
+    }
+  }
   return best;
 }
 
@@ -155,10 +209,29 @@ int NearestFreeNode(const CycleArena& nodes, int outer, int m, const EdgeSet* ed
 
 bool JoinHole(CycleArena& nodes, int outer, int hole, bool sharedIndices, EdgeSet* edges) {
   if (sharedIndices && SpliceAtSharedIndex(nodes, outer, hole)) return true;
-  const int m = RightmostNode(nodes, hole);
+  // The hole's rightmost vertex, or when its ray meets nothing (it lies just outside the
+  // cycle: epsilon-invalid input) the next ones in decreasing x.
+  int m = RightmostNode(nodes, hole);
   int p = VisibleNode(nodes, outer, m);
-  if (p < 0 || (edges != nullptr && edges->HasEither(nodes[p].index, nodes[m].index))) {
-    p = NearestFreeNode(nodes, outer, m, edges);
+  if (p < 0) {
+    std::vector<int> byX;
+    int h = hole;
+    do {
+      byX.push_back(h);
+      h = nodes[h].next;
+    } while (h != hole);
+    std::sort(byX.begin(), byX.end(), [&](int a, int b) { return nodes[a].p.x() > nodes[b].p.x(); });
+    for (const int candidate : byX) {
+      p = VisibleNode(nodes, outer, candidate);
+      if (p >= 0) {
+        m = candidate;
+        break;
+      }
+    }
+  }
+  if (p < 0 || (edges != nullptr && edges->HasEither(nodes[p].index, nodes[m].index)) ||
+      BridgeDefects(nodes, outer, hole, m, p) > 0) {
+    p = LeastDefectiveNode(nodes, outer, hole, m, edges);
     if (p < 0) return false;
   }
   // outer ... p -> m -> (hole) -> ... -> m2 -> p2 -> (p's old next) ...

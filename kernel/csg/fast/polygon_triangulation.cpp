@@ -162,18 +162,39 @@ int PointInLoop(const std::vector<Vec2>& pts, const SimpleLoop& loop, const Vec2
   return winding != 0 ? 1 : -1;
 }
 
-// Whether `outer` contains `hole`: decided at the first hole vertex off the outer's boundary
-// (a hole lying wholly on it counts as inside).
-bool Contains(const std::vector<Vec2>& pts, const SimpleLoop& outer, const SimpleLoop& hole) {
-  if (hole.lo.x() < outer.lo.x() || hole.lo.y() < outer.lo.y() || hole.hi.x() > outer.hi.x() ||
-      hole.hi.y() > outer.hi.y()) {
+// Whether q lies within epsilon of the loop's boundary (rounded distances).
+bool NearLoop(const std::vector<Vec2>& pts, const SimpleLoop& loop, const Vec2& q, double epsilon) {
+  const double epsilon2 = epsilon * epsilon;
+  for (std::size_t i = loop.begin; i < loop.end; ++i) {
+    const Vec2& a = pts[i];
+    const Vec2& b = pts[i + 1 < loop.end ? i + 1 : loop.begin];
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    if ((a + t * ab - q).squaredNorm() <= epsilon2) return true;
+  }
+  return false;
+}
+
+// Whether `outer` contains `hole`: the majority of up to 15 hole vertices (spread along it)
+// farther than epsilon from the outer's boundary, by the exact winding test; ties, and a hole
+// lying wholly within epsilon of the boundary, count as inside. A vote, not the first vertex,
+// so that a hole crossing its outer by less than epsilon stays that outer's hole.
+bool Contains(const std::vector<Vec2>& pts, const SimpleLoop& outer, const SimpleLoop& hole,
+              double epsilon) {
+  const double slack = epsilon + 1e-12 * ((outer.hi - outer.lo).cwiseAbs().sum());
+  if (hole.lo.x() < outer.lo.x() - slack || hole.lo.y() < outer.lo.y() - slack ||
+      hole.hi.x() > outer.hi.x() + slack || hole.hi.y() > outer.hi.y() + slack) {
     return false;
   }
-  for (std::size_t i = hole.begin; i < hole.end; ++i) {
+  const std::size_t count = hole.end - hole.begin;
+  const std::size_t step = count > 15 ? count / 15 : 1;
+  int votes = 0;
+  for (std::size_t i = hole.begin; i < hole.end; i += step) {
     const int side = PointInLoop(pts, outer, pts[i]);
-    if (side != 0) return side > 0;
+    if (side != 0 && !NearLoop(pts, outer, pts[i], epsilon)) votes += side;
   }
-  return true;
+  return votes >= 0;
 }
 
 int AddCycle(CycleArena& nodes, const NormalizedLoops& w, const std::vector<Vec2>& pts,
@@ -247,7 +268,7 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
     for (int o = 0; o < loopCount; ++o) {
       if (w.loops[o].kind != SimpleLoop::kOuter) continue;
       if (owner[h] >= 0 && w.loops[o].area >= w.loops[owner[h]].area) continue;
-      if (Contains(pts, w.loops[o], w.loops[h])) owner[h] = o;
+      if (Contains(pts, w.loops[o], w.loops[h], epsilon)) owner[h] = o;
     }
   }
 
