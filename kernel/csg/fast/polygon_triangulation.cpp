@@ -11,12 +11,14 @@
 // 3. Classification by signed area A and perimeter L: A > eps L / 2 is an outer loop,
 //    A < -eps L / 2 a hole, anything thinner a flat loop (a sliver of width below epsilon,
 //    two coincident back-to-back paths). Each hole goes to the innermost outer containing it:
-//    the one of least area among those whose exact winding number around a hole vertex not
-//    on their boundary is nonzero. Holes in no outer and flat loops are triangulated alone.
+//    the one of least area among those whose exact winding number around the first hole
+//    vertex farther than epsilon from their boundary is nonzero (Contains). Holes in no outer
+//    and flat loops are triangulated alone.
 // 4. Holes are joined into their outer (hole_bridge.cpp) and every cycle is ear clipped
 //    (ear_clip.cpp). Cycles of negative area (holes alone, flat loops) are clipped mirrored,
 //    so their triangles come out as inverted as the loop is and no more.
-// Single loops of 3 and 4 distinct vertices (most calls) skip all of this.
+// Single loops of 3 and 4 distinct vertices (most calls) skip all of this; the other calls
+// reuse per-thread buffers.
 #include "kernel/csg/fast/polygon_triangulation.h"
 
 #include <algorithm>
@@ -176,10 +178,10 @@ bool NearLoop(const std::vector<Vec2>& pts, const SimpleLoop& loop, const Vec2& 
   return false;
 }
 
-// Whether `outer` contains `hole`: the majority of up to 15 hole vertices (spread along it)
-// farther than epsilon from the outer's boundary, by the exact winding test; ties, and a hole
-// lying wholly within epsilon of the boundary, count as inside. A vote, not the first vertex,
-// so that a hole crossing its outer by less than epsilon stays that outer's hole.
+// Whether `outer` contains `hole`: decided by the exact winding test at the first hole vertex
+// farther than epsilon from the outer's boundary; a hole lying wholly within epsilon of it
+// counts as inside. Vertices that close are skipped, so that a hole crossing its outer by
+// less than epsilon stays that outer's hole.
 bool Contains(const std::vector<Vec2>& pts, const SimpleLoop& outer, const SimpleLoop& hole,
               double epsilon) {
   const double slack = epsilon + 1e-12 * ((outer.hi - outer.lo).cwiseAbs().sum());
@@ -187,14 +189,11 @@ bool Contains(const std::vector<Vec2>& pts, const SimpleLoop& outer, const Simpl
       hole.hi.x() > outer.hi.x() + slack || hole.hi.y() > outer.hi.y() + slack) {
     return false;
   }
-  const std::size_t count = hole.end - hole.begin;
-  const std::size_t step = count > 15 ? count / 15 : 1;
-  int votes = 0;
-  for (std::size_t i = hole.begin; i < hole.end; i += step) {
+  for (std::size_t i = hole.begin; i < hole.end; ++i) {
     const int side = PointInLoop(pts, outer, pts[i]);
-    if (side != 0 && !NearLoop(pts, outer, pts[i], epsilon)) votes += side;
+    if (side != 0 && !NearLoop(pts, outer, pts[i], epsilon)) return side > 0;
   }
-  return votes >= 0;
+  return true;
 }
 
 int AddCycle(CycleArena& nodes, const NormalizedLoops& w, const std::vector<Vec2>& pts,
