@@ -36,3 +36,6 @@ target_link_libraries(bench_volume PRIVATE gestalt_kernel)
 # Polygon triangulation of the fast boolean engine: triangles per second per loop size.
 add_executable(bench_polygon_triangulation polygon_triangulation_bench.cpp)
 target_link_libraries(bench_polygon_triangulation PRIVATE gestalt_kernel)
+# Coplanar simplification (kernel/csg/fast/coplanar_simplify.h): time against size.
+add_executable(bench_coplanar_simplify coplanar_simplify_bench.cpp)
+target_link_libraries(bench_coplanar_simplify PRIVATE gestalt_kernel)

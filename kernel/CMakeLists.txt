@@ -46,6 +46,7 @@ add_library(gestalt_kernel STATIC
   csg/fast/node_grid.cpp
   csg/fast/orient2d.cpp
   csg/fast/polygon_triangulation.cpp
+  csg/fast/coplanar_simplify.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
   shape2d/projection.cpp
