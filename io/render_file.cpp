@@ -102,7 +102,8 @@ Drawing DrawingFor(const std::vector<const Mesh*>& objects, const Camera& camera
       lines.keepHidden = options.style == RenderStyle::kHiddenDashed;
       return HiddenLineDrawing(objects, camera, lines);
     case RenderStyle::kPainter:
-      return Paint(objects, camera, {.objectFills = options.objectColors}).drawing;
+      return Paint(objects, camera, {.objectFills = options.objectColors, .objectTransparency = options.objectTransparency})
+          .drawing;
     case RenderStyle::kSilhouette: {
       if (objects.size() != 1) throw InvalidInput("render: the silhouette style draws one height field, got " +
                                                   std::to_string(objects.size()) + " meshes");
@@ -141,8 +142,22 @@ Image ShadedImage(const std::vector<const Mesh*>& objects, const Camera& camera,
     lighting.depthCue = {.kind = DepthCue::Kind::kLinear, .farColor = Vec3::Ones(), .nearDepth = nearest,
                          .farDepth = farthest, .sigmaNear = 1.0, .sigmaFar = 0.25};
   }
-  ZBuffer z(camera);
+  // Opaque objects first, then the transparent ones farthest first (by their box's centre).
+  auto transparency = [&](std::size_t o) { return o < options.objectTransparency.size() ? options.objectTransparency[o] : 0.0; };
+  std::vector<std::size_t> order(objects.size());
+  std::vector<double> depth(objects.size());
   for (std::size_t o = 0; o < objects.size(); ++o) {
+    order[o] = o;
+    const BBox b = objects[o]->Bounds();
+    depth[o] = b.Empty() ? 0.0 : camera.CameraDepth(0.5 * (b.min + b.max));
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const bool ta = transparency(a) > 0, tb = transparency(b) > 0;
+    if (ta != tb) return tb;
+    return ta && depth[a] > depth[b];
+  });
+  ZBuffer z(camera);
+  for (std::size_t o : order) {
     Material material = options.material;
     if (o < options.objectColors.size()) {
       const Color& c = options.objectColors[o];
@@ -150,7 +165,7 @@ Image ShadedImage(const std::vector<const Mesh*>& objects, const Camera& camera,
       material.ambient = material.ambient.cwiseProduct(rgb);
       material.diffuse = material.diffuse.cwiseProduct(rgb);
     }
-    z.Draw(*objects[o], lighting, {.shading = options.shading, .material = material});
+    z.Draw(*objects[o], lighting, {.shading = options.shading, .material = material, .transparency = transparency(o)});
   }
   return z.GetImage();
 }

@@ -44,6 +44,10 @@ struct RenderOptions {
   // One colour per object (index): painter fills, the shaded style's diffuse colour and the
   // raycast-id picture; objects beyond the list keep the defaults.
   std::vector<Color> objectColors;
+  // Transparency R_t in [0, 1] per object (7.5.3; painter and shaded styles): blended over what
+  // lies behind; the shaded style draws opaque objects first, then the transparent ones
+  // farthest first, each one's triangles back to front.
+  std::vector<double> objectTransparency;
   // The shaded style: the shading model (7.4), the lights (empty: a headlight and a key light,
   // Lighting::Headlight), the ambient intensity, the material (ambient, diffuse, specular,
   // exponent; objectColors tint its ambient and diffuse terms), shadow maps (7.5.1: hard, or

@@ -91,7 +91,14 @@ std::string SvgString(const Drawing& d, const SvgOptions& opt) {
         num(std::max(0.0f, p.fill.a));
         out += "\"";
       }
-      if (opt.polygonSeamWidth > 0) out += " stroke=\"" + fill + "\"";
+      if (opt.polygonSeamWidth > 0) {
+        out += " stroke=\"" + fill + "\"";
+        if (p.fill.a < 1.0f) {  // the seam as transparent as the fill
+          out += " stroke-opacity=\"";
+          num(std::max(0.0f, p.fill.a));
+          out += "\"";
+        }
+      }
       out += " points=\"";
       for (std::size_t i = 0; i < p.points.size(); ++i) {
         if (i) out += ' ';

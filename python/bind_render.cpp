@@ -46,7 +46,8 @@ void BindRender(py::module_& m) {
       [](py::object meshes, const std::filesystem::path& path, const std::string& view, const std::string& style,
          std::pair<int, int> size, bool perspective, const std::vector<std::string>& colors, double lineWidth,
          const std::string& lineColor, const std::string& shading, const std::vector<std::string>& lights,
-         double ambient, const std::string& material, const std::string& shadows, bool depthCue) {
+         double ambient, const std::string& material, const std::string& shadows, bool depthCue,
+         const std::vector<double>& transparency) {
         // Meshes as they are; every other solid result (Solid, Tessellated, CsgTree, ...) through
         // its Solid's rounded mesh, which `solids` keeps alive.
         std::vector<Solid> solids;
@@ -67,7 +68,8 @@ void BindRender(py::module_& m) {
           }
         }
         RenderOptions options = MakeRenderOptions(view, style, size, perspective);
-        ApplyShading({colors, lights, lineWidth, lineColor, shading, shadows, material, ambient, depthCue}, options);
+        ApplyShading({colors, lights, transparency, lineWidth, lineColor, shading, shadows, material, ambient, depthCue},
+                     options);
         py::gil_scoped_release release;
         RenderToFile(objects, options, path.string());
       },
@@ -76,6 +78,7 @@ void BindRender(py::module_& m) {
       py::arg("colors") = std::vector<std::string>{}, py::arg("line_width") = 1.0, py::arg("line_color") = "#000000",
       py::arg("shading") = "phong", py::arg("lights") = std::vector<std::string>{}, py::arg("ambient") = 1.0,
       py::arg("material") = "", py::arg("shadows") = "none", py::arg("depth_cue") = false,
+      py::arg("transparency") = std::vector<double>{},
       "Draws a Mesh, Solid or any solid result, or a list of them (one object each), to path (.svg or\n"
       ".png; str or os.PathLike), as `gestalt render` does.\n"
       "view: iso, front, back, top, bottom, right, left or 'x,y,z' (direction from the model toward the eye).\n"
@@ -86,7 +89,8 @@ void BindRender(py::module_& m) {
       "Shaded style: shading 'flat', 'gouraud' or 'phong'; lights as `gestalt render --light` takes them\n"
       "('directional:x,y,z', 'point:x,y,z', 'spot:x,y,z:dx,dy,dz:cone[:exponent]', each optionally\n"
       "'@colour'); ambient intensity; material 'ka,kd,ks,exponent'; shadows 'none', 'hard' or 'soft'\n"
-      "(per pixel with phong); depth_cue fades toward the background with depth.");
+      "(per pixel with phong); depth_cue fades toward the background with depth. transparency: one R_t in\n"
+      "[0, 1] per mesh (painter and shaded styles).");
 
   m.def(
       "read_png",

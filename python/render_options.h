@@ -25,6 +25,7 @@ inline RenderOptions MakeRenderOptions(const std::string& view, const std::strin
 // The shading keywords of gestalt.render (the CLI's --color, --line-width, --light, ...).
 struct ShadingArgs {
   std::vector<std::string> colors, lights;
+  std::vector<double> transparency;
   double lineWidth = 1.0;
   std::string lineColor = "#000000", shading = "phong", shadows = "none", material = "";
   double ambient = 1.0;
@@ -41,6 +42,7 @@ inline void ApplyShading(const ShadingArgs& a, RenderOptions& options) {
   if (!a.material.empty()) options.material = ParseMaterial(a.material);
   options.ambient = a.ambient;
   options.depthCue = a.depthCue;
+  options.objectTransparency = a.transparency;
 }
 
 }  // namespace gestalt::python

@@ -19,6 +19,7 @@
 #include <list>
 #include <string>
 
+#include "kernel/core/error.h"
 #include "render/internal/mesh_view.h"
 
 namespace gestalt {
@@ -144,6 +145,8 @@ PainterResult Paint(const std::vector<const Mesh*>& objects, const Camera& camer
     d.objects.push_back("object-" + std::to_string(o));
     const internal::MeshView view = internal::ViewMesh(mesh, camera);
     const Color base = o < options.objectFills.size() ? options.objectFills[o] : options.fill;
+    if (o < options.objectTransparency.size() && !(options.objectTransparency[o] >= 0 && options.objectTransparency[o] <= 1))
+      throw InvalidInput("Paint: transparency must lie in [0, 1], got " + std::to_string(options.objectTransparency[o]));
     for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
       if (view.degenerate[f] || view.facing[f] == 0) continue;
       if (options.cullBackFaces && view.cullBackFaces && view.facing[f] < 0) continue;
@@ -179,7 +182,8 @@ PainterResult Paint(const std::vector<const Mesh*>& objects, const Camera& camer
       if (view.facing[f] < 0) n = -n;
       const double intensity = options.ambient + options.diffuse * std::max(0.0, n.dot(light));
       auto channel = [&](float c) { return static_cast<float>(std::min(1.0, c * intensity)); };
-      poly.fill = {channel(base.r), channel(base.g), channel(base.b), 1.0f};
+      const double transparency = o < options.objectTransparency.size() ? options.objectTransparency[o] : 0.0;
+      poly.fill = {channel(base.r), channel(base.g), channel(base.b), static_cast<float>(1.0 - transparency)};
       poly.object = o;
       poly.face = f;
       Finish(poly);

@@ -19,6 +19,9 @@ namespace gestalt {
 struct PainterOptions {
   Color fill = {0.78, 0.80, 0.84};  // every object's colour unless objectFills has one
   std::vector<Color> objectFills;   // per object (index), optional
+  // Per object (index), optional: transparency R_t in [0, 1] (7.5.3); a polygon's fill gets
+  // alpha 1 - R_t and is blended over what lies behind as the list is painted back to front.
+  std::vector<double> objectTransparency;
   // Direction toward the light in camera coordinates (x right, y up, z toward the eye).
   Vec3 light = {0.35, 0.55, 1.0};
   double ambient = 0.25;  // intensity = ambient + diffuse * max(0, n . light), two-sided

@@ -50,7 +50,21 @@ class ZBufferRasterizer {
     const bool shade = b_.options_.keepColor && options_.shading != Shading::kNone;
     if (shade && options_.shading != Shading::kFlat) corners_ = CreaseCornerNormals(mesh_, options_.creaseAngle);
     cueing_ = shade && lighting_.depthCue.kind != DepthCue::Kind::kNone;
-    for (std::size_t f = 0; f < nf; ++f) DrawTriangle(f, firstId + static_cast<std::uint32_t>(f), shade);
+    transparent_ = options_.transparency > 0;
+    if (!transparent_) {
+      for (std::size_t f = 0; f < nf; ++f) DrawTriangle(f, firstId + static_cast<std::uint32_t>(f), shade);
+      return;
+    }
+    // Farthest first, so the layers of one mesh blend in order.
+    std::vector<double> depth(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const Triangle& t = mesh_.triangles[f];
+      depth[f] = b_.camera_.CameraDepth((mesh_.positions[t[0]] + mesh_.positions[t[1]] + mesh_.positions[t[2]]) / 3.0);
+    }
+    std::vector<std::uint32_t> order(nf);
+    for (std::uint32_t f = 0; f < nf; ++f) order[f] = f;
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return depth[x] > depth[y]; });
+    for (std::uint32_t f : order) DrawTriangle(f, firstId + f, shade);
   }
 
  private:
@@ -175,14 +189,25 @@ class ZBufferRasterizer {
         const double l0 = e[0] * invArea, l1 = e[1] * invArea, l2 = e[2] * invArea;
         const double z = l0 * a.z + l1 * b.z + l2 * c.z;
         if (!(z < b_.depth_[index])) continue;
-        b_.depth_[index] = z;
-        b_.ids_[index] = id;
-        if (shading_ == Shading::kNone) continue;
+        if (transparent_) {
+          if (shading_ == Shading::kNone) continue;
+        } else {
+          b_.depth_[index] = z;
+          b_.ids_[index] = id;
+          if (shading_ == Shading::kNone) continue;
+        }
         // Perspective-correct weights: interpolate weights / w and 1 / w linearly in the image.
         const double w0 = l0 * a.invW, w1 = l1 * b.invW, w2 = l2 * c.invW;
         const Vec3 weights = (w0 * a.weights + w1 * b.weights + w2 * c.weights) / (w0 + w1 + w2);
         const Vec3 color = Shade(weights);
-        b_.image_.At(x, y) = {float(color.x()), float(color.y()), float(color.z()), 1.0f};
+        Color& pixel = b_.image_.At(x, y);
+        if (transparent_) {  // 7.5.3, interpolation
+          const double t = options_.transparency;
+          pixel = {float((1 - t) * color.x() + t * pixel.r), float((1 - t) * color.y() + t * pixel.g),
+                   float((1 - t) * color.z() + t * pixel.b), pixel.a};
+        } else {
+          pixel = {float(color.x()), float(color.y()), float(color.z()), 1.0f};
+        }
       }
     }
   }
@@ -197,6 +222,7 @@ class ZBufferRasterizer {
   std::vector<Vec3> faceNormals_;
   std::vector<std::array<Vec3, 3>> corners_;
   bool cueing_ = false;
+  bool transparent_ = false;
   // The triangle being drawn.
   const Triangle* tri_ = nullptr;
   std::size_t face_ = 0;
@@ -224,6 +250,8 @@ ZBuffer::ZBuffer(const Camera& camera, const ZBufferOptions& options)
 
 std::uint32_t ZBuffer::Draw(const Mesh& mesh, const Lighting& lighting, const RasterOptions& options) {
   mesh.CheckIndices("ZBuffer::Draw");
+  if (!(options.transparency >= 0 && options.transparency <= 1))
+    throw InvalidInput("ZBuffer::Draw: transparency must lie in [0, 1], got " + std::to_string(options.transparency));
   if (mesh.triangles.size() >= std::size_t(kNoTriangle) - nextId_) {
     throw InvalidInput("ZBuffer::Draw: more than 2^32 - 1 triangles in one buffer");
   }

@@ -44,6 +44,12 @@ struct RasterOptions {
   // angle of the corner's face, else the average of the faces around the vertex within it
   // (remark 7.19), so creases stay sharp with or without mesh normals.
   double creaseAngle = kShadingCreaseAngle;
+  // Transparency R_t in [0, 1] (7.5.3): 0 opaque; above, each fragment in front of the opaque
+  // surfaces is blended over what the pixel shows, I = (1 - R_t) I_object + R_t I_behind (the
+  // lecture's interpolation), and writes neither depth nor id. The mesh's triangles are drawn
+  // farthest first (by their centroid's camera depth); draw transparent meshes after the
+  // opaque ones, the farthest first, so layers blend in order (remark 7.28).
+  double transparency = 0.0;
 };
 
 // Options of the buffer itself.

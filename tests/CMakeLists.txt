@@ -181,6 +181,7 @@ gestalt_gtest(test_render_raster
   render/raster_raycast_test.cpp
   render/raster_color_test.cpp
   render/raster_shadow_test.cpp
+  render/raster_transparency_test.cpp
 )
 gestalt_gtest(test_csg
   csg/solid_test.cpp

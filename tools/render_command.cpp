@@ -28,6 +28,8 @@ constexpr const char* kHelp =
     "  --color C     colour of the next object (repeat: one per IN, in order): #rrggbb, hsv(h,s,v)\n"
     "                or hls(h,l,s) (h in degrees); painter fills, shaded and raycast-id colours\n"
     "  --line-width W, --line-color C   visible line width in pixels (default 1) and colour\n"
+    "  --transparency T  transparency in [0, 1] of the next object (repeat: one per IN; painter\n"
+    "                and shaded styles)\n"
     "shaded style:\n"
     "  --shading M   flat, gouraud or phong (default)\n"
     "  --light L     a light (repeat for more; default a headlight and a key light):\n"
@@ -59,7 +61,7 @@ void ParseSize(const std::string& text, int& width, int& height) {
 int Render(const Args& args) {
   if (WantsHelp(args, kHelp)) return 0;
   const Parsed p = Parse(args, {"--perspective", "--depth-cue"},
-                         {"-o", "--view", "--style", "--size", "--color", "--line-width", "--line-color", "--shading",
+                         {"-o", "--view", "--style", "--size", "--color", "--transparency", "--line-width", "--line-color", "--shading",
                           "--light", "--ambient", "--material", "--shadows", "-D"});
   if (p.positional.empty()) throw UsageError("expected at least one mesh file");
   if (!p.Has("-o")) throw UsageError("expected -o OUT.svg or -o OUT.png");
@@ -72,6 +74,13 @@ int Render(const Args& args) {
   for (const auto& [name, value] : p.flags) {
     if (name == "--color") options.objectColors.push_back(ParseColor(value));
     if (name == "--light") options.lights.push_back(ParseLight(value));
+    if (name == "--transparency") {
+      char* end = nullptr;
+      const double t = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !(t >= 0 && t <= 1))
+        throw UsageError("--transparency needs a number in [0, 1], got '" + value + "'");
+      options.objectTransparency.push_back(t);
+    }
   }
   if (p.Has("--line-width")) options.lineWidth = p.Number("--line-width", 1.0);
   if (p.Has("--line-color")) options.lineColor = ParseColor(p.Value("--line-color"));

@@ -251,10 +251,16 @@ def test_render_shaded_options_lights_shadows_colours(cube, tmp_path):
     r = run(*common, "-o", str(shadowed), "--shadows", "hard", "--material", "0.3,0.7,0.2,10")
     assert r.returncode == 0, r.stderr
     assert dark(shadowed) > dark(plain) + 100
-    reds = sum(1 for row in png_rows(plain) for i in range(0, len(row), 4) if row[i] > 2 * row[i + 1] + 40)
-    assert reds > 60
+    assert sum(1 for row in png_rows(plain) for i in range(0, len(row), 4) if row[i] > 2 * row[i + 1] + 40) > 60
+    # A fully transparent red cube (R_t = 1) shows nothing of its red; half transparent, some.
+    def red(path):
+        return sum(1 for row in png_rows(path) for i in range(0, len(row), 4) if row[i] > 2 * row[i + 1] + 40)
+    clear, half = tmp_path / "clear.png", tmp_path / "half.png"
+    assert run(*common, "-o", str(clear), "--transparency", "1").returncode == 0
+    assert run(*common, "-o", str(half), "--transparency", "0.5").returncode == 0
+    assert red(clear) == 0 and 0 < red(half) <= red(plain)
     for flag, value in (("--light", "sun:1,1,1"), ("--shadows", "yes"), ("--shading", "smooth"), ("--color", "red"),
-                        ("--material", "1,2")):
+                        ("--material", "1,2"), ("--transparency", "2")):
         err = one_line_error(run(*common, "-o", str(tmp_path / "x.png"), flag, value))
         assert value in err, err
 
