@@ -19,15 +19,19 @@
 //     mesh intersects, the same pairs are tested on the input: if they intersect there too the
 //     input was not a valid solid and is written as it is;
 //  4. RepairRounding (kernel/mesh/internal/rounding_repair.cpp) collapses edges no longer than
-//     epsilon = 2 x spacing, shortest first (so vertices snapped together merge first), under
-//     the link condition, and flips caps no higher than epsilon. The kept end of a collapse
-//     keeps its grid position and flips move no vertex, so the result is still on the grid;
-//     the surface moves by at most rounds x epsilon beyond the snapping itself;
-//  5. the result is checked again (closed, manifold, outward, no degenerate or duplicate
-//     triangle; the repair's last test covered the intersections); for a format that welds
-//     equal positions, distinct vertices at one position are refused: they are not joined by
-//     an edge (that edge would be degenerate, hence repaired), so welding them would give a
-//     vertex with two fans.
+//     epsilon = kRepairSpacings x spacing, shortest first (so vertices snapped
+//     together merge first), under the link condition, and flips caps no higher than epsilon.
+//     The kept end of a collapse keeps its grid position and flips move no vertex, so the
+//     result is still on the grid; the surface moves by at most rounds x epsilon beyond the
+//     snapping itself. Where defects remain (a vertex snapped across a face or an edge that is
+//     neither short nor a cap's: example017's slot walls), their corners move to a neighbouring
+//     grid value, nearest their input position first, where none of their triangles is bad
+//     (nudges); then epsilon doubles, up to kMaxRepairSpacings x spacing;
+//  5. for a format that welds equal positions (STL), distinct vertices at one position (not
+//     joined by an edge: that edge would be degenerate, hence repaired; welding them would give
+//     a vertex with two fans) are moved apart the same way, or refused;
+//  6. the result is checked again where the repair changed it (closed, manifold, outward, no
+//     degenerate or duplicate triangle; the repair's last test covered the intersections).
 #include "kernel/mesh/snap.h"
 
 #include <algorithm>
@@ -49,8 +53,9 @@
 namespace gestalt {
 namespace {
 
-// Collapses and flips first remove features up to kRepairSpacings grid spacings; where that
-// stops short, the limit doubles up to kMaxRepairSpacings (coarse quantization grids).
+// Collapses and flips first remove features up to kRepairSpacings grid spacings; where defects
+// remain, the limit doubles up to kMaxRepairSpacings (coarse quantization grids, e.g. Draco at
+// 11 bits, where whole slivers lie below one step).
 constexpr double kRepairSpacings = 2.0;
 constexpr double kMaxRepairSpacings = 32.0;
 
@@ -361,9 +366,10 @@ SnapResult SnapToGrid(const Mesh& solid, const SnapGrid& grid, const SnapOptions
     }
     epsilon *= 2.0;
   }
+  // 5. Coincident copies, where the file welds.
   if (options.weldsEqualPositions) SeparateCoincident(m, input, grid, report);
 
-  // 5. Check (snapping alone changes no index: the input's topology and step 3's degeneracy
+  // 6. Check (snapping alone changes no index: the input's topology and step 3's degeneracy
   // test stand unless the repair or the removal of thin parts changed the mesh).
   const bool changed = report.rounds > 0 || report.nudges > 0 || report.removedParts > 0;
   if (changed && !m.Empty()) {
