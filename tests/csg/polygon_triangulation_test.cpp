@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "kernel/core/error.h"
 #include "support/polygon_check.h"
@@ -575,8 +576,8 @@ TEST(TriangulateLoops, HolesTouchingOrCrossingTheirOuterByLessThanEpsilonInvertO
     const auto r = RunTouching(TouchingHoles(rng, holes, delta, 0.2), RandomPlane(rng),
                                "iteration " + std::to_string(iter));
     // Then with one hole inverted triangles are no thicker than a few crossing depths (plus
-    // rounding). With several, whose bridges run along the outer's touched edges, a few
-    // cases still fold (a known weakness, counted).
+    // rounding). With several, where rounding in the random plane lays a hole's edge along
+    // the outer's within 1e-16, a few cases still fold (a known weakness, counted).
     const bool thin = r.stats.invertedHeight <= 4 * delta + 1e-13;
     if (holes == 1) {
       EXPECT_TRUE(thin) << "iteration " << iter << " delta " << delta << " inverted height "
@@ -604,6 +605,39 @@ TEST(TriangulateLoops, HolesTouchingEachOtherStayCombinatoriallyValid) {
     worst = std::max(worst, r.stats.invertedHeight);
   }
   std::printf("holes touching each other: thickest inverted triangle %.3g (holes 2.25..4.5 wide)\n", worst);
+}
+
+TEST(TriangulateLoops, ThreadsGiveTheSerialResults) {
+  // Given 64 random inputs (stars with holes, 8 to 300 vertices) triangulated serially, when 4
+  // threads triangulate them again interleaved (each with its own buffers), then every result
+  // is the serial one.
+  std::mt19937_64 rng(21);
+  std::vector<Input> inputs(64);
+  std::vector<std::vector<Triangle>> serial;
+  for (Input& in : inputs) {
+    const Plane pl = RandomPlane(rng);
+    in.normal = pl.n;
+    for (const Poly2& p : StarWithHoles(rng, std::uniform_int_distribution<int>(8, 300)(rng), 4)) {
+      in.Add(p, pl);
+    }
+    serial.push_back(in.Run());
+  }
+  std::vector<std::vector<std::vector<Triangle>>> parallel(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int round = 0; round < 3; ++round) {
+        for (std::size_t i = t; i < inputs.size(); i += 2) parallel[t].push_back(inputs[i].Run());
+      }
+    });
+  }
+  for (std::thread& th : threads) th.join();
+  for (int t = 0; t < 4; ++t) {
+    std::size_t k = 0;
+    for (int round = 0; round < 3; ++round) {
+      for (std::size_t i = t; i < inputs.size(); i += 2) EXPECT_EQ(parallel[t][k++], serial[i]);
+    }
+  }
 }
 
 TEST(TriangulateLoops, NestedOuterInHoleInOuter) {
@@ -648,7 +682,7 @@ TEST(TriangulateLoops, TenThousandVertexLoopsWithHoles) {
 // combinatorial guarantee does not depend on the geometry.
 TEST(TriangulateLoops, RealizableIndexPatternsWithArbitraryPositionsAreCombinatoriallyValid) {
   std::mt19937_64 rng(16);
-  const int iterations = getenv("ITER") ? atoi(getenv("ITER")) : 3000;
+  const int iterations = getenv("ITER") ? atoi(getenv("ITER")) : 3000;  // ITER=N: fuzz longer
   for (int iter = 0; iter < iterations; ++iter) {
     std::uniform_int_distribution<int> n(3, 12), h(0, 3), pattern(0, 5), poolSize(1, 6);
     Input in;

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "kernel/csg/fast/polygon_cycles.h"
 
@@ -170,19 +171,24 @@ bool StrictlyInside(const CycleArena& nodes, int a, const Vec2& q) {
   return leftOfIn > 0 || leftOfOut > 0;
 }
 
-// What is wrong with the bridge m-p (0: nothing): edges of the cycle or of the hole it
-// crosses, and each end whose wedge it does not enter strictly.
-int BridgeDefects(const CycleArena& nodes, int outer, int hole, int m, int p) {
-  return Crossings(nodes, outer, nodes[m].p, nodes[p].p) +
-         Crossings(nodes, hole, nodes[m].p, nodes[p].p) +
-         (StrictlyInside(nodes, p, nodes[m].p) ? 0 : 1) +
-         (StrictlyInside(nodes, m, nodes[p].p) ? 0 : 1);
+// What is wrong with the bridge m-p (0: nothing): edges of the cycle, of the hole or of the
+// holes still to be joined that it crosses, and each end whose wedge it does not enter
+// strictly.
+int BridgeDefects(const CycleArena& nodes, int outer, int hole, std::span<const int> pending,
+                  int m, int p) {
+  int defects = Crossings(nodes, outer, nodes[m].p, nodes[p].p) +
+                Crossings(nodes, hole, nodes[m].p, nodes[p].p) +
+                (StrictlyInside(nodes, p, nodes[m].p) ? 0 : 1) +
+                (StrictlyInside(nodes, m, nodes[p].p) ? 0 : 1);
+  for (const int other : pending) defects += Crossings(nodes, other, nodes[m].p, nodes[p].p);
+  return defects;
 }
 
 // The node for a bridge from m when the first choice is defective (epsilon-invalid input:
 // a hole overlapping another, or touching its outer): among the 32 nearest nodes whose bridge
 // edge would be new, the one with the fewest defects, then the nearest. -1 when there is none.
-int LeastDefectiveNode(const CycleArena& nodes, int outer, int hole, int m, const EdgeSet* edges) {
+int LeastDefectiveNode(const CycleArena& nodes, int outer, int hole, std::span<const int> pending,
+                       int m, const EdgeSet* edges) {
   std::vector<std::pair<double, int>> near;
   int n = outer;
   do {
@@ -196,7 +202,7 @@ int LeastDefectiveNode(const CycleArena& nodes, int outer, int hole, int m, cons
   int best = -1;
   int bestDefects = 0;
   for (std::size_t i = 0; i < keep; ++i) {
-    const int defects = BridgeDefects(nodes, outer, hole, m, near[i].second);
+    const int defects = BridgeDefects(nodes, outer, hole, pending, m, near[i].second);
     if (best < 0 || defects < bestDefects) {
       best = near[i].second;
       bestDefects = defects;
@@ -207,7 +213,8 @@ int LeastDefectiveNode(const CycleArena& nodes, int outer, int hole, int m, cons
 
 }  // namespace
 
-bool JoinHole(CycleArena& nodes, int outer, int hole, bool sharedIndices, EdgeSet* edges) {
+bool JoinHole(CycleArena& nodes, int outer, int hole, std::span<const int> pending,
+              bool sharedIndices, EdgeSet* edges) {
   if (sharedIndices && SpliceAtSharedIndex(nodes, outer, hole)) return true;
   // The hole's rightmost vertex, or when its ray meets nothing (it lies just outside the
   // cycle: epsilon-invalid input) the next ones in decreasing x.
@@ -230,8 +237,8 @@ bool JoinHole(CycleArena& nodes, int outer, int hole, bool sharedIndices, EdgeSe
     }
   }
   if (p < 0 || (edges != nullptr && edges->HasEither(nodes[p].index, nodes[m].index)) ||
-      BridgeDefects(nodes, outer, hole, m, p) > 0) {
-    p = LeastDefectiveNode(nodes, outer, hole, m, edges);
+      BridgeDefects(nodes, outer, hole, pending, m, p) > 0) {
+    p = LeastDefectiveNode(nodes, outer, hole, pending, m, edges);
     if (p < 0) return false;
   }
   // outer ... p -> m -> (hole) -> ... -> m2 -> p2 -> (p's old next) ...

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <algorithm>
 #include <vector>
 
@@ -111,7 +112,9 @@ inline bool LocallyInside(const CycleArena& nodes, int a, const Vec2& q) {
 // `sharedIndices`: look for a shared vertex index first. New edges go into `edges` (if not
 // null). False when no bridge with new edges exists (the hole is then left alone).
 // hole_bridge.cpp.
-bool JoinHole(CycleArena& nodes, int outer, int hole, bool sharedIndices, EdgeSet* edges);
+// `pending`: the holes still to be joined after this one (a fallback bridge avoids them).
+bool JoinHole(CycleArena& nodes, int outer, int hole, std::span<const int> pending,
+              bool sharedIndices, EdgeSet* edges);
 
 
 }  // namespace gestalt::internal

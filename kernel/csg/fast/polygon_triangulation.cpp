@@ -218,7 +218,7 @@ struct Scratch : NormalizedLoops {
   LoopNormalizer normalizer;
   std::vector<SimpleLoop> loops;
   std::vector<Vec2> pts;
-  std::vector<int> owner, starts, holes;
+  std::vector<int> owner, starts, holes, holeStarts;
   CycleArena nodes;
   EdgeSet guard;
   EarClipper clipper;
@@ -287,6 +287,7 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
   std::vector<int>& starts = w.starts;
   starts.clear();
   std::vector<int>& holes = w.holes;
+  std::vector<int>& holeStarts = w.holeStarts;
   for (int l = 0; l < loopCount; ++l) {
     const SimpleLoop& loop = w.loops[l];
     if (loop.kind == SimpleLoop::kHole && owner[l] >= 0) continue;  // joined below
@@ -300,11 +301,15 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
     std::sort(holes.begin(), holes.end(), [&](int a, int b) {
       return w.loops[a].hi.x() > w.loops[b].hi.x() || (w.loops[a].hi.x() == w.loops[b].hi.x() && a < b);
     });
-    for (const int h : holes) {
-      const int hole = AddCycle(nodes, w, pts, w.loops[h], false);
-      if (JoinHole(nodes, start, hole, repeats, guardPtr)) continue;
-      for (std::size_t i = nodes.size() - (w.loops[h].end - w.loops[h].begin); i < nodes.size(); ++i) {
-        nodes[i].p.x() = -nodes[i].p.x();  // alone, mirrored like a hole in no outer
+    holeStarts.clear();
+    for (const int h : holes) holeStarts.push_back(AddCycle(nodes, w, pts, w.loops[h], false));
+    for (std::size_t i = 0; i < holes.size(); ++i) {
+      const int hole = holeStarts[i];
+      const std::span<const int> pending(holeStarts.data() + i + 1, holeStarts.size() - i - 1);
+      if (JoinHole(nodes, start, hole, pending, repeats, guardPtr)) continue;
+      const SimpleLoop& loop = w.loops[holes[i]];
+      for (std::size_t k = 0; k < loop.end - loop.begin; ++k) {
+        nodes[hole + k].p.x() = -nodes[hole + k].p.x();  // alone, mirrored like a hole in no outer
       }
       starts.push_back(hole);
     }
