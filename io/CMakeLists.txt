@@ -26,6 +26,8 @@ add_library(gestalt_io STATIC
   surface.cpp
   scad_input.cpp
   read_input.cpp
+  file_error.cpp
+  internal/whole_file.cpp
 )
 add_library(gestalt::io ALIAS gestalt_io)
 set_target_properties(gestalt_io PROPERTIES EXPORT_NAME io)

@@ -1,9 +1,8 @@
 #include "io/bpt_reader.h"
 
-#include <fstream>
-#include <sstream>
 
 #include "io/internal/text_scanner.h"
+#include "io/internal/whole_file.h"
 #include "kernel/core/error.h"
 #include "kernel/surface/patch_mesh.h"
 
@@ -51,11 +50,7 @@ std::vector<BezierSurface> ReadBptFromMemory(std::string_view text, const std::s
 }
 
 std::vector<BezierSurface> ReadBpt(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ParseError(FileLocation{path, 0, 0, 0, false}, "cannot open the file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = internal::ReadWholeFile(path);
   return ReadBptFromMemory(text, path);
 }
 

@@ -5,15 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "io/internal/csg_arguments.h"
 #include "io/internal/csg_polyhedron.h"
 #include "io/internal/csg_syntax.h"
+#include "io/internal/whole_file.h"
 #include "io/surface.h"
 #include "io/mesh_io.h"
 #include "kernel/core/error.h"
@@ -680,14 +679,6 @@ void UndefineNonFinite(std::vector<CsgNode>& nodes, const std::string& file, con
   }
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 CsgDesign ReadCsgDesignFromMemory(std::string_view text, const std::string& name, const std::string& baseDirectory,
@@ -701,7 +692,7 @@ CsgDesign ReadCsgDesignFromMemory(std::string_view text, const std::string& name
 }
 
 CsgDesign ReadCsgDesign(const std::string& path, const CsgReadOptions& options) {
-  const std::string text = ReadFile(path);
+  const std::string text = internal::ReadWholeFile(path);
   const std::string base = std::filesystem::path(path).parent_path().string();
   return ReadCsgDesignFromMemory(text, path, base.empty() ? "." : base, options);
 }

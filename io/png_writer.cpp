@@ -2,10 +2,15 @@
 
 #include <png.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "io/file_error.h"
 #include "io/internal/byte_stream.h"
 #include "kernel/core/error.h"
 
@@ -54,7 +59,11 @@ Image ReadPng(const std::string& path) {
   png_image png;
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw FileError("read", path, EISDIR);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) throw FileError("open", path, errno);
+  if (!png_image_begin_read_from_stdio(&png, file.get())) {
     const std::string why = png.message;
     png_image_free(&png);
     throw ParseError({path}, "not a readable PNG file: " + why);

@@ -14,7 +14,8 @@ void WritePng(const std::string& path, const Image& image);
 std::string EncodePng(const Image& image);
 
 // Reads any PNG libpng understands (palette, grey, 16 bit are expanded to 8-bit RGBA). Throws
-// ParseError naming the file when it is missing or not a valid PNG. Used by tests and image
+// FileError (io/file_error.h) when the file cannot be opened, ParseError naming it when it is
+// not a valid PNG. Used by tests and image
 // comparisons.
 Image ReadPng(const std::string& path);
 

@@ -2,29 +2,43 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <filesystem>
 
 #include "io/bpt_reader.h"
 #include "io/csg_reader.h"
+#include "io/file_error.h"
 #include "io/mesh_io.h"
 #include "io/scad_input.h"
+#include "kernel/core/error.h"
 
 namespace gestalt {
+namespace {
 
-bool IsCsgPath(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
+std::string LowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".csg";
+  return ext;
 }
 
+}  // namespace
+
+bool IsCsgPath(const std::string& path) { return LowerExtension(path) == ".csg"; }
+
 Mesh ReadAnyMesh(const std::string& path, const InputOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw FileError("read", path, EISDIR);
   if (IsCsgPath(path)) return ReadCsgMesh(path, {.tolerance = options.tolerance});
   if (IsScadPath(path)) return ReadScadSolid(path, {.defines = options.defines}, {.tolerance = options.tolerance}).ToMesh();
   // .bpt Bézier patches: tessellated crack-free to the chordal tolerance (1e-3 by default).
-  if (path.size() >= 4) {
-    std::string ext = path.substr(path.size() - 4);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext == ".bpt") return ReadBptAsMesh(path, Tolerance::Chordal(options.tolerance > 0.0 ? options.tolerance : 1e-3));
+  if (LowerExtension(path) == ".bpt") {
+    return ReadBptAsMesh(path, Tolerance::Chordal(options.tolerance > 0.0 ? options.tolerance : 1e-3));
+  }
+  try {
+    MeshFormatFromPath(path);
+  } catch (const InvalidInput&) {
+    throw InvalidInput("unknown input file extension in '" + path + "' (expected a mesh .stl, .obj, .ply, .off, "
+                       ".3mf, .gltf, .glb or .drc, an OpenSCAD .csg or .scad, or Bézier patches .bpt)");
   }
   return ReadMesh(path);
 }

@@ -17,7 +17,8 @@ struct InputOptions {
 // True when the path names a .csg file (case-insensitive extension).
 bool IsCsgPath(const std::string& path);
 // ReadCsgMesh for .csg, ReadScadSolid for .scad (scad_input.h), ReadBptAsMesh for .bpt,
-// ReadMesh for everything else.
+// ReadMesh for the mesh formats. Throws FileError for a folder or a file that cannot be
+// opened, InvalidInput naming every accepted extension for another.
 Mesh ReadAnyMesh(const std::string& path, const InputOptions& options = {});
 
 }  // namespace gestalt

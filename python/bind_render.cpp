@@ -103,7 +103,8 @@ void BindRender(py::module_& m) {
       },
       py::arg("path"),
       "Reads a PNG file (any kind libpng reads) as a uint8 numpy array of shape (height, width, 4), RGBA,\n"
-      "row 0 at the top. A missing or broken file raises ParseError naming it.");
+      "row 0 at the top. A missing file raises gestalt.FileMissingError (a FileNotFoundError), a broken\n"
+      "one ParseError naming it.");
 }
 
 }  // namespace gestalt::python

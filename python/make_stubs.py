@@ -38,6 +38,7 @@ CPP_NAME = re.compile(r"\w+::\w+")
 SIGNATURE = re.compile(r"^(?:\d+\. )?(\w+)\((.*)\) -> (.+)$")
 
 HEADER = f"""# Generated at build time by python/make_stubs.py from the built module: do not edit.
+import builtins
 import collections.abc
 import os
 import types
@@ -129,10 +130,10 @@ def property_lines(name, prop, indent):
 
 def class_lines(name, cls):
     if issubclass(cls, BaseException):
-        bases = ", ".join(b.__name__ for b in cls.__bases__)
-        return [f"class {name}({bases}):", "    file: Optional[str]", "    line: Optional[int]",
-                "    column: Optional[int]", "    byte_offset: Optional[int]", "    message: str"] \
-            if name == "ParseError" else [f"class {name}({bases}): ..."]
+        bases = ", ".join(b.__name__ if b.__module__ == MODULE else f"builtins.{b.__name__}" for b in cls.__bases__)
+        fields = {"ParseError": ["file: Optional[str]", "line: Optional[int]", "column: Optional[int]",
+                                 "byte_offset: Optional[int]", "message: str"]}.get(name)
+        return [f"class {name}({bases}):"] + [f"    {f}" for f in fields] if fields else [f"class {name}({bases}): ..."]
     lines, indent = [f"class {name}:"], "    "
     members = getattr(cls, "__members__", None)
     if isinstance(members, dict):  # a pybind11 enum

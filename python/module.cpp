@@ -5,6 +5,9 @@
 #include <exception>
 #include <string>
 
+#include <cerrno>
+
+#include "io/file_error.h"
 #include "kernel/core/error.h"
 #include "python/common.h"
 
@@ -16,6 +19,8 @@ PyObject* gErrorType = nullptr;
 PyObject* gInvalidInputType = nullptr;
 PyObject* gParseErrorType = nullptr;
 PyObject* gGeometryErrorType = nullptr;
+PyObject* gFileErrorType = nullptr;
+PyObject* gFileNotFoundType = nullptr;
 
 PyObject* MakeException(py::module_& m, const char* name, const char* doc, py::handle bases) {
   const std::string qualified = std::string("gestalt.") + name;
@@ -36,6 +41,14 @@ void RaiseParseError(const ParseError& e) {
   error.attr("byte_offset") = at.hasByteOffset ? py::object(py::int_(at.byteOffset)) : py::none();
   error.attr("message") = e.message();
   PyErr_SetObject(gParseErrorType, error.ptr());
+}
+
+// An OSError as Python's own: OSError(errno, reason, filename), so str(e) reads
+// "[Errno 2] No such file or directory: 'part.stl'".
+void RaiseFileError(const FileError& e) {
+  PyObject* type = e.errorNumber() == ENOENT ? gFileNotFoundType : gFileErrorType;
+  py::object error = py::reinterpret_borrow<py::object>(type)(e.errorNumber(), e.reason(), e.path());
+  PyErr_SetObject(type, error.ptr());
 }
 
 }  // namespace
@@ -59,9 +72,19 @@ void BindErrors(py::module_& m) {
       "An operation that cannot produce a valid result, with the reason (C++ gestalt::GeometryError).",
       py::handle(gErrorType));
 
+  gFileErrorType = MakeException(m, "FileError",
+      "A file that cannot be opened, read or written (C++ gestalt::FileError): also an OSError, with\n"
+      "errno, strerror (why: missing, a folder, no permission, a missing folder) and filename.",
+      py::make_tuple(py::handle(gErrorType), py::handle(PyExc_OSError)));
+  gFileNotFoundType = MakeException(m, "FileMissingError",
+      "A file that does not exist: a gestalt.FileError and a FileNotFoundError (the built-in one).",
+      py::make_tuple(py::handle(gFileErrorType), py::handle(PyExc_FileNotFoundError)));
+
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const FileError& e) {
+      RaiseFileError(e);
     } catch (const ParseError& e) {
       RaiseParseError(e);
     } catch (const InvalidInput& e) {

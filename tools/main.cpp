@@ -14,7 +14,7 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  info FILE [--json]          counts, bbox, area, volume, closed, manifold, genus\n"
-    "  convert IN OUT [--ascii]    convert between STL, OBJ, PLY, OFF (format from extension)\n"
+    "  convert IN OUT [--ascii]    convert between mesh formats (from the extensions), or tessellate .csg/.bpt\n"
     "  check FILE                  exit 0 only for a valid closed 2-manifold; else list problems, exit 1\n"
     "  compare A B [--json]        volumes, areas, Hausdorff distance; --max-hausdorff D, --max-volume-diff R for CI\n"
     "  render IN... -o OUT         draw meshes as SVG or PNG (hidden-line, painter, shaded, raycast-*, ...)\n"
@@ -23,7 +23,27 @@ constexpr const char* kUsage =
     "  offset IN OUT --distance D  grow / shrink a closed mesh by D (level set; rounds its edges)\n"
     "  voxelize IN OUT [--depth N] octree of a closed mesh: the full cells' boundary, volume bracket\n"
     "\n"
+    "\n"
+    "Inputs (IN, FILE, A, B): meshes .stl .obj .ply .off .3mf .gltf .glb .drc, OpenSCAD CSG trees .csg,\n"
+    "OpenSCAD programs .scad (run through openscad to a .csg) and Bezier patch sets .bpt.\n"
+    "Outputs (OUT): the mesh formats; render writes .svg and .png.\n"
     "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
+
+constexpr const char* kCommands[] = {"info", "convert", "check", "compare", "render", "terrain", "lsystem", "offset", "voxelize"};
+
+bool IsCommand(const std::string& name) {
+  for (const char* c : kCommands)
+    if (name == c) return true;
+  return false;
+}
+
+// An error's text without a leading "<command>: " the library put there (the line already
+// starts with "gestalt <command>: ").
+std::string Message(const std::string& command, const char* what) {
+  std::string m = what;
+  if (m.rfind(command + ": ", 0) == 0) m.erase(0, command.size() + 2);
+  return m;
+}
 
 }  // namespace
 
@@ -47,13 +67,13 @@ int main(int argc, char** argv) {
     if (command == "voxelize") return Voxelize(args);
     throw UsageError("unknown command '" + command + "'");
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "gestalt %s: %s (see gestalt %s --help)\n", command.c_str(), e.what(),
-                 command == "info" || command == "convert" || command == "check" || command == "compare" || command == "render" ||
-                         command == "terrain" || command == "lsystem" || command == "offset" || command == "voxelize"
-                     ? command.c_str()
-                     : "");
+    if (IsCommand(command)) {
+      std::fprintf(stderr, "gestalt %s: %s (see gestalt %s --help)\n", command.c_str(), e.what(), command.c_str());
+    } else {
+      std::fprintf(stderr, "gestalt: %s (see gestalt --help)\n", e.what());
+    }
   } catch (const gestalt::Error& e) {
-    std::fprintf(stderr, "gestalt %s: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "gestalt %s: %s\n", command.c_str(), Message(command, e.what()).c_str());
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "gestalt %s: out of memory\n", command.c_str());
   } catch (const std::exception& e) {

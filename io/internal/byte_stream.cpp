@@ -12,16 +12,13 @@
 #include <cstring>
 #include <filesystem>
 
+#include "io/file_error.h"
 #include "kernel/core/error.h"
 
 namespace gestalt::internal {
 namespace {
 
 constexpr std::size_t kChunkBytes = std::size_t{1} << 20;  // file read / write granularity
-
-std::string SystemMessage(const char* action, const std::string& path, int err) {
-  return std::string("cannot ") + action + " '" + path + "': " + std::strerror(err);
-}
 
 }  // namespace
 
@@ -33,16 +30,16 @@ ByteStream::ByteStream(std::string_view bytes, std::string name)
 
 ByteStream::ByteStream(const std::string& path) : name_(path) {
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd_ < 0) throw Error(SystemMessage("open", path, errno));
+  if (fd_ < 0) throw FileError("open", path, errno);
   struct stat st {};
   if (::fstat(fd_, &st) != 0) {
     const int err = errno;
     ::close(fd_);
-    throw Error(SystemMessage("read", path, err));
+    throw FileError("read", path, err);
   }
   if (S_ISDIR(st.st_mode)) {
     ::close(fd_);
-    throw Error(SystemMessage("read", path, EISDIR));
+    throw FileError("read", path, EISDIR);
   }
   if (S_ISREG(st.st_mode)) {
     size_ = static_cast<std::uint64_t>(st.st_size);
@@ -72,7 +69,7 @@ std::size_t ByteStream::ReadSome(char* to, std::size_t n) {
   for (;;) {
     const ssize_t got = ::read(fd_, to, n);
     if (got >= 0) return static_cast<std::size_t>(got);
-    if (errno != EINTR) throw Error(SystemMessage("read", name_, errno));
+    if (errno != EINTR) throw FileError("read", name_, errno);
   }
 }
 
@@ -182,7 +179,7 @@ ByteSink::ByteSink(const std::string& path) : buffer_(&own_), path_(path) {
     temp_ = target_ + ".gestalt-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   }
-  if (fd_ < 0) throw Error(SystemMessage("open", path, errno) + " for writing");
+  if (fd_ < 0) throw FileError("write", path, errno);
   own_.resize(kChunkBytes);
 }
 
@@ -218,7 +215,7 @@ void ByteSink::Flush() {
     const ssize_t put = ::write(fd_, own_.data() + done, used_ - done);
     if (put < 0) {
       if (errno == EINTR) continue;
-      throw Error(SystemMessage("write", path_, errno));
+      throw FileError("write", path_, errno);
     }
     done += static_cast<std::size_t>(put);
   }
@@ -242,7 +239,7 @@ void ByteSink::Finish() {
   if (::close(fd) != 0 || (!temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0)) {
     const int err = errno;
     if (!temp_.empty()) ::unlink(temp_.c_str());
-    throw Error(SystemMessage("write", path_, err));
+    throw FileError("write", path_, err);
   }
 }
 

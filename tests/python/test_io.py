@@ -1,4 +1,5 @@
 """Mesh files: round trips through every format, and broken files as gestalt.ParseError."""
+import errno
 import pathlib
 
 import numpy as np
@@ -157,3 +158,20 @@ def test_3mf_errors_name_the_part_and_line():
     data = bytearray(gestalt.write_mesh_to_bytes(gestalt.box(1.0), "3mf"))
     with pytest.raises(gestalt.ParseError, match=r"cut.3mf: byte \d+: .*end-of-directory"):
         gestalt.read_mesh_from_bytes(bytes(data[:-40]), "3mf", "cut.3mf")
+
+
+def test_missing_files_are_oserrors(tmp_path):
+    # Given paths that do not exist, then every reader raises FileNotFoundError (also gestalt.Error)
+    for read, name in ((gestalt.read_mesh, "m.stl"), (gestalt.read_csg, "m.csg"), (gestalt.read_bpt, "m.bpt"),
+                       (gestalt.read_png, "m.png")):
+        with pytest.raises(FileNotFoundError) as e:
+            read(tmp_path / name)
+        assert isinstance(e.value, gestalt.FileError) and isinstance(e.value, gestalt.Error)
+        assert e.value.errno == errno.ENOENT and e.value.filename == str(tmp_path / name)
+        assert str(e.value) == f"[Errno 2] No such file or directory: '{tmp_path / name}'"
+    # a folder is an OSError too, and a missing output folder is named
+    (tmp_path / "folder.stl").mkdir()
+    with pytest.raises(gestalt.FileError, match="Is a directory"):
+        gestalt.read_mesh(tmp_path / "folder.stl")
+    with pytest.raises(FileNotFoundError, match="the folder '.*nodir' does not exist"):
+        gestalt.write_mesh(gestalt.box(1.0), tmp_path / "nodir" / "box.stl")

@@ -36,7 +36,7 @@ def test_read_png_gives_what_render_wrote(tmp_path):
     assert img.shape == (48, 64, 4) and img.dtype == np.uint8
     assert tuple(img[0, 0]) == (255, 255, 255, 255)
     assert img[24, 32, :3].max() < 255 and img[24, 32, 3] == 255
-    with pytest.raises(gestalt.ParseError, match="nothing.png"):
+    with pytest.raises(FileNotFoundError, match="nothing.png"):
         gestalt.read_png(tmp_path / "nothing.png")
 
 

@@ -1,12 +1,14 @@
 // Shading (7.2-7.4): Lambert on a sphere, attenuation and depth cueing monotone; PNG round trip.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <random>
 
+#include "io/file_error.h"
 #include "io/png_writer.h"
 #include "kernel/core/error.h"
 #include "kernel/surface/revolve.h"
@@ -218,8 +220,9 @@ TEST(RasterPng, WritesAFileLibpngReadsBackWithTheSamePixels) {
   try {
     ReadPng("/nonexistent-dir/y.png");
     FAIL();
-  } catch (const ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/y.png"), std::string::npos);
+  } catch (const FileError& e) {  // a missing file is a FileError with the reason
+    EXPECT_EQ(e.errorNumber(), ENOENT);
+    EXPECT_EQ(std::string(e.what()), "cannot open '/nonexistent-dir/y.png': No such file or directory");
   }
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "io/bpt_reader.h"
+#include "io/file_error.h"
 #include "kernel/core/error.h"
 #include "surface/surface_test_support.h"
 
@@ -34,7 +35,7 @@ TEST(BptReader, ErrorsNameFileAndLine) {
   EXPECT_EQ(lineOf("1\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n5\n"), 7); // trailing data
   EXPECT_EQ(lineOf("1000000\n"), 1);                             // count beyond the file
   EXPECT_EQ(lineOf("1\n1 1\n0 0 nan\n"), 3);                     // not finite
-  EXPECT_THROW(ReadBpt("/nonexistent/x.bpt"), ParseError);
+  EXPECT_THROW(ReadBpt("/nonexistent/x.bpt"), FileError);  // with the system's reason
   EXPECT_EQ(ReadBptFromMemory("1\n1 1\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n", "ok").size(), 1u);
 }
 
