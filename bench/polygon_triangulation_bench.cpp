@@ -108,11 +108,14 @@ int main(int argc, char** argv) {
     std::vector<Case> cases(16);
     for (Case& c : cases) {
       AddStar(c, rng, n, 0, 0, 10, false);
-      for (int h = 0; h < 4; ++h) AddStar(c, rng, 8, -2.0 + 4.0 * (h % 2), -2.0 + 4.0 * (h / 2), 1.2, true);
+      for (int h = 0; h < 4; ++h)
+        AddStar(c, rng, 8, -2.0 + 4.0 * (h % 2), -2.0 + 4.0 * (h / 2), 1.2, true);
     }
     Row("star n=" + std::to_string(n) + " + 4 holes of 8", cases, seconds);
   }
-  for (const int n : {256, 4096}) Row("square - circle n=" + std::to_string(n), {CylinderCut(n)}, seconds);
-  for (const int n : {8, 32}) Row("collinear run n=" + std::to_string(n), {CollinearRun(n)}, seconds);
+  for (const int n : {256, 4096})
+    Row("square - circle n=" + std::to_string(n), {CylinderCut(n)}, seconds);
+  for (const int n : {8, 32})
+    Row("collinear run n=" + std::to_string(n), {CollinearRun(n)}, seconds);
   return 0;
 }

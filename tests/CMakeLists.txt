@@ -194,7 +194,7 @@ gestalt_gtest(test_csg
   hard/csg_rounding_test.cpp
 )
 # The fast boolean engine's parts (kernel/csg/fast), apart from test_csg's CGAL-heavy cases.
-gestalt_gtest(test_csg_fast csg/polygon_triangulation_test.cpp csg/coplanar_simplify_test.cpp)
+gestalt_gtest(test_csg_fast csg/polygon_triangulation_test.cpp csg/polygon_triangulation_fuzz_test.cpp csg/coplanar_simplify_test.cpp)
 gestalt_gtest(test_render_scene
   render/scene_view_test.cpp
   render/wheel_lines_test.cpp

@@ -7,7 +7,8 @@
 // reflex as ears are cut (the angle at a vertex only shrinks), and a triangle holding any
 // vertex holds a reflex one, so testing the initially reflex nodes suffices; they are kept
 // in a uniform grid (node_grid.h) for range queries. A reflex node within epsilon of the
-// triangle but not in it makes the ear second choice. Valid ears are cut best first (a priority queue, stale
+// triangle but not in it makes the ear a fallback (below). An ear found blocked waits for its
+// blocker to go, then is looked at again. Valid ears are cut best first (a binary heap, stale
 // entries skipped by a version per node), the best being the one whose triangle is least thin
 // (2 area / longest edge squared) and which makes no sliver: an ear whose tip lies within
 // epsilon of the new edge, or whose new edge passes within epsilon of the vertex beyond p or n
@@ -22,8 +23,8 @@
 // inverted ones, the convex ones holding a vertex or larger than the rest of the cycle (a
 // fold), and those only within epsilon of a vertex (exactly valid, counted at half their
 // area: where a polygon crosses itself by less than epsilon an edge can pass through such an
-// ear with no vertex in it), so inverted triangles stay as thin as the input's inversion. If every
-// ear fails the guard, the cycle is split at a vertex it passes twice (no new edge), else
+// ear with no vertex in it), so inverted triangles stay as thin as the input's inversion. If
+// every ear fails the guard, the cycle is split at a vertex it passes twice (no new edge), else
 // along a chord new in both directions; only a cycle whose every chord already exists forces
 // a repeated edge (an index pattern no set of disjoint regions produces).
 #include "kernel/csg/fast/ear_clip.h"
@@ -83,7 +84,7 @@ class EarClipper::State {
  private:
   struct Status {
     bool valid = false;
-    double priority = 0.0;  // valid ears: larger is better
+    double priority = 0.0;           // valid ears: larger is better
     double fallback = kNotEligible;  // invalid ears that pass the guard: larger is less bad
     int blocker = -1;  // a node in or near the triangle: the ear is looked at again when it goes
   };
@@ -221,8 +222,8 @@ class EarClipper::State {
       s.fallback = std::isfinite(cross) ? -cross : -1e300;
       return s;
     }
-    const double longest2 = std::max({(b - a).squaredNorm(), (d - b).squaredNorm(),
-                                      (a - d).squaredNorm()});
+    const double longest2 =
+        std::max({(b - a).squaredNorm(), (d - b).squaredNorm(), (a - d).squaredNorm()});
     double priority = cross / longest2;  // 2 area / longest^2, at most sqrt(3)/2
     const double base2 = (d - a).squaredNorm();
     const bool sliver = cross * cross <= epsilon2_ * base2 ||  // tip within epsilon of p-n
@@ -469,7 +470,6 @@ class EarClipper::State {
     DropSpikes(p, start, m);
     DropSpikes(n, start, m);
   }
-
 
   CycleArena* nodes_ = nullptr;
   std::vector<Triangle>* out_ = nullptr;

@@ -22,8 +22,8 @@ class EarClipper {
   // `guardEdges`: every edge so far (loop edges, bridges), checked before each new edge is
   // made and extended with it; null when no vertex index repeats (no check is needed). Nodes
   // may be added to `nodes` (cycles split along a chord). Consumes the cycles.
-  void Run(CycleArena& nodes, const std::vector<int>& starts, double epsilon,
-           EdgeSet* guardEdges, std::vector<Triangle>& out);
+  void Run(CycleArena& nodes, const std::vector<int>& starts, double epsilon, EdgeSet* guardEdges,
+           std::vector<Triangle>& out);
 
  private:
   class State;

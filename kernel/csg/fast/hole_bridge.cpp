@@ -174,8 +174,8 @@ bool StrictlyInside(const CycleArena& nodes, int a, const Vec2& q) {
 // What is wrong with the bridge m-p (0: nothing): edges of the cycle, of the hole or of the
 // holes still to be joined that it crosses, and each end whose wedge it does not enter
 // strictly.
-int BridgeDefects(const CycleArena& nodes, int outer, int hole, std::span<const int> pending,
-                  int m, int p) {
+int BridgeDefects(const CycleArena& nodes, int outer, int hole, std::span<const int> pending, int m,
+                  int p) {
   int defects = Crossings(nodes, outer, nodes[m].p, nodes[p].p) +
                 Crossings(nodes, hole, nodes[m].p, nodes[p].p) +
                 (StrictlyInside(nodes, p, nodes[m].p) ? 0 : 1) +
@@ -227,7 +227,8 @@ bool JoinHole(CycleArena& nodes, int outer, int hole, std::span<const int> pendi
       byX.push_back(h);
       h = nodes[h].next;
     } while (h != hole);
-    std::sort(byX.begin(), byX.end(), [&](int a, int b) { return nodes[a].p.x() > nodes[b].p.x(); });
+    std::sort(byX.begin(), byX.end(),
+              [&](int a, int b) { return nodes[a].p.x() > nodes[b].p.x(); });
     for (const int candidate : byX) {
       p = VisibleNode(nodes, outer, candidate);
       if (p >= 0) {

@@ -74,7 +74,8 @@ void LoopNormalizer::Run(std::span<const std::vector<std::uint32_t>> loops, Norm
     for (std::size_t l = 0; l + 1 < loopStart.size(); ++l) {
       if (loopStart[l + 1] - loopStart[l] < 3) continue;
       const std::size_t begin = out.indices.size();
-      out.indices.insert(out.indices.end(), tail.begin() + loopStart[l], tail.begin() + loopStart[l + 1]);
+      out.indices.insert(out.indices.end(), tail.begin() + loopStart[l],
+                         tail.begin() + loopStart[l + 1]);
       out.ranges.push_back({begin, out.indices.size()});
     }
     return;

@@ -13,7 +13,7 @@
 namespace gestalt::internal {
 
 struct NormalizedLoops {
-  std::vector<std::uint32_t> indices;                     // the loops, back to back
+  std::vector<std::uint32_t> indices;                       // the loops, back to back
   std::vector<std::pair<std::size_t, std::size_t>> ranges;  // [begin, end) of each loop
   bool repeats = false;  // some vertex index occurred twice in the input loops
 };

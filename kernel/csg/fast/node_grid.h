@@ -60,15 +60,15 @@ class NodeGrid {
   }
 
   // Widens [rowMin, rowMax] by the x extent of segment p-q within bandLo <= y <= bandHi.
-  static void ClipToBand(const Vec2& p, const Vec2& q, double bandLo, double bandHi,
-                         double& rowMin, double& rowMax) {
+  static void ClipToBand(const Vec2& p, const Vec2& q, double bandLo, double bandHi, double& rowMin,
+                         double& rowMax) {
     const double lo = std::max(std::min(p.y(), q.y()), bandLo);
     const double hi = std::min(std::max(p.y(), q.y()), bandHi);
     if (lo > hi) return;
     const double dy = q.y() - p.y();
     for (const double y : {lo, hi}) {
-      const double x = dy != 0.0 ? p.x() + (q.x() - p.x()) * std::clamp((y - p.y()) / dy, 0.0, 1.0)
-                                 : 0.0;
+      const double x =
+          dy != 0.0 ? p.x() + (q.x() - p.x()) * std::clamp((y - p.y()) / dy, 0.0, 1.0) : 0.0;
       if (dy != 0.0) {
         rowMin = std::min(rowMin, x);
         rowMax = std::max(rowMax, x);

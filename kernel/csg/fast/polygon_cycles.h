@@ -3,9 +3,9 @@
 // (polygon_triangulation.h). Internal to kernel/csg/fast.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
-#include <algorithm>
 #include <vector>
 
 #include "kernel/core/vec.h"
@@ -115,6 +115,5 @@ inline bool LocallyInside(const CycleArena& nodes, int a, const Vec2& q) {
 // `pending`: the holes still to be joined after this one (a fallback bridge avoids them).
 bool JoinHole(CycleArena& nodes, int outer, int hole, std::span<const int> pending,
               bool sharedIndices, EdgeSet* edges);
-
 
 }  // namespace gestalt::internal

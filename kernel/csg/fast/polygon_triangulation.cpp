@@ -151,8 +151,8 @@ int PointInLoop(const std::vector<Vec2>& pts, const SimpleLoop& loop, const Vec2
         const int o = Orient2dSign(a, b, q);
         if (o == 0) return 0;
         if (o > 0) ++winding;
-      } else if (a.y() == q.y() && b.y() == q.y() &&
-                 std::min(a.x(), b.x()) <= q.x() && q.x() <= std::max(a.x(), b.x())) {
+      } else if (a.y() == q.y() && b.y() == q.y() && std::min(a.x(), b.x()) <= q.x() &&
+                 q.x() <= std::max(a.x(), b.x())) {
         return 0;
       }
     } else if (b.y() <= q.y()) {
@@ -253,7 +253,7 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
     }
     loop.area = 0.5 * area2;
     const double flat = 0.5 * epsilon * loop.perimeter;
-    loop.kind = loop.area > flat ? SimpleLoop::kOuter
+    loop.kind = loop.area > flat    ? SimpleLoop::kOuter
                 : loop.area < -flat ? SimpleLoop::kHole
                                     : SimpleLoop::kFlat;
   }
@@ -278,7 +278,8 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
     guardPtr = &w.guard;
     w.guard.Reset(3 * w.indices.size());
     for (const auto& [begin, end] : w.ranges) {
-      for (std::size_t i = begin; i < end; ++i) w.guard.Add(w.indices[i], w.indices[i + 1 < end ? i + 1 : begin]);
+      for (std::size_t i = begin; i < end; ++i)
+        w.guard.Add(w.indices[i], w.indices[i + 1 < end ? i + 1 : begin]);
     }
   }
 
@@ -299,7 +300,8 @@ std::vector<Triangle> TriangulateGeneral(std::span<const Vec3> positions,
       if (owner[h] == l) holes.push_back(h);
     }
     std::sort(holes.begin(), holes.end(), [&](int a, int b) {
-      return w.loops[a].hi.x() > w.loops[b].hi.x() || (w.loops[a].hi.x() == w.loops[b].hi.x() && a < b);
+      return w.loops[a].hi.x() > w.loops[b].hi.x() ||
+             (w.loops[a].hi.x() == w.loops[b].hi.x() && a < b);
     });
     holeStarts.clear();
     for (const int h : holes) holeStarts.push_back(AddCycle(nodes, w, pts, w.loops[h], false));
