@@ -23,7 +23,9 @@ add_library(gestalt_io STATIC
   internal/csg_syntax.cpp
   internal/csg_polyhedron.cpp
   csg_reader.cpp
+  csg_reader_ops.cpp
   surface.cpp
+  dxf.cpp
   scad_input.cpp
   read_input.cpp
   file_error.cpp

@@ -1,4 +1,5 @@
-// The .csg reader: the syntax tree (internal/csg_syntax.h) turned into CSG trees and 2D shapes.
+// The .csg reader: the rules common to all nodes, booleans, transforms and primitives
+// (internal/csg_builder.h), and the entry points.
 #include "io/csg_reader.h"
 
 #include <algorithm>
@@ -9,652 +10,401 @@
 #include <map>
 #include <set>
 
-#include "io/internal/csg_arguments.h"
+#include "io/internal/csg_builder.h"
 #include "io/internal/csg_polyhedron.h"
-#include "io/internal/csg_syntax.h"
 #include "io/internal/whole_file.h"
-#include "io/surface.h"
-#include "io/mesh_io.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/primitives.h"
-#include "kernel/ops/minkowski.h"
-#include "kernel/shape2d/extrude.h"
-#include "kernel/shape2d/projection.h"
 
 namespace gestalt {
-namespace {
+namespace internal {
 
-using internal::CsgArgument;
-using internal::CsgNode;
-using internal::CsgPlace;
-using internal::CsgValue;
-using Kind = CsgValue::Kind;
-
-// What a node evaluates to. `csgProblem` (a polyhedron OpenSCAD cannot convert for booleans)
-// makes a boolean or a union of several objects leave it out, as OpenSCAD does.
-struct Geometry {
-  enum class Dim { kNone, k2d, k3d };
-  Dim dim = Dim::kNone;
-  CsgTree tree;
-  Shape2d shape;
-  std::string csgProblem;
-  bool open = false;  // with csgProblem: no solid at all (an open polyhedron)
-  CsgPlace place;
-  static Geometry Of(CsgTree t) { return {Dim::k3d, std::move(t), {}, {}, false, {}}; }
-  static Geometry Of(Shape2d s) { return {Dim::k2d, {}, std::move(s), {}, false, {}}; }
-};
-
-using Arguments = internal::CsgArguments;
-
-#define GESTALT_FRAGMENT_ARGS "$fn", "$fa", "$fs"
-
-bool Finite(const std::vector<double>& v) {
-  for (double x : v)
-    if (!std::isfinite(x)) return false;
-  return true;
+CsgDesign Builder::Build(const std::vector<CsgNode>& nodes) {
+  const Geometry g = Group(nodes, CsgPlace{1, 1});
+  CsgDesign d;
+  if (g.dim == Geometry::Dim::k3d) {
+    if (g.open) Fail(g.place, "polyhedron(): " + g.csgProblem + ": no solid can be made of it");
+    d.dimension = CsgDesign::Dimension::k3d;
+    d.tree = g.tree;
+  } else if (g.dim == Geometry::Dim::k2d) {
+    d.dimension = CsgDesign::Dimension::k2d;
+    d.shape = g.shape;
+  }
+  return d;
 }
 
-class Builder {
- public:
-  Builder(std::string file, std::string baseDirectory, const CsgReadOptions& options)
-      : file_(std::move(file)), base_(std::move(baseDirectory)), options_(options) {
-    warn_ = [this](const CsgPlace& at, const std::string& message) { Warn(at, message); };
-  }
+void Builder::Fail(const CsgPlace& at, const std::string& message) const {
+  throw ParseError(FileLocation{.file = file_, .line = at.line, .column = at.column}, message);
+}
 
-  CsgDesign Build(const std::vector<CsgNode>& nodes) {
-    const Geometry g = Group(nodes, CsgPlace{1, 1});
-    CsgDesign d;
-    if (g.dim == Geometry::Dim::k3d) {
-      if (g.open) Fail(g.place, "polyhedron(): " + g.csgProblem + ": no solid can be made of it");
-      d.dimension = CsgDesign::Dimension::k3d;
-      d.tree = g.tree;
-    } else if (g.dim == Geometry::Dim::k2d) {
-      d.dimension = CsgDesign::Dimension::k2d;
-      d.shape = g.shape;
-    }
-    return d;
+void Builder::Warn(const CsgPlace& at, const std::string& message) const {
+  const std::string text = file_ + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": warning: " + message;
+  if (options_.warn) {
+    options_.warn(text);
+  } else {
+    std::fprintf(stderr, "%s\n", text.c_str());
   }
+}
 
- private:
-  [[noreturn]] void Fail(const CsgPlace& at, const std::string& message) const {
-    throw ParseError(FileLocation{.file = file_, .line = at.line, .column = at.column}, message);
-  }
-  void Warn(const CsgPlace& at, const std::string& message) const {
-    const std::string text = file_ + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": warning: " + message;
-    if (options_.warn) {
-      options_.warn(text);
-    } else {
-      std::fprintf(stderr, "%s\n", text.c_str());
-    }
-  }
-  std::string Where(const CsgNode& n) const {
-    return file_ + ":" + std::to_string(n.place.line) + ":" + std::to_string(n.place.column) + ": " + n.name + "()";
-  }
-  bool Tolerant() const { return options_.tolerance > 0.0; }
-  Solid Evaluate(const CsgTree& t) const { return t.Evaluate({.cache = options_.cache}); }
-  Arguments Args(const CsgNode& n, std::initializer_list<const char*> known, std::initializer_list<const char*> positional = {}) const {
-    return Arguments(n, file_, warn_, known, positional);
-  }
+std::string Builder::Where(const CsgNode& n) const {
+  return file_ + ":" + std::to_string(n.place.line) + ":" + std::to_string(n.place.column) + ": " + n.name + "()";
+}
 
-  // The children that are not skipped ('%', '*'), evaluated.
-  std::vector<Geometry> Children(const std::vector<CsgNode>& nodes) {
-    std::vector<Geometry> out;
-    for (const CsgNode& n : nodes) {
-      if (n.modifier == '%' || n.modifier == '*') continue;
-      out.push_back(Node(n));
-      out.back().place = n.place;
-    }
-    return out;
+Arguments Builder::Args(const CsgNode& n, std::initializer_list<const char*> known, std::initializer_list<const char*> positional) const {
+  return Arguments(n, file_, warn_, known, positional);
+}
+
+// The children that are not skipped ('%', '*'), evaluated.
+std::vector<Geometry> Builder::Children(const std::vector<CsgNode>& nodes) {
+  std::vector<Geometry> out;
+  for (const CsgNode& n : nodes) {
+    if (n.modifier == '%' || n.modifier == '*') continue;
+    out.push_back(Node(n));
+    out.back().place = n.place;
   }
-  // OpenSCAD's rule for an operation's children (GeometryEvaluator::applyToChildren): the
-  // first child with geometry sets the dimension; children of the other dimension are
-  // ignored with a warning. With `csg` (an operation that converts its children for CGAL:
-  // more than one child), polyhedra OpenSCAD cannot convert are left out too. Returns the
-  // kept children; a child left out of a difference's first place empties it (`firstLost`).
-  std::vector<Geometry> SameDimension(std::vector<Geometry> parts, const std::string& what, bool* firstLost = nullptr) {
-    std::vector<Geometry> out;
-    Geometry::Dim dim = Geometry::Dim::kNone;
-    std::size_t withGeometry = 0;
-    for (const Geometry& g : parts) withGeometry += g.dim != Geometry::Dim::kNone;
-    bool first = true;
-    for (Geometry& g : parts) {
-      if (g.dim == Geometry::Dim::kNone) continue;
-      if (dim == Geometry::Dim::kNone) dim = g.dim;
-      if (g.dim != dim) {
-        Warn(g.place, std::string("ignoring ") + (g.dim == Geometry::Dim::k2d ? "2D" : "3D") + " object in " + what +
-                          " (its first object is " + (dim == Geometry::Dim::k2d ? "2D" : "3D") + "; mixing 2D and 3D objects is not supported)");
-        continue;
-      }
-      if (withGeometry > 1 && !g.csgProblem.empty()) {
-        Warn(g.place, "polyhedron() left out of " + what + ": " + g.csgProblem + " (as OpenSCAD, which cannot convert it)");
-        if (first && firstLost) *firstLost = true;
-        first = false;
-        continue;
-      }
+  return out;
+}
+
+// OpenSCAD's rule for an operation's children (GeometryEvaluator::applyToChildren): the
+// first child with geometry sets the dimension; children of the other dimension are
+// ignored with a warning. With `csg` (an operation that converts its children for CGAL:
+// more than one child), polyhedra OpenSCAD cannot convert are left out too. Returns the
+// kept children; a child left out of a difference's first place empties it (`firstLost`).
+std::vector<Geometry> Builder::SameDimension(std::vector<Geometry> parts, const std::string& what, bool* firstLost) {
+  std::vector<Geometry> out;
+  Geometry::Dim dim = Geometry::Dim::kNone;
+  std::size_t withGeometry = 0;
+  for (const Geometry& g : parts) withGeometry += g.dim != Geometry::Dim::kNone;
+  bool first = true;
+  for (Geometry& g : parts) {
+    if (g.dim == Geometry::Dim::kNone) continue;
+    if (dim == Geometry::Dim::kNone) dim = g.dim;
+    if (g.dim != dim) {
+      Warn(g.place, std::string("ignoring ") + (g.dim == Geometry::Dim::k2d ? "2D" : "3D") + " object in " + what +
+                        " (its first object is " + (dim == Geometry::Dim::k2d ? "2D" : "3D") + "; mixing 2D and 3D objects is not supported)");
+      continue;
+    }
+    if (withGeometry > 1 && !g.csgProblem.empty()) {
+      Warn(g.place, "polyhedron() left out of " + what + ": " + g.csgProblem + " (as OpenSCAD, which cannot convert it)");
+      if (first && firstLost) *firstLost = true;
       first = false;
-      out.push_back(std::move(g));
+      continue;
     }
-    return out;
+    first = false;
+    out.push_back(std::move(g));
   }
-  Geometry Combine(std::vector<Geometry> parts, const std::string& what) {
-    parts = SameDimension(std::move(parts), what);
-    if (parts.empty()) return {};
-    if (parts.size() == 1) return parts[0];
-    if (parts[0].dim == Geometry::Dim::k3d) {
-      std::vector<CsgTree> trees;
-      for (Geometry& g : parts) trees.push_back(std::move(g.tree));
-      return Geometry::Of(CsgTree::Union(std::move(trees)));
-    }
-    std::vector<Shape2d> shapes;
-    for (Geometry& g : parts) shapes.push_back(std::move(g.shape));
-    return Geometry::Of(UnionAll(shapes));
-  }
-  Geometry Group(const std::vector<CsgNode>& nodes, const CsgPlace& at) {
-    Geometry g = Combine(Children(nodes), "the top level");
-    g.place = g.csgProblem.empty() ? at : g.place;
-    return g;
-  }
-  Geometry GroupOf(const CsgNode& n) {
-    Geometry g = Combine(Children(n.children), n.name + "()");
-    if (g.csgProblem.empty()) g.place = n.place;
-    return g;
-  }
-  // The children of a 2D operation (extrusions, offset): 3D ones ignored with a warning.
-  Shape2d Children2d(const CsgNode& n) {
-    std::vector<Geometry> parts;
-    for (Geometry& g : Children(n.children)) {
-      if (g.dim == Geometry::Dim::k3d) {
-        Warn(g.place, "ignoring 3D object in the 2D operation " + n.name + "()");
-        continue;
-      }
-      parts.push_back(std::move(g));
-    }
-    return Combine(std::move(parts), n.name + "()").shape;
-  }
-  Geometry Node(const CsgNode& n) {
-    try {
-      return NodeUnchecked(n);
-    } catch (const InvalidInput& e) {
-      Fail(n.place, n.name + "(): " + e.what());
-    } catch (const GeometryError& e) {
-      const std::string m = e.what();
-      if (m.rfind(file_ + ":", 0) == 0) throw;  // already placed by a child
-      throw GeometryError(Where(n) + ": " + m);
-    }
-  }
+  return out;
+}
 
-  Geometry NodeUnchecked(const CsgNode& n) {
-    const std::string& k = n.name;
-    if (k == "group" || k == "union" || k == "render" || k == "color") {
-      if (k == "render") Args(n, {"convexity"});
-      if (k == "color") Args(n, {"c", "alpha"}, {"c", "alpha"});
-      if (k == "group" || k == "union") Args(n, {});
-      return GroupOf(n);
-    }
-    if (k == "difference" || k == "intersection") return Boolean(n);
-    if (k == "multmatrix") return Multmatrix(n);
-    if (k == "cube") return Cube(n);
-    if (k == "sphere") return Sphere(n);
-    if (k == "cylinder") return Cylinder(n);
-    if (k == "polyhedron") return Polyhedron(n);
-    if (k == "square") return Square2(n);
-    if (k == "circle") return Circle2(n);
-    if (k == "polygon") return Polygon2(n);
-    if (k == "linear_extrude") return LinearExtrude2(n);
-    if (k == "rotate_extrude") return RotateExtrude2(n);
-    if (k == "hull") return Hull(n);
-    if (k == "minkowski") return MinkowskiNode(n);
-    if (k == "offset") return Offset2(n);
-    if (k == "import") return Import(n);
-    if (k == "resize") return Resize(n);
-    if (k == "surface") return Surface(n);
-    if (k == "projection") return ProjectionNode(n);
-    static const std::map<std::string, std::string> kUnsupported = {
-        {"text", "text() needs font rendering"},
-        {"fill", "fill() is not implemented"},
-        {"roof", "roof() is not implemented"},
-    };
-    if (auto it = kUnsupported.find(k); it != kUnsupported.end()) Fail(n.place, "unsupported: " + it->second);
-    Fail(n.place, "unknown node '" + k + "': expected one of group, union, difference, intersection, multmatrix, "
-                  "color, render, cube, sphere, cylinder, polyhedron, square, circle, polygon, linear_extrude, "
-                  "rotate_extrude, hull, minkowski, offset, import, resize, surface, projection");
+Geometry Builder::Combine(std::vector<Geometry> parts, const std::string& what) {
+  parts = SameDimension(std::move(parts), what);
+  if (parts.empty()) return {};
+  if (parts.size() == 1) return parts[0];
+  if (parts[0].dim == Geometry::Dim::k3d) {
+    std::vector<CsgTree> trees;
+    for (Geometry& g : parts) trees.push_back(std::move(g.tree));
+    return Geometry::Of(CsgTree::Union(std::move(trees)));
   }
+  std::vector<Shape2d> shapes;
+  for (Geometry& g : parts) shapes.push_back(std::move(g.shape));
+  return Geometry::Of(UnionAll(shapes));
+}
 
-  Geometry Boolean(const CsgNode& n) {
-    Args(n, {});
-    bool firstLost = false;
-    std::vector<Geometry> parts = SameDimension(Children(n.children), n.name + "()", &firstLost);
-    const bool diff = n.name == "difference";
-    if (parts.empty() || (diff && firstLost)) return {};
-    if (parts.size() == 1) return parts[0];
-    if (parts[0].dim == Geometry::Dim::k2d) {
-      Shape2d acc = parts[0].shape;
-      for (std::size_t i = 1; i < parts.size(); ++i) acc = diff ? Difference(acc, parts[i].shape) : Intersection(acc, parts[i].shape);
-      return Geometry::Of(acc);
-    }
-    std::vector<CsgTree> rest;
-    for (std::size_t i = 1; i < parts.size(); ++i) rest.push_back(parts[i].tree);
-    if (diff) return Geometry::Of(CsgTree::Difference(parts[0].tree, std::move(rest)));
-    rest.insert(rest.begin(), parts[0].tree);
-    return Geometry::Of(CsgTree::Intersection(std::move(rest)));
-  }
+Geometry Builder::Group(const std::vector<CsgNode>& nodes, const CsgPlace& at) {
+  Geometry g = Combine(Children(nodes), "the top level");
+  g.place = g.csgProblem.empty() ? at : g.place;
+  return g;
+}
 
-  // multmatrix: OpenSCAD keeps the identity's entry where a row or an entry is missing or not
-  // a number, and removes the object (with a warning) for a matrix with inf or NaN, or one
-  // that flattens it (determinant 0 of the 3x3 part in 3D, of the 2x2 part in 2D).
-  Geometry Multmatrix(const CsgNode& n) {
-    Arguments a = Args(n, {"m"}, {"m"});
-    const CsgValue* v = a.Find("m");
-    Mat4 m = Mat4::Identity();
-    if (v) {
-      if (v->kind != Kind::kVector) a.WrongType(*v, "m", "a 4x4 matrix (a vector of rows)");
-      for (std::size_t r = 0; r < std::min<std::size_t>(v->items.size(), 4); ++r) {
-        const CsgValue& row = v->items[r];
-        if (row.kind != Kind::kVector) continue;
-        for (std::size_t c = 0; c < std::min<std::size_t>(row.items.size(), 4); ++c) {
-          if (row.items[c].kind == Kind::kNumber) m(Eigen::Index(r), Eigen::Index(c)) = row.items[c].number;
-        }
-      }
-    }
-    Geometry g = GroupOf(n);
-    if (g.dim == Geometry::Dim::kNone) return g;
-    if (!m.allFinite()) {
-      Warn(n.place, "the transformation matrix contains NaN or infinity: object removed (as OpenSCAD)");
-      return {};
-    }
+Geometry Builder::GroupOf(const CsgNode& n) {
+  Geometry g = Combine(Children(n.children), n.name + "()");
+  if (g.csgProblem.empty()) g.place = n.place;
+  return g;
+}
+
+// The children of a 2D operation (extrusions, offset): 3D ones ignored with a warning.
+Shape2d Builder::Children2d(const CsgNode& n) {
+  std::vector<Geometry> parts;
+  for (Geometry& g : Children(n.children)) {
     if (g.dim == Geometry::Dim::k3d) {
-      if (m.topLeftCorner<3, 3>().determinant() == 0.0) {
-        Warn(n.place, "scaling a 3D object with 0: object removed (as OpenSCAD)");
-        return {};
-      }
-      Geometry out = g;
-      out.tree = g.tree.Transformed(Transform::FromMatrix(m));
-      return out;
+      Warn(g.place, "ignoring 3D object in the 2D operation " + n.name + "()");
+      continue;
     }
-    Affine2d t;
-    t.linear << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
-    t.translation = Vec2(m(0, 3), m(1, 3));
-    if (t.linear.determinant() == 0.0) {
-      Warn(n.place, "scaling a 2D object with 0: object removed (as OpenSCAD)");
-      return {};
-    }
-    return Geometry::Of(g.shape.Transformed(t));
+    parts.push_back(std::move(g));
   }
+  return Combine(std::move(parts), n.name + "()").shape;
+}
 
-  CsgTree LeafOf(const Mesh& mesh) { return CsgTree::Leaf(Solid(mesh)); }
-  Geometry NotFinite(const CsgNode& n) {
-    Warn(n.place, n.name + "() with an infinite or NaN size makes nothing (as OpenSCAD)");
+Geometry Builder::Node(const CsgNode& n) {
+  try {
+    return NodeUnchecked(n);
+  } catch (const InvalidInput& e) {
+    Fail(n.place, n.name + "(): " + e.what());
+  } catch (const GeometryError& e) {
+    const std::string m = e.what();
+    if (m.rfind(file_ + ":", 0) == 0) throw;  // already placed by a child
+    throw GeometryError(Where(n) + ": " + m);
+  }
+}
+
+Geometry Builder::NodeUnchecked(const CsgNode& n) {
+  const std::string& k = n.name;
+  if (k == "group" || k == "union" || k == "render" || k == "color") {
+    if (k == "render") Args(n, {"convexity"});
+    if (k == "color") Args(n, {"c", "alpha"}, {"c", "alpha"});
+    if (k == "group" || k == "union") Args(n, {});
+    return GroupOf(n);
+  }
+  if (k == "difference" || k == "intersection") return Boolean(n);
+  if (k == "multmatrix") return Multmatrix(n);
+  if (k == "cube") return Cube(n);
+  if (k == "sphere") return Sphere(n);
+  if (k == "cylinder") return Cylinder(n);
+  if (k == "polyhedron") return Polyhedron(n);
+  if (k == "square") return Square2(n);
+  if (k == "circle") return Circle2(n);
+  if (k == "polygon") return Polygon2(n);
+  if (k == "linear_extrude") return LinearExtrude2(n);
+  if (k == "rotate_extrude") return RotateExtrude2(n);
+  if (k == "hull") return Hull(n);
+  if (k == "minkowski") return MinkowskiNode(n);
+  if (k == "offset") return Offset2(n);
+  if (k == "import") return Import(n);
+  if (k == "resize") return Resize(n);
+  if (k == "surface") return Surface(n);
+  if (k == "projection") return ProjectionNode(n);
+  static const std::map<std::string, std::string> kUnsupported = {
+      {"text", "text() needs font rendering"},
+      {"fill", "fill() is not implemented"},
+      {"roof", "roof() is not implemented"},
+  };
+  if (auto it = kUnsupported.find(k); it != kUnsupported.end()) Fail(n.place, "unsupported: " + it->second);
+  Fail(n.place, "unknown node '" + k + "': expected one of group, union, difference, intersection, multmatrix, "
+                "color, render, cube, sphere, cylinder, polyhedron, square, circle, polygon, linear_extrude, "
+                "rotate_extrude, hull, minkowski, offset, import, resize, surface, projection");
+}
+
+Geometry Builder::Boolean(const CsgNode& n) {
+  Args(n, {});
+  bool firstLost = false;
+  std::vector<Geometry> parts = SameDimension(Children(n.children), n.name + "()", &firstLost);
+  const bool diff = n.name == "difference";
+  if (parts.empty() || (diff && firstLost)) return {};
+  if (parts.size() == 1) return parts[0];
+  if (parts[0].dim == Geometry::Dim::k2d) {
+    Shape2d acc = parts[0].shape;
+    for (std::size_t i = 1; i < parts.size(); ++i) acc = diff ? Difference(acc, parts[i].shape) : Intersection(acc, parts[i].shape);
+    return Geometry::Of(acc);
+  }
+  std::vector<CsgTree> rest;
+  for (std::size_t i = 1; i < parts.size(); ++i) rest.push_back(parts[i].tree);
+  if (diff) return Geometry::Of(CsgTree::Difference(parts[0].tree, std::move(rest)));
+  rest.insert(rest.begin(), parts[0].tree);
+  return Geometry::Of(CsgTree::Intersection(std::move(rest)));
+}
+
+// multmatrix: OpenSCAD keeps the identity's entry where a row or an entry is missing or not
+// a number, and removes the object (with a warning) for a matrix with inf or NaN, or one
+// that flattens it (determinant 0 of the 3x3 part in 3D, of the 2x2 part in 2D).
+Geometry Builder::Multmatrix(const CsgNode& n) {
+  Arguments a = Args(n, {"m"}, {"m"});
+  const CsgValue* v = a.Find("m");
+  Mat4 m = Mat4::Identity();
+  if (v) {
+    if (v->kind != Kind::kVector) a.WrongType(*v, "m", "a 4x4 matrix (a vector of rows)");
+    for (std::size_t r = 0; r < std::min<std::size_t>(v->items.size(), 4); ++r) {
+      const CsgValue& row = v->items[r];
+      if (row.kind != Kind::kVector) continue;
+      for (std::size_t c = 0; c < std::min<std::size_t>(row.items.size(), 4); ++c) {
+        if (row.items[c].kind == Kind::kNumber) m(Eigen::Index(r), Eigen::Index(c)) = row.items[c].number;
+      }
+    }
+  }
+  Geometry g = GroupOf(n);
+  if (g.dim == Geometry::Dim::kNone) return g;
+  if (!m.allFinite()) {
+    Warn(n.place, "the transformation matrix contains NaN or infinity: object removed (as OpenSCAD)");
     return {};
   }
-
-  Geometry Cube(const CsgNode& n) {
-    Arguments a = Args(n, {"size", "center"}, {"size", "center"});
-    std::vector<double> s{1, 1, 1};
-    if (const CsgValue* v = a.Find("size")) {
-      bool numbers = v->kind == Kind::kNumber || (v->kind == Kind::kVector && v->items.size() == 3);
-      for (const CsgValue& item : v->items) numbers &= item.kind == Kind::kNumber;
-      if (numbers) {
-        s = a.Numbers(*v, "size", 3, true);
-      } else {
-        Warn(v->place, "cube(): size is not a number or a vector of 3 numbers: cube(size = 1) (as OpenSCAD)");
-      }
-    }
-    const bool center = a.Bool("center", false);
-    if (!Finite(s)) return NotFinite(n);
-    if (s[0] <= 0 || s[1] <= 0 || s[2] <= 0) return {};  // OpenSCAD makes nothing
-    return Geometry::Of(LeafOf(Box(Vec3(s[0], s[1], s[2]), center)));
-  }
-
-  Geometry Sphere(const CsgNode& n) {
-    Arguments a = Args(n, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
-    double r = a.Number("r", 1.0);
-    if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
-    if (!std::isfinite(r)) return NotFinite(n);
-    if (!(r > 0.0)) return {};
-    if (Tolerant()) return Geometry::Of(LeafOf(gestalt::Sphere(r, Tolerance::Chordal(std::min(options_.tolerance, r / 2))).mesh));
-    return Geometry::Of(LeafOf(OpenScadSphere(r, a.Fragments())));
-  }
-
-  Geometry Cylinder(const CsgNode& n) {
-    Arguments a = Args(n, {"h", "r", "r1", "r2", "d", "d1", "d2", "center", GESTALT_FRAGMENT_ARGS}, {"h", "r1", "r2", "center"});
-    const double h = a.Number("h", 1.0);
-    double r = a.Number("r", 1.0);
-    if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
-    double r1 = a.Number("r1", r), r2 = a.Number("r2", r);
-    if (a.Has("d1")) r1 = a.Number("d1", 2.0) / 2.0;
-    if (a.Has("d2")) r2 = a.Number("d2", 2.0) / 2.0;
-    const bool center = a.Bool("center", false);
-    if (!Finite({h, r1, r2})) return NotFinite(n);
-    if (!(h > 0.0) || r1 < 0 || r2 < 0 || (r1 <= 0 && r2 <= 0)) return {};
-    if (Tolerant()) {
-      const double rmax = std::max(r1, r2);
-      const Tolerance tol = Tolerance::Chordal(std::min(options_.tolerance, rmax / 2));
-      if (r1 == r2) return Geometry::Of(LeafOf(gestalt::Cylinder(r1, h, tol, center).mesh));
-      return Geometry::Of(LeafOf(Cone(r1, r2, h, tol, center).mesh));
-    }
-    return Geometry::Of(LeafOf(OpenScadCylinder(h, r1, r2, center, a.Fragments())));
-  }
-
-  // polyhedron(): OpenSCAD reports bad points or indices as errors and makes nothing; so do we
-  // (with a warning). The mesh is repaired as internal/csg_polyhedron.h says.
-  Geometry Polyhedron(const CsgNode& n) {
-    Arguments a = Args(n, {"points", "faces", "triangles", "convexity"}, {"points", "faces", "convexity"});
-    const CsgValue* pv = a.Find("points");
-    const CsgValue* fv = a.Find("faces");
-    if (!fv) fv = a.Find("triangles");
-    auto nothing = [&](const CsgPlace& at, const std::string& why) {
-      Warn(at, "polyhedron(): " + why + ": nothing made (as OpenSCAD)");
-      return Geometry{};
-    };
-    if (!pv || pv->kind != Kind::kVector) return nothing(n.place, "'points' is not a vector of 3D points");
-    if (!fv || fv->kind != Kind::kVector) return nothing(n.place, "'faces' is not a vector of faces");
-    std::vector<Vec3> points;
-    for (const CsgValue& p : pv->items) {
-      bool ok = p.kind == Kind::kVector && p.items.size() == 3;
-      for (std::size_t i = 0; ok && i < 3; ++i) ok = p.items[i].kind == Kind::kNumber && std::isfinite(p.items[i].number);
-      if (!ok) return nothing(p.place, "point " + std::to_string(points.size()) + " is not a vector of 3 finite numbers");
-      points.emplace_back(p.items[0].number, p.items[1].number, p.items[2].number);
-    }
-    std::vector<std::vector<std::uint32_t>> faces;
-    for (const CsgValue& f : fv->items) {
-      if (f.kind != Kind::kVector) return nothing(f.place, "a face is not a vector of point indices");
-      std::vector<std::uint32_t> face;
-      for (const CsgValue& i : f.items) {
-        const double d = i.kind == Kind::kNumber ? i.number : -1.0;
-        if (!(d >= 0) || d >= double(points.size()) || d != std::floor(d)) {
-          char text[32];
-          std::snprintf(text, sizeof text, "%g", d);
-          return nothing(i.place, std::string("point index ") + (i.kind == Kind::kNumber ? text : internal::ToString(i.kind)) +
-                                      " out of bounds (" + std::to_string(points.size()) + " points)");
-        }
-        face.push_back(std::uint32_t(d));
-      }
-      faces.push_back(std::move(face));
-    }
-    internal::PolyhedronMesh p = internal::BuildPolyhedron(points, faces);
-    for (const std::string& note : p.notes) Warn(n.place, "polyhedron(): " + note);
-    if (p.mesh.triangles.empty()) return {};
-    Geometry g = p.closed ? Geometry::Of(LeafOf(p.mesh)) : Geometry{Geometry::Dim::k3d, {}, {}, {}, true, {}};
-    g.csgProblem = p.csgProblem;
-    g.place = n.place;
-    return g;
-  }
-
-  Geometry Square2(const CsgNode& n) {
-    Arguments a = Args(n, {"size", "center"}, {"size", "center"});
-    std::vector<double> s{1, 1};
-    if (const CsgValue* v = a.Find("size")) s = a.Numbers(*v, "size", 2, true);
-    if (!Finite(s)) return NotFinite(n);
-    if (s[0] <= 0 || s[1] <= 0) return {};
-    return Geometry::Of(Square(Vec2(s[0], s[1]), a.Bool("center", false)));
-  }
-
-  Geometry Circle2(const CsgNode& n) {
-    Arguments a = Args(n, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
-    double r = a.Number("r", 1.0);
-    if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
-    if (!std::isfinite(r)) return NotFinite(n);
-    if (!(r > 0.0)) return {};
-    if (Tolerant()) return Geometry::Of(Circle(r, Tolerance::Chordal(std::min(options_.tolerance, r / 2))));
-    return Geometry::Of(Circle(r, a.Fragments()));
-  }
-
-  Geometry Polygon2(const CsgNode& n) {
-    Arguments a = Args(n, {"points", "paths", "convexity"}, {"points", "paths", "convexity"});
-    const CsgValue* pv = a.Find("points");
-    if (!pv || pv->kind != Kind::kVector) {
-      Warn(n.place, "polygon(): 'points' is not a vector of 2D points: nothing made (as OpenSCAD)");
+  if (g.dim == Geometry::Dim::k3d) {
+    if (m.topLeftCorner<3, 3>().determinant() == 0.0) {
+      Warn(n.place, "scaling a 3D object with 0: object removed (as OpenSCAD)");
       return {};
     }
-    std::vector<Vec2> points;
-    for (const CsgValue& p : pv->items) {
-      bool ok = p.kind == Kind::kVector && p.items.size() == 2;
-      for (std::size_t i = 0; ok && i < 2; ++i) ok = p.items[i].kind == Kind::kNumber && std::isfinite(p.items[i].number);
-      if (!ok) {
-        Warn(p.place, "polygon(): point " + std::to_string(points.size()) + " is not a vector of 2 finite numbers: nothing made (as OpenSCAD)");
-        return {};
-      }
-      points.emplace_back(p.items[0].number, p.items[1].number);
-    }
-    std::vector<std::vector<int>> paths;
-    if (const CsgValue* qv = a.Find("paths")) {
-      if (qv->kind != Kind::kVector) a.WrongType(*qv, "paths", "a vector of paths (vectors of point indices)");
-      for (const CsgValue& path : qv->items) {
-        std::vector<int> p;
-        for (double d : a.Numbers(path, "paths", 0, false)) {
-          if (d < 0 || d >= double(points.size()) || d != std::floor(d)) {
-            Fail(path.place, "polygon(): path index " + std::to_string(d) + " is not a point index");
-          }
-          p.push_back(int(d));
-        }
-        paths.push_back(std::move(p));
-      }
-    }
-    if (points.size() < 3) return {};
-    return Geometry::Of(Polygon(points, paths));
+    Geometry out = g;
+    out.tree = g.tree.Transformed(Transform::FromMatrix(m));
+    return out;
   }
-
-  Geometry LinearExtrude2(const CsgNode& n) {
-    Arguments a = Args(n, {"height", "v", "center", "convexity", "twist", "slices", "scale", "file", "layer", "origin", "segments", "timestamp", GESTALT_FRAGMENT_ARGS},
-                       {"height"});
-    if (a.Has("file")) Fail(n.place, "unsupported: linear_extrude(file = ...) reads DXF, which is not implemented");
-    LinearExtrudeOptions o;
-    o.height = a.Number("height", 100.0);
-    o.center = a.Bool("center", false);
-    o.twist = a.Number("twist", 0.0);
-    o.slices = a.Has("slices") ? int(std::clamp(a.Number("slices", 1.0), 0.0, 1e6)) : 0;
-    if (const CsgValue* s = a.Find("scale")) {
-      const std::vector<double> sc = a.Numbers(*s, "scale", 2, true);
-      o.scale = Vec2(std::max(sc[0], 0.0), std::max(sc[1], 0.0));
-    }
-    o.fragments = a.Fragments();
-    if (Tolerant()) o.chordal = options_.tolerance;
-    const Shape2d shape = Children2d(n);
-    if (!std::isfinite(o.height) || !std::isfinite(o.twist) || !o.scale.allFinite()) return NotFinite(n);
-    if (shape.Empty() || !(o.height > 0.0)) return {};
-    const Solid s = LinearExtrude(shape, o);
-    if (s.Empty()) return {};
-    return Geometry::Of(CsgTree::Leaf(s));
+  Affine2d t;
+  t.linear << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
+  t.translation = Vec2(m(0, 3), m(1, 3));
+  if (t.linear.determinant() == 0.0) {
+    Warn(n.place, "scaling a 2D object with 0: object removed (as OpenSCAD)");
+    return {};
   }
+  return Geometry::Of(g.shape.Transformed(t));
+}
 
-  Geometry RotateExtrude2(const CsgNode& n) {
-    Arguments a = Args(n, {"angle", "convexity", "file", "layer", "origin", "scale", "timestamp", GESTALT_FRAGMENT_ARGS});
-    if (a.Has("file")) Fail(n.place, "unsupported: rotate_extrude(file = ...) reads DXF, which is not implemented");
-    RotateExtrudeOptions o;
-    o.angle = a.Number("angle", 360.0);
-    o.fragments = a.Fragments();
-    if (Tolerant()) o.chordal = options_.tolerance;
-    const Shape2d shape = Children2d(n);
-    if (!std::isfinite(o.angle)) return NotFinite(n);
-    if (shape.Empty() || o.angle == 0.0) return {};
-    o.angle = std::clamp(o.angle, -360.0, 360.0);
-    const Solid s = RotateExtrude(shape, o);
-    if (s.Empty()) return {};
-    return Geometry::Of(CsgTree::Leaf(s));
-  }
+Geometry Builder::NotFinite(const CsgNode& n) {
+  Warn(n.place, n.name + "() with an infinite or NaN size makes nothing (as OpenSCAD)");
+  return {};
+}
 
-  // The children of hull() and minkowski(), by OpenSCAD's dimension rule. OpenSCAD takes
-  // these operands' vertices as they are, so a repaired polyhedron counts; an open one is left
-  // out (with a warning: OpenSCAD would hull its points).
-  std::vector<Geometry> OperandsOf(const CsgNode& n) {
-    std::vector<Geometry> parts;
-    for (Geometry& g : Children(n.children)) {
-      if (g.open) {
-        Warn(g.place, "polyhedron() left out of " + n.name + "(): " + g.csgProblem);
-        continue;
-      }
-      g.csgProblem.clear();
-      parts.push_back(std::move(g));
-    }
-    return SameDimension(std::move(parts), n.name + "()");
-  }
-
-  Geometry Hull(const CsgNode& n) {
-    Args(n, {});
-    const std::vector<Geometry> parts = OperandsOf(n);
-    if (parts.empty()) return {};
-    if (parts[0].dim == Geometry::Dim::k2d) {
-      std::vector<Contour2d> all;
-      for (const Geometry& g : parts) all.insert(all.end(), g.shape.Contours().begin(), g.shape.Contours().end());
-      return Geometry::Of(ConvexHull2d(Shape2d(all)));
-    }
-    std::vector<Vec3> points;
-    for (const Geometry& g : parts) {
-      const Mesh& m = Evaluate(g.tree).ToMesh();
-      points.insert(points.end(), m.positions.begin(), m.positions.end());
-    }
-    const Solid h = ConvexHull(points);
-    if (h.Empty()) return {};
-    return Geometry::Of(CsgTree::Leaf(h));
-  }
-
-  Geometry MinkowskiNode(const CsgNode& n) {
-    Args(n, {"convexity"});
-    const std::vector<Geometry> parts = OperandsOf(n);
-    if (parts.empty()) return {};
-    if (parts.size() == 1) return parts[0];
-    if (parts[0].dim == Geometry::Dim::k2d) {
-      Shape2d acc = parts[0].shape;
-      for (std::size_t i = 1; i < parts.size(); ++i) acc = Minkowski2d(acc, parts[i].shape);
-      return Geometry::Of(acc);
-    }
-    std::vector<CsgTree> trees;
-    for (const Geometry& g : parts) trees.push_back(g.tree);
-    const Solid result = Minkowski(trees, {.evaluate = {.cache = options_.cache}});
-    if (result.Empty()) return {};
-    return Geometry::Of(CsgTree::Leaf(result));
-  }
-
-  Geometry Offset2(const CsgNode& n) {
-    Arguments a = Args(n, {"r", "delta", "chamfer", GESTALT_FRAGMENT_ARGS}, {"r"});
-    OffsetOptions o;
-    if (a.Has("r")) {
-      o.kind = OffsetOptions::Kind::kRound;
-      o.amount = a.Number("r", 0.0);
-      if (a.Has("delta")) Fail(n.place, "offset(): give r or delta, not both");
+Geometry Builder::Cube(const CsgNode& n) {
+  Arguments a = Args(n, {"size", "center"}, {"size", "center"});
+  std::vector<double> s{1, 1, 1};
+  if (const CsgValue* v = a.Find("size")) {
+    bool numbers = v->kind == Kind::kNumber || (v->kind == Kind::kVector && v->items.size() == 3);
+    for (const CsgValue& item : v->items) numbers &= item.kind == Kind::kNumber;
+    if (numbers) {
+      s = a.Numbers(*v, "size", 3, true);
     } else {
-      o.kind = OffsetOptions::Kind::kDelta;
-      o.amount = a.Number("delta", 1.0);
-      o.chamfer = a.Bool("chamfer", false);
+      Warn(v->place, "cube(): size is not a number or a vector of 3 numbers: cube(size = 1) (as OpenSCAD)");
     }
-    o.fragments = a.Fragments();
-    if (Tolerant()) o.chordal = options_.tolerance;
-    const Shape2d shape = Children2d(n);
-    if (!std::isfinite(o.amount)) return NotFinite(n);
-    if (shape.Empty()) return {};
-    const Shape2d out = Offset(shape, o);
-    if (out.Empty()) return {};
-    return Geometry::Of(out);
   }
+  const bool center = a.Bool("center", false);
+  if (!Finite(s)) return NotFinite(n);
+  if (s[0] <= 0 || s[1] <= 0 || s[2] <= 0) return {};  // OpenSCAD makes nothing
+  return Geometry::Of(LeafOf(Box(Vec3(s[0], s[1], s[2]), center)));
+}
 
-  std::string PathOf(const std::string& name) const {
-    std::filesystem::path p(name);
-    if (p.is_relative()) p = std::filesystem::path(base_) / p;
-    return p.string();
+Geometry Builder::Sphere(const CsgNode& n) {
+  Arguments a = Args(n, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
+  double r = a.Number("r", 1.0);
+  if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
+  if (!std::isfinite(r)) return NotFinite(n);
+  if (!(r > 0.0)) return {};
+  if (Tolerant()) return Geometry::Of(LeafOf(gestalt::Sphere(r, Tolerance::Chordal(std::min(options_.tolerance, r / 2))).mesh));
+  return Geometry::Of(LeafOf(OpenScadSphere(r, a.Fragments())));
+}
+
+Geometry Builder::Cylinder(const CsgNode& n) {
+  Arguments a = Args(n, {"h", "r", "r1", "r2", "d", "d1", "d2", "center", GESTALT_FRAGMENT_ARGS}, {"h", "r1", "r2", "center"});
+  const double h = a.Number("h", 1.0);
+  double r = a.Number("r", 1.0);
+  if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
+  double r1 = a.Number("r1", r), r2 = a.Number("r2", r);
+  if (a.Has("d1")) r1 = a.Number("d1", 2.0) / 2.0;
+  if (a.Has("d2")) r2 = a.Number("d2", 2.0) / 2.0;
+  const bool center = a.Bool("center", false);
+  if (!Finite({h, r1, r2})) return NotFinite(n);
+  if (!(h > 0.0) || r1 < 0 || r2 < 0 || (r1 <= 0 && r2 <= 0)) return {};
+  if (Tolerant()) {
+    const double rmax = std::max(r1, r2);
+    const Tolerance tol = Tolerance::Chordal(std::min(options_.tolerance, rmax / 2));
+    if (r1 == r2) return Geometry::Of(LeafOf(gestalt::Cylinder(r1, h, tol, center).mesh));
+    return Geometry::Of(LeafOf(Cone(r1, r2, h, tol, center).mesh));
   }
+  return Geometry::Of(LeafOf(OpenScadCylinder(h, r1, r2, center, a.Fragments())));
+}
 
-  Geometry Import(const CsgNode& n) {
-    Arguments a = Args(n, {"file", "layer", "origin", "scale", "convexity", "timestamp", "id", "dpi", "center", GESTALT_FRAGMENT_ARGS}, {"file"});
-    const std::string name = a.String("file");
-    if (name.empty()) {
-      Warn(n.place, "import() without a file: nothing made (as OpenSCAD)");
+// polyhedron(): OpenSCAD reports bad points or indices as errors and makes nothing; so do we
+// (with a warning). The mesh is repaired as internal/csg_polyhedron.h says.
+Geometry Builder::Polyhedron(const CsgNode& n) {
+  Arguments a = Args(n, {"points", "faces", "triangles", "convexity"}, {"points", "faces", "convexity"});
+  const CsgValue* pv = a.Find("points");
+  const CsgValue* fv = a.Find("faces");
+  if (!fv) fv = a.Find("triangles");
+  auto nothing = [&](const CsgPlace& at, const std::string& why) {
+    Warn(at, "polyhedron(): " + why + ": nothing made (as OpenSCAD)");
+    return Geometry{};
+  };
+  if (!pv || pv->kind != Kind::kVector) return nothing(n.place, "'points' is not a vector of 3D points");
+  if (!fv || fv->kind != Kind::kVector) return nothing(n.place, "'faces' is not a vector of faces");
+  std::vector<Vec3> points;
+  for (const CsgValue& p : pv->items) {
+    bool ok = p.kind == Kind::kVector && p.items.size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i) ok = p.items[i].kind == Kind::kNumber && std::isfinite(p.items[i].number);
+    if (!ok) return nothing(p.place, "point " + std::to_string(points.size()) + " is not a vector of 3 finite numbers");
+    points.emplace_back(p.items[0].number, p.items[1].number, p.items[2].number);
+  }
+  std::vector<std::vector<std::uint32_t>> faces;
+  for (const CsgValue& f : fv->items) {
+    if (f.kind != Kind::kVector) return nothing(f.place, "a face is not a vector of point indices");
+    std::vector<std::uint32_t> face;
+    for (const CsgValue& i : f.items) {
+      const double d = i.kind == Kind::kNumber ? i.number : -1.0;
+      if (!(d >= 0) || d >= double(points.size()) || d != std::floor(d)) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", d);
+        return nothing(i.place, std::string("point index ") + (i.kind == Kind::kNumber ? text : internal::ToString(i.kind)) +
+                                    " out of bounds (" + std::to_string(points.size()) + " points)");
+      }
+      face.push_back(std::uint32_t(d));
+    }
+    faces.push_back(std::move(face));
+  }
+  internal::PolyhedronMesh p = internal::BuildPolyhedron(points, faces);
+  for (const std::string& note : p.notes) Warn(n.place, "polyhedron(): " + note);
+  if (p.mesh.triangles.empty()) return {};
+  Geometry g = p.closed ? Geometry::Of(LeafOf(p.mesh)) : Geometry{Geometry::Dim::k3d, {}, {}, {}, true, {}};
+  g.csgProblem = p.csgProblem;
+  g.place = n.place;
+  return g;
+}
+
+Geometry Builder::Square2(const CsgNode& n) {
+  Arguments a = Args(n, {"size", "center"}, {"size", "center"});
+  std::vector<double> s{1, 1};
+  if (const CsgValue* v = a.Find("size")) s = a.Numbers(*v, "size", 2, true);
+  if (!Finite(s)) return NotFinite(n);
+  if (s[0] <= 0 || s[1] <= 0) return {};
+  return Geometry::Of(Square(Vec2(s[0], s[1]), a.Bool("center", false)));
+}
+
+Geometry Builder::Circle2(const CsgNode& n) {
+  Arguments a = Args(n, {"r", "d", GESTALT_FRAGMENT_ARGS}, {"r"});
+  double r = a.Number("r", 1.0);
+  if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
+  if (!std::isfinite(r)) return NotFinite(n);
+  if (!(r > 0.0)) return {};
+  if (Tolerant()) return Geometry::Of(Circle(r, Tolerance::Chordal(std::min(options_.tolerance, r / 2))));
+  return Geometry::Of(Circle(r, a.Fragments()));
+}
+
+Geometry Builder::Polygon2(const CsgNode& n) {
+  Arguments a = Args(n, {"points", "paths", "convexity"}, {"points", "paths", "convexity"});
+  const CsgValue* pv = a.Find("points");
+  if (!pv || pv->kind != Kind::kVector) {
+    Warn(n.place, "polygon(): 'points' is not a vector of 2D points: nothing made (as OpenSCAD)");
+    return {};
+  }
+  std::vector<Vec2> points;
+  for (const CsgValue& p : pv->items) {
+    bool ok = p.kind == Kind::kVector && p.items.size() == 2;
+    for (std::size_t i = 0; ok && i < 2; ++i) ok = p.items[i].kind == Kind::kNumber && std::isfinite(p.items[i].number);
+    if (!ok) {
+      Warn(p.place, "polygon(): point " + std::to_string(points.size()) + " is not a vector of 2 finite numbers: nothing made (as OpenSCAD)");
       return {};
     }
-    const std::string path = PathOf(name);
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".stl" && ext != ".off" && ext != ".3mf") Fail(n.place, "unsupported: import of '" + ext + "' files (STL, OFF and 3MF are implemented)");
-    Mesh mesh = ReadMesh(path);
-    if (mesh.Empty()) return {};
-    return Geometry::Of(LeafOf(mesh));
+    points.emplace_back(p.items[0].number, p.items[1].number);
   }
-
-  // resize(newsize, auto): OpenSCAD's PolySet::resize: scale factor newsize / size per axis
-  // where newsize > 0, else 1, or with auto that of the largest newsize's axis.
-  Geometry Resize(const CsgNode& n) {
-    Arguments a = Args(n, {"newsize", "auto", "convexity"});
-    std::vector<double> size{0, 0, 0};
-    if (const CsgValue* v = a.Find("newsize")) size = a.Numbers(*v, "newsize", 3, true);
-    std::vector<bool> autosize{false, false, false};
-    if (const CsgValue* v = a.Find("auto")) {
-      if (v->kind == Kind::kVector) {
-        for (std::size_t i = 0; i < std::min<std::size_t>(3, v->items.size()); ++i) autosize[i] = a.Truth(v->items[i], "auto");
-      } else {
-        autosize.assign(3, a.Truth(*v, "auto"));
+  std::vector<std::vector<int>> paths;
+  if (const CsgValue* qv = a.Find("paths")) {
+    if (qv->kind != Kind::kVector) a.WrongType(*qv, "paths", "a vector of paths (vectors of point indices)");
+    for (const CsgValue& path : qv->items) {
+      std::vector<int> p;
+      for (double d : a.Numbers(path, "paths", 0, false)) {
+        if (d < 0 || d >= double(points.size()) || d != std::floor(d)) {
+          Fail(path.place, "polygon(): path index " + std::to_string(d) + " is not a point index");
+        }
+        p.push_back(int(d));
       }
+      paths.push_back(std::move(p));
     }
-    Geometry g = GroupOf(n);
-    if (g.dim == Geometry::Dim::kNone) return g;
-    const int dims = g.dim == Geometry::Dim::k3d ? 3 : 2;
-    BBox box;
-    if (dims == 3) {
-      if (g.open) return g;
-      box = Evaluate(g.tree).Bounds();
-    } else {
-      box = g.shape.Bounds();
-    }
-    if (box.Empty()) return g;
-    const Vec3 extent = box.max - box.min;
-    int largest = 0;
-    for (int i = 1; i < dims; ++i)
-      if (size[std::size_t(i)] > size[std::size_t(largest)]) largest = i;
-    Vec3 scale(1, 1, 1);
-    for (int i = 0; i < dims; ++i)
-      if (size[std::size_t(i)] > 0) scale[i] = size[std::size_t(i)] / extent[i];
-    Vec3 factor = scale;
-    for (int i = 0; i < dims; ++i)
-      if (autosize[std::size_t(i)] && !(size[std::size_t(i)] > 0)) factor[i] = scale[largest];
-    if (!factor.allFinite() || factor.prod() == 0.0) {
-      Warn(n.place, "resize() of an object without extent along a resized axis: object left as it is");
-      return g;
-    }
-    if (dims == 3) {
-      Geometry out = g;
-      out.tree = g.tree.Transformed(Transform::Scale(factor));
-      return out;
-    }
-    Affine2d t;
-    t.linear << factor.x(), 0, 0, factor.y();
-    return Geometry::Of(g.shape.Transformed(t));
   }
+  if (points.size() < 3) return {};
+  return Geometry::Of(Polygon(points, paths));
+}
 
-  Geometry Surface(const CsgNode& n) {
-    Arguments a = Args(n, {"file", "center", "invert", "convexity", "timestamp"}, {"file"});
-    const std::string name = a.String("file");
-    if (name.empty()) {
-      Warn(n.place, "surface() without a file: nothing made (as OpenSCAD)");
-      return {};
-    }
-    const HeightMap map = ReadHeightMap(PathOf(name), a.Bool("invert", false), [&](const std::string& m) { Warn(n.place, m); });
-    const Mesh mesh = SurfaceMesh(map, a.Bool("center", false));
-    if (mesh.Empty()) return {};
-    return Geometry::Of(LeafOf(mesh));
-  }
+}  // namespace internal
 
-  Geometry ProjectionNode(const CsgNode& n) {
-    Arguments a = Args(n, {"cut", "convexity"});
-    const bool cut = a.Bool("cut", false);
-    std::vector<Geometry> parts;
-    for (Geometry& g : Children(n.children)) {
-      if (g.dim == Geometry::Dim::k2d) {
-        Warn(g.place, "ignoring 2D object in the 3D operation projection()");
-        continue;
-      }
-      parts.push_back(std::move(g));
-    }
-    const Geometry g = Combine(std::move(parts), "projection()");
-    if (g.dim != Geometry::Dim::k3d || g.open) return {};
-    const Shape2d s = Projection(Evaluate(g.tree), cut);
-    if (s.Empty()) return {};
-    return Geometry::Of(s);
-  }
+namespace {
 
-  std::string file_;
-  std::string base_;
-  CsgReadOptions options_;
-  internal::CsgWarn warn_;
-};
+using internal::CsgNode;
+using internal::CsgValue;
+using Kind = CsgValue::Kind;
 
 // OpenSCAD reading a .csg takes `inf` and `nan` for unknown variables (undef, with a warning),
 // and so -inf and -nan too ("undefined operation (-undefined)").
@@ -679,6 +429,7 @@ void UndefineNonFinite(std::vector<CsgNode>& nodes, const std::string& file, con
   }
 }
 
+
 }  // namespace
 
 CsgDesign ReadCsgDesignFromMemory(std::string_view text, const std::string& name, const std::string& baseDirectory,
@@ -688,7 +439,7 @@ CsgDesign ReadCsgDesignFromMemory(std::string_view text, const std::string& name
   }
   std::vector<internal::CsgNode> nodes = internal::ParseCsg(text, name);
   if (options.nonFiniteAsUndef) UndefineNonFinite(nodes, name, options);
-  return Builder(name, baseDirectory, options).Build(nodes);
+  return internal::Builder(name, baseDirectory, options).Build(nodes);
 }
 
 CsgDesign ReadCsgDesign(const std::string& path, const CsgReadOptions& options) {

@@ -89,7 +89,7 @@ std::string ExportScadCsg(const std::string& scadPath, const ScadOptions& option
   const std::string content = ReadAll(scadPath);
   std::vector<std::string> keyParts{content, options.openscad, fs::absolute(scadPath).parent_path().string()};
   for (const auto& [name, value] : options.defines) keyParts.push_back(name + "=" + value);
-  const fs::path dir = CacheDirectory(options);
+  const fs::path dir = fs::absolute(CacheDirectory(options));
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw Error("cannot create the cache directory '" + dir.string() + "': " + ec.message());

@@ -1,8 +1,10 @@
 #include "io/internal/csg_polyhedron.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <utility>
 
 #include "kernel/core/error.h"
@@ -22,6 +24,29 @@ Vec3 NewellNormal(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& 
   return n;
 }
 
+// The angle at b of the triangle a, b, c (in space).
+double Angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u = a - b, v = c - b;
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+// The diagonal OpenSCAD 2021.01 splits a convex quad along (which matters where it is not
+// planar): the one from its first listed corner, unless the two angles opposite that diagonal
+// sum to more than pi + 0.01, i.e. Delaunay with a tolerance, as its tessellation's
+// refinement flips edges. Measured against openscad's output on OpenSCAD's twisted polyhedron
+// test (issue1061: 24 non-planar quads, all alike; the tolerance decides one of them). 0: the
+// diagonal 0-2 of `face` (counter-clockwise, OpenSCAD's reversed), 1: 1-3, -1: not convex
+// (its one inner diagonal is taken then).
+int QuadDiagonal(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& face, const Vec3& normal) {
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 &a = p[face[std::size_t(k)]], &b = p[face[std::size_t((k + 1) % 4)]], &c = p[face[std::size_t((k + 2) % 4)]];
+    if (!((b - a).cross(c - b).dot(normal) > 0.0)) return -1;
+  }
+  // OpenSCAD's corners 0, 1, 2, 3 are ours 3, 2, 1, 0: its diagonal 0-2 is our 1-3.
+  const Vec3 &o0 = p[face[3]], &o1 = p[face[2]], &o2 = p[face[1]], &o3 = p[face[0]];
+  return Angle(o0, o1, o2) + Angle(o2, o3, o0) > std::numbers::pi + 0.01 ? 0 : 1;
+}
+
 // A counter-clockwise polygon (about `normal`) as triangles: in its plane with the
 // constrained triangulation, or as a fan where that fails (a face far from planar whose
 // projection crosses itself).
@@ -29,6 +54,14 @@ void Triangulate(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& f
                  std::vector<Triangle>& out) {
   if (face.size() == 3) {
     out.push_back({face[0], face[1], face[2]});
+    return;
+  }
+  const int diagonal = face.size() == 4 ? QuadDiagonal(p, face, normal) : -1;
+  if (diagonal >= 0) {
+    const std::uint32_t a = face[std::size_t(diagonal)], b = face[std::size_t(diagonal + 1)], c = face[std::size_t(diagonal + 2)],
+                        d = face[std::size_t((diagonal + 3) % 4)];
+    out.push_back({a, b, c});
+    out.push_back({a, c, d});
     return;
   }
   const Vec3 n = normal.normalized();

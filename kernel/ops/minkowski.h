@@ -4,11 +4,12 @@
 // that is not convex is taken by its boundary. For a piece P that is not convex and any
 // connected set Q, P + Q = (boundary(P) + Q) u (P + q0) with q0 any point of Q: a point
 // p = a + b of the sum either has all of p - Q inside P (then p is in P + q0) or p - Q,
-// connected, meets the boundary of P. The boundary is a union of triangles, and triangle +
-// convex set = the hull of their vertex sums. So
+// connected, meets the boundary of P. The boundary is a union of planar convex polygons (its
+// triangles merged greedily with coplanar neighbours), and convex polygon + convex set = the
+// hull of their vertex sums. So
 //   convex P, convex Q:        hull(P + Q)
-//   non-convex P, convex Q:    u_t hull(t + Q)  u  (P + q0)
-//   both non-convex:           u_t u_s hull(t + s)  u  (P + one vertex of each shell of Q)
+//   non-convex P, convex Q:    u_f hull(f + Q)  u  (P + q0)       (f: faces of P)
+//   both non-convex:           u_f u_g hull(f + g)  u  (P + one vertex of each shell of Q)
 //                                                    u  (Q + one vertex of each shell of P)
 // and the result is the union of the pairwise sums of the pieces (balanced, as CsgTree
 // unions are). Equal, as a set, to OpenSCAD's convex decomposition followed by pairwise

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "io/csg_reader.h"
 #include "kernel/core/error.h"
@@ -145,6 +147,46 @@ TEST(CsgLeniencyTest, OpenAndBadPolyhedra) {
   EXPECT_TRUE(r.Warned("t.csg:2:47: warning: polyhedron(): point index 1 out of bounds (1 points)"));
   EXPECT_TRUE(r.Warned("t.csg:3:22: warning: polyhedron(): point 0 is not a vector of 3 finite numbers"));
   EXPECT_TRUE(r.Warned("t.csg:4:1: warning: polyhedron(): 'points' is not a vector"));
+}
+
+TEST(CsgLeniencyTest, MissingImportsMakeNothing) {
+  // OpenSCAD's issue1196: minkowski() of a cube and extrusions of a DXF that is not there
+  const Result r = Read("minkowski() {\n cube(size = 1);\n linear_extrude(height = 1) { import(file = \"gestalt-missing.dxf\"); }\n}\n");
+  EXPECT_NEAR(r.solid.Volume(), 1.0, 1e-12);
+  EXPECT_TRUE(r.Warned("t.csg:3:31: warning: import(): cannot open './gestalt-missing.dxf'"));
+}
+
+// A DXF entity: group code / value pairs.
+std::string Dxf(const std::vector<std::pair<int, std::string>>& pairs) {
+  std::string out;
+  for (const auto& [code, value] : pairs) out += "  " + std::to_string(code) + "\n" + value + "\n";
+  return out;
+}
+
+TEST(CsgLeniencyTest, DxfImport) {
+  // Given a square of LINEs on layer "a" left open on one side, a circle on "a", and a block
+  // of a triangle inserted twice (moved, rotated) on layer "b"
+  std::string text = Dxf({{0, "SECTION"}, {2, "BLOCKS"}, {0, "BLOCK"}, {2, "tri"}, {0, "LINE"}, {10, "0"}, {20, "0"}, {11, "2"},
+                          {21, "0"}, {0, "LINE"}, {10, "2"}, {20, "0"}, {11, "0"}, {21, "2"}, {0, "LINE"}, {10, "0"}, {20, "2"},
+                          {11, "0"}, {21, "0"}, {0, "ENDBLK"}, {0, "ENDSEC"}, {0, "SECTION"}, {2, "ENTITIES"}});
+  const double corners[4][2] = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  for (int i = 0; i < 3; ++i) {  // the side from (0, 10) back to (0, 0) is missing
+    text += Dxf({{0, "LINE"}, {8, "a"}, {10, std::to_string(corners[i][0])}, {20, std::to_string(corners[i][1])},
+                 {11, std::to_string(corners[i + 1][0])}, {21, std::to_string(corners[i + 1][1])}});
+  }
+  text += Dxf({{0, "CIRCLE"}, {8, "a"}, {10, "5"}, {20, "5"}, {40, "2"}});
+  text += Dxf({{0, "INSERT"}, {8, "b"}, {2, "tri"}, {10, "20"}, {20, "0"}, {0, "INSERT"}, {8, "b"}, {2, "tri"}, {10, "30"},
+               {20, "0"}, {50, "90"}, {0, "ENDSEC"}, {0, "EOF"}});
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / "gestalt_leniency.dxf";
+  std::ofstream(p) << text;
+  const std::string import = "linear_extrude(height = 1) { import(file = \"" + p.string() + "\", layer = \"";
+  // the open square is closed; the circle (7 fragments of r = 2 at $fs = 2, $fa = 12) is a hole
+  Result r = Read(import + "a\", $fn = 0, $fa = 12, $fs = 2); }");
+  EXPECT_NEAR(r.solid.Volume(), 100.0 - 0.5 * 7 * 4 * std::sin(2 * 3.14159265358979323846 / 7), 1e-3);
+  EXPECT_TRUE(r.Warned("1 open path(s) closed"));
+  // two triangles of area 2 from the block
+  EXPECT_NEAR(Read(import + "b\"); }").solid.Volume(), 4.0, 1e-6);
+  std::filesystem::remove(p);
 }
 
 TEST(CsgLeniencyTest, PolyhedronFacesAreTriangulated) {

@@ -157,7 +157,11 @@ TEST(CsgReaderTest, ErrorsHaveLineAndColumn) {
   ExpectParseError("sphere(r = foo);", 1, 12, "found 'foo'");
   ExpectParseError("sphere(r = 1e999);", 1, 12, "expected a number");
   ExpectParseError("\n\n   text(text = \"A\", size = 10);", 3, 4, "unsupported: text()");
-  ExpectParseError("import(file = \"x.dxf\");", 1, 1, "unsupported: import of '.dxf'");
+  {
+    std::ofstream(std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.svg") << "<svg/>";
+    ExpectParseError("import(file = \"" + (std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.svg").string() + "\");", 1, 1,
+                     "unsupported: import of '.svg'");
+  }
   ExpectParseError("rotate_extrude() { square(size = [2, 2], center = true); }", 1, 1, "crosses the axis");
   ExpectParseError("cube(center = \"yes\");", 1, 15, "expected true or false, found a string");
   ExpectParseError("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2]]);", 1, 1,

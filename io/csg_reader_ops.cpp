@@ -1,0 +1,252 @@
+// The .csg reader's derived nodes: extrusions, hull, minkowski, offset, import, resize,
+// surface and projection (Builder, internal/csg_builder.h).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "io/dxf.h"
+#include "io/internal/csg_builder.h"
+#include "io/mesh_io.h"
+#include "io/surface.h"
+#include "kernel/core/error.h"
+#include "kernel/ops/minkowski.h"
+#include "kernel/shape2d/extrude.h"
+#include "kernel/shape2d/projection.h"
+
+namespace gestalt::internal {
+
+Geometry Builder::LinearExtrude2(const CsgNode& n) {
+  Arguments a = Args(n, {"height", "v", "center", "convexity", "twist", "slices", "scale", "file", "layer", "origin", "segments", "timestamp", GESTALT_FRAGMENT_ARGS},
+                     {"height"});
+  if (a.Has("file")) Fail(n.place, "unsupported: linear_extrude(file = ...) reads DXF, which is not implemented");
+  LinearExtrudeOptions o;
+  o.height = a.Number("height", 100.0);
+  o.center = a.Bool("center", false);
+  o.twist = a.Number("twist", 0.0);
+  o.slices = a.Has("slices") ? int(std::clamp(a.Number("slices", 1.0), 0.0, 1e6)) : 0;
+  if (const CsgValue* s = a.Find("scale")) {
+    const std::vector<double> sc = a.Numbers(*s, "scale", 2, true);
+    o.scale = Vec2(std::max(sc[0], 0.0), std::max(sc[1], 0.0));
+  }
+  o.fragments = a.Fragments();
+  if (Tolerant()) o.chordal = options_.tolerance;
+  const Shape2d shape = Children2d(n);
+  if (!std::isfinite(o.height) || !std::isfinite(o.twist) || !o.scale.allFinite()) return NotFinite(n);
+  if (shape.Empty() || !(o.height > 0.0)) return {};
+  const Solid s = LinearExtrude(shape, o);
+  if (s.Empty()) return {};
+  return Geometry::Of(CsgTree::Leaf(s));
+}
+
+Geometry Builder::RotateExtrude2(const CsgNode& n) {
+  Arguments a = Args(n, {"angle", "convexity", "file", "layer", "origin", "scale", "timestamp", GESTALT_FRAGMENT_ARGS});
+  if (a.Has("file")) Fail(n.place, "unsupported: rotate_extrude(file = ...) reads DXF, which is not implemented");
+  RotateExtrudeOptions o;
+  o.angle = a.Number("angle", 360.0);
+  o.fragments = a.Fragments();
+  if (Tolerant()) o.chordal = options_.tolerance;
+  const Shape2d shape = Children2d(n);
+  if (!std::isfinite(o.angle)) return NotFinite(n);
+  if (shape.Empty() || o.angle == 0.0) return {};
+  o.angle = std::clamp(o.angle, -360.0, 360.0);
+  const Solid s = RotateExtrude(shape, o);
+  if (s.Empty()) return {};
+  return Geometry::Of(CsgTree::Leaf(s));
+}
+
+// The children of hull() and minkowski(), by OpenSCAD's dimension rule. OpenSCAD takes
+// these operands' vertices as they are, so a repaired polyhedron counts; an open one is left
+// out (with a warning: OpenSCAD would hull its points).
+std::vector<Geometry> Builder::OperandsOf(const CsgNode& n) {
+  std::vector<Geometry> parts;
+  for (Geometry& g : Children(n.children)) {
+    if (g.open) {
+      Warn(g.place, "polyhedron() left out of " + n.name + "(): " + g.csgProblem);
+      continue;
+    }
+    g.csgProblem.clear();
+    parts.push_back(std::move(g));
+  }
+  return SameDimension(std::move(parts), n.name + "()");
+}
+
+Geometry Builder::Hull(const CsgNode& n) {
+  Args(n, {});
+  const std::vector<Geometry> parts = OperandsOf(n);
+  if (parts.empty()) return {};
+  if (parts[0].dim == Geometry::Dim::k2d) {
+    std::vector<Contour2d> all;
+    for (const Geometry& g : parts) all.insert(all.end(), g.shape.Contours().begin(), g.shape.Contours().end());
+    return Geometry::Of(ConvexHull2d(Shape2d(all)));
+  }
+  std::vector<Vec3> points;
+  for (const Geometry& g : parts) {
+    const Mesh& m = Evaluate(g.tree).ToMesh();
+    points.insert(points.end(), m.positions.begin(), m.positions.end());
+  }
+  const Solid h = ConvexHull(points);
+  if (h.Empty()) return {};
+  return Geometry::Of(CsgTree::Leaf(h));
+}
+
+Geometry Builder::MinkowskiNode(const CsgNode& n) {
+  Args(n, {"convexity"});
+  const std::vector<Geometry> parts = OperandsOf(n);
+  if (parts.empty()) return {};
+  if (parts.size() == 1) return parts[0];
+  if (parts[0].dim == Geometry::Dim::k2d) {
+    Shape2d acc = parts[0].shape;
+    for (std::size_t i = 1; i < parts.size(); ++i) acc = Minkowski2d(acc, parts[i].shape);
+    return Geometry::Of(acc);
+  }
+  std::vector<CsgTree> trees;
+  for (const Geometry& g : parts) trees.push_back(g.tree);
+  const Solid result = Minkowski(trees, {.evaluate = {.cache = options_.cache}});
+  if (result.Empty()) return {};
+  return Geometry::Of(CsgTree::Leaf(result));
+}
+
+Geometry Builder::Offset2(const CsgNode& n) {
+  Arguments a = Args(n, {"r", "delta", "chamfer", GESTALT_FRAGMENT_ARGS}, {"r"});
+  OffsetOptions o;
+  if (a.Has("r")) {
+    o.kind = OffsetOptions::Kind::kRound;
+    o.amount = a.Number("r", 0.0);
+    if (a.Has("delta")) Fail(n.place, "offset(): give r or delta, not both");
+  } else {
+    o.kind = OffsetOptions::Kind::kDelta;
+    o.amount = a.Number("delta", 1.0);
+    o.chamfer = a.Bool("chamfer", false);
+  }
+  o.fragments = a.Fragments();
+  if (Tolerant()) o.chordal = options_.tolerance;
+  const Shape2d shape = Children2d(n);
+  if (!std::isfinite(o.amount)) return NotFinite(n);
+  if (shape.Empty()) return {};
+  const Shape2d out = Offset(shape, o);
+  if (out.Empty()) return {};
+  return Geometry::Of(out);
+}
+
+std::string Builder::PathOf(const std::string& name) const {
+  std::filesystem::path p(name);
+  if (p.is_relative()) p = std::filesystem::path(base_) / p;
+  return p.string();
+}
+
+Geometry Builder::Import(const CsgNode& n) {
+  Arguments a = Args(n, {"file", "layer", "origin", "scale", "convexity", "timestamp", "id", "dpi", "center", GESTALT_FRAGMENT_ARGS}, {"file"});
+  const std::string name = a.String("file");
+  if (name.empty()) {
+    Warn(n.place, "import() without a file: nothing made (as OpenSCAD)");
+    return {};
+  }
+  const std::string path = PathOf(name);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    Warn(n.place, "import(): cannot open '" + path + "': nothing made (as OpenSCAD)");
+    return {};
+  }
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".dxf") {
+    DxfOptions o;
+    o.layer = a.String("layer");
+    if (const CsgValue* v = a.Find("origin")) {
+      const std::vector<double> xy = a.Numbers(*v, "origin", 2, false);
+      o.origin = Vec2(xy[0], xy[1]);
+    }
+    o.scale = a.Number("scale", 1.0);
+    o.fragments = a.Fragments();
+    const Shape2d shape = ReadDxf(path, o, [&](const std::string& m) { Warn(n.place, m); });
+    if (shape.Empty()) return {};
+    return Geometry::Of(shape);
+  }
+  if (ext != ".stl" && ext != ".off" && ext != ".3mf") Fail(n.place, "unsupported: import of '" + ext + "' files (STL, OFF, 3MF and DXF are implemented)");
+  Mesh mesh = ReadMesh(path);
+  if (mesh.Empty()) return {};
+  return Geometry::Of(LeafOf(mesh));
+}
+
+// resize(newsize, auto): OpenSCAD's PolySet::resize: scale factor newsize / size per axis
+// where newsize > 0, else 1, or with auto that of the largest newsize's axis.
+Geometry Builder::Resize(const CsgNode& n) {
+  Arguments a = Args(n, {"newsize", "auto", "convexity"});
+  std::vector<double> size{0, 0, 0};
+  if (const CsgValue* v = a.Find("newsize")) size = a.Numbers(*v, "newsize", 3, true);
+  std::vector<bool> autosize{false, false, false};
+  if (const CsgValue* v = a.Find("auto")) {
+    if (v->kind == Kind::kVector) {
+      for (std::size_t i = 0; i < std::min<std::size_t>(3, v->items.size()); ++i) autosize[i] = a.Truth(v->items[i], "auto");
+    } else {
+      autosize.assign(3, a.Truth(*v, "auto"));
+    }
+  }
+  Geometry g = GroupOf(n);
+  if (g.dim == Geometry::Dim::kNone) return g;
+  const int dims = g.dim == Geometry::Dim::k3d ? 3 : 2;
+  BBox box;
+  if (dims == 3) {
+    if (g.open) return g;
+    box = Evaluate(g.tree).Bounds();
+  } else {
+    box = g.shape.Bounds();
+  }
+  if (box.Empty()) return g;
+  const Vec3 extent = box.max - box.min;
+  int largest = 0;
+  for (int i = 1; i < dims; ++i)
+    if (size[std::size_t(i)] > size[std::size_t(largest)]) largest = i;
+  Vec3 scale(1, 1, 1);
+  for (int i = 0; i < dims; ++i)
+    if (size[std::size_t(i)] > 0) scale[i] = size[std::size_t(i)] / extent[i];
+  Vec3 factor = scale;
+  for (int i = 0; i < dims; ++i)
+    if (autosize[std::size_t(i)] && !(size[std::size_t(i)] > 0)) factor[i] = scale[largest];
+  if (!factor.allFinite() || factor.prod() == 0.0) {
+    Warn(n.place, "resize() of an object without extent along a resized axis: object left as it is");
+    return g;
+  }
+  if (dims == 3) {
+    Geometry out = g;
+    out.tree = g.tree.Transformed(Transform::Scale(factor));
+    return out;
+  }
+  Affine2d t;
+  t.linear << factor.x(), 0, 0, factor.y();
+  return Geometry::Of(g.shape.Transformed(t));
+}
+
+Geometry Builder::Surface(const CsgNode& n) {
+  Arguments a = Args(n, {"file", "center", "invert", "convexity", "timestamp"}, {"file"});
+  const std::string name = a.String("file");
+  if (name.empty()) {
+    Warn(n.place, "surface() without a file: nothing made (as OpenSCAD)");
+    return {};
+  }
+  const HeightMap map = ReadHeightMap(PathOf(name), a.Bool("invert", false), [&](const std::string& m) { Warn(n.place, m); });
+  const Mesh mesh = SurfaceMesh(map, a.Bool("center", false));
+  if (mesh.Empty()) return {};
+  return Geometry::Of(LeafOf(mesh));
+}
+
+Geometry Builder::ProjectionNode(const CsgNode& n) {
+  Arguments a = Args(n, {"cut", "convexity"});
+  const bool cut = a.Bool("cut", false);
+  std::vector<Geometry> parts;
+  for (Geometry& g : Children(n.children)) {
+    if (g.dim == Geometry::Dim::k2d) {
+      Warn(g.place, "ignoring 2D object in the 3D operation projection()");
+      continue;
+    }
+    parts.push_back(std::move(g));
+  }
+  const Geometry g = Combine(std::move(parts), "projection()");
+  if (g.dim != Geometry::Dim::k3d || g.open) return {};
+  const Shape2d s = Projection(Evaluate(g.tree), cut);
+  if (s.Empty()) return {};
+  return Geometry::Of(s);
+}
+
+}  // namespace gestalt::internal
