@@ -1,9 +1,11 @@
-// CSG benchmark: the cases, time and triangles out, optionally side by side with
-// OpenSCAD 2021.01 on the same parts (its CGAL Nef backend; wall time of `openscad -o x.stl`).
-// Run: build/bench/bench_csg [--openscad] [--level4] [--1000] [--only SUBSTRING] [--repeat N]
+// CSG benchmark: the cases through both boolean engines in one run (fast, exact, their
+// ratio, triangles, the fast result's volume against the exact one's), optionally side by side
+// with OpenSCAD 2021.01 on the same parts (its CGAL Nef backend; wall time of `openscad -o x.stl`).
+// Run: build/bench/bench_csg [--engine fast|exact|both] [--openscad] [--level4] [--1000]
+//        [--10000] [--only SUBSTRING] [--repeat N]
 // (--only: the cases whose name contains SUBSTRING; --repeat: best of N runs of each case,
 // for noisy machines; --in-process: no child process per case, for callgrind; peak memory is
-// then that of the whole run)
+// then that of the whole run; --10000: the union of 10,000 cubes)
 // Times are for the booleans and the exit to a double Mesh (Solid::ToMesh: rounding, checked
 // and repaired to a valid solid); the operands are made and checked as Solids beforehand.
 #include <fcntl.h>
@@ -83,32 +85,45 @@ struct Row {
   double cpu = 0;  // CPU seconds of the best run (all threads): steadier than wall time under load
   std::size_t triangles = 0;
   bool valid = false;
+  double volume = 0;
   double peakMb = 0;
   double openscad = 0;  // 0: not run; negative: failed or timed out after -openscad s
   double openscadPeakMb = 0;
 };
 
-void Print(const Row& r) {
+void Print(const Row& fast, const Row& exact, bool haveFast, bool haveExact) {
+  const Row& r = haveFast ? fast : exact;
   char os[96] = "-";
   if (r.openscad > 0)
-    std::snprintf(os, sizeof os, "%9.2f s  %7.0f MB  %7.0fx", r.openscad, r.openscadPeakMb, r.openscad / r.seconds);
+    std::snprintf(os, sizeof os, "%8.2f s %6.0f MB %6.0fx", r.openscad, r.openscadPeakMb, r.openscad / r.seconds);
   if (r.openscad < 0) std::snprintf(os, sizeof os, "  > %.0f s (timeout), > %.0fx", -r.openscad, -r.openscad / r.seconds);
-  std::printf("| %-34s | %9.3f s | %7.3f s | %9zu | %8.0f | %-5s | %s\n", r.name.c_str(), r.seconds, r.cpu, r.triangles,
-              r.peakMb, r.valid ? "yes" : "NO", os);
+  char f[80] = "-", e[80] = "-", ratio[48] = "-", dv[48] = "-";
+  if (haveFast)
+    std::snprintf(f, sizeof f, "%8.3f s %7.3f s %8zu %5.0f MB %-3s", fast.seconds, fast.cpu, fast.triangles, fast.peakMb,
+                  fast.valid ? "yes" : "NO");
+  if (haveExact)
+    std::snprintf(e, sizeof e, "%8.3f s %7.3f s %8zu %5.0f MB %-3s", exact.seconds, exact.cpu, exact.triangles, exact.peakMb,
+                  exact.valid ? "yes" : "NO");
+  if (haveFast && haveExact) {
+    std::snprintf(ratio, sizeof ratio, "%6.1fx", exact.seconds / fast.seconds);
+    std::snprintf(dv, sizeof dv, "%9.1e", exact.volume != 0 ? std::abs(fast.volume - exact.volume) / std::abs(exact.volume)
+                                                           : std::abs(fast.volume));
+  }
+  std::printf("| %-34s | %s | %s | %s | %s | %s\n", r.name.c_str(), f, e, ratio, dv, os);
   std::fflush(stdout);
 }
 
 int gRepeat = 1;
 
 // `make` builds the tree (cheap); a fresh one for each run, as Evaluate memoizes in the nodes.
-Row Measure(const std::string& name, const std::function<CsgTree()>& make) {
+Row Measure(const std::string& name, const std::function<CsgTree()>& make, BooleanEngine engine) {
   Row r{name};
   Solid s;
   for (int i = 0; i < gRepeat; ++i) {
     const CsgTree t = make();
     const double cpu0 = CpuSeconds();
     const double sec = Seconds([&] {
-      s = t.Evaluate();
+      s = t.Evaluate({.engine = engine});
       (void)s.ToMesh();
     });
     const double cpu = CpuSeconds() - cpu0;
@@ -117,23 +132,24 @@ Row Measure(const std::string& name, const std::function<CsgTree()>& make) {
   }
   r.triangles = s.TriangleCount();
   r.valid = Validate(s.ToMesh()).ValidSolid();
+  r.volume = s.Volume();
   return r;
 }
 
 // Measure in a child process, so that the peak resident set is this case's alone.
-Row MeasureInChild(const std::string& name, const std::function<CsgTree()>& make) {
+Row MeasureInChild(const std::string& name, const std::function<CsgTree()>& make, BooleanEngine engine) {
   int fd[2];
-  if (pipe(fd) != 0) return Measure(name, make);
+  if (pipe(fd) != 0) return Measure(name, make, engine);
   const pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);
-    const Row r = Measure(name, make);
-    const double out[4] = {r.seconds, double(r.triangles), r.valid ? 1.0 : 0.0, r.cpu};
+    const Row r = Measure(name, make, engine);
+    const double out[5] = {r.seconds, double(r.triangles), r.valid ? 1.0 : 0.0, r.cpu, r.volume};
     const ssize_t n = write(fd[1], out, sizeof out);
     _exit(n == ssize_t(sizeof out) ? 0 : 1);
   }
   close(fd[1]);
-  double in[4] = {0, 0, 0, 0};
+  double in[5] = {0, 0, 0, 0, 0};
   const ssize_t n = read(fd[0], in, sizeof in);
   close(fd[0]);
   int status = 0;
@@ -145,6 +161,7 @@ Row MeasureInChild(const std::string& name, const std::function<CsgTree()>& make
     r.triangles = std::size_t(in[1]);
     r.valid = in[2] != 0;
     r.cpu = in[3];
+    r.volume = in[4];
   }
   r.peakMb = usage.ru_maxrss / 1024.0;
   return r;
@@ -204,8 +221,24 @@ struct Case {
   std::string scad;  // empty: not run with OpenSCAD (it would not finish in the time limit)
 };
 
-std::vector<Case> Cases(bool level4, bool thousand) {
+std::vector<Case> Cases(bool level4, bool thousand, bool tenThousand) {
   std::vector<Case> cases;
+  {
+    // A - A with A = cube(10) + sphere(6.5), $fn = 32, the two A's built apart (regularized: empty).
+    const Solid cube(Box(Vec3::Constant(10.0)));
+    const Solid sphere(OpenScadSphere(6.5, {.fn = 32}));
+    cases.push_back({"A - A, A = cube(10) + sphere(6.5)",
+                     [=] {
+                       const CsgTree a = CsgTree::Union({CsgTree::Leaf(cube), CsgTree::Leaf(sphere)});
+                       const CsgTree b = CsgTree::Union({CsgTree::Leaf(Solid(Box(Vec3::Constant(10.0)))),
+                                                         CsgTree::Leaf(Solid(OpenScadSphere(6.5, {.fn = 32})))});
+                       return CsgTree::Difference(a, {b});
+                     },
+                     "$fn=32;\ndifference(){union(){cube(10);sphere(6.5);}union(){cube(10);sphere(6.5);}}\n"});
+    cases.push_back({"cube(10) - cube(10) moved by 1e-9",
+                     [=] { return CsgTree::Difference(CsgTree::Leaf(cube), {CsgTree::Leaf(cube, Transform::Translate(Vec3::Constant(1e-9)))}); },
+                     "difference(){cube(10);translate([1e-9,1e-9,1e-9])cube(10);}\n"});
+  }
   for (int fn : {32, 64, 128}) {
     const Solid sphere(OpenScadSphere(1.0, {.fn = double(fn)}));
     const Solid cyl(OpenScadCylinder(3.0, 0.5, 0.5, true, {.fn = double(fn)}));
@@ -255,6 +288,44 @@ std::vector<Case> Cases(bool level4, bool thousand) {
                      "cube([1.5,0.8,2]);}cylinder(h=6,r=2,center=true,$fn=32);for(i=[0:5])rotate([0,0,60*i])translate([6,0,0])"
                      "cylinder(h=6,r=1,center=true,$fn=32);}\n"});
   }
+  {
+    // A chain of 300 random boolean steps on boxes and spheres (fixed seed): each step unites,
+    // subtracts or intersects a random operand near the part.
+    const Solid sphere(OpenScadSphere(1.0, {.fn = 24}));
+    const Solid box(Box(Vec3::Constant(1.0), true));
+    cases.push_back({"chain of 300 random steps",
+                     [=] {
+                       std::uint64_t state = 12345;
+                       auto next = [&state] {
+                         state = state * 6364136223846793005ull + 1442695040888963407ull;
+                         return double(state >> 11) / double(1ull << 53);
+                       };
+                       CsgTree part = CsgTree::Leaf(Solid(Box(Vec3::Constant(4.0), true)));
+                       for (int i = 0; i < 300; ++i) {
+                         const Vec3 at(4 * next() - 2, 4 * next() - 2, 4 * next() - 2);
+                         const double size = 0.3 + 0.7 * next();
+                         const Transform t = Transform::Translate(at) * Transform::RotateDegrees(360 * next(), Vec3(next(), next(), next() + 0.1)) *
+                                             Transform::Scale(Vec3::Constant(size));
+                         const CsgTree op = CsgTree::Leaf(next() < 0.5 ? sphere : box, t);
+                         const double k = next();
+                         part = k < 0.5 ? CsgTree::Union({part, op}) : k < 0.9 ? CsgTree::Difference(part, {op}) : CsgTree::Union({part, op});
+                       }
+                       return part;
+                     },
+                     ""});
+  }
+  if (tenThousand) {
+    const Solid cube(Box(Vec3::Constant(1.0)));
+    cases.push_back({"union of 10,000 cubes",
+                     [=] {
+                       std::vector<CsgTree> leaves;
+                       for (int i = 0; i < 100; ++i)
+                         for (int j = 0; j < 100; ++j)
+                           leaves.push_back(CsgTree::Leaf(cube, Transform::Translate({0.75 * i, 0.75 * j, 0.1 * ((i * 7 + j * 3) % 5)})));
+                       return CsgTree::Union(leaves);
+                     },
+                     "for(i=[0:99],j=[0:99]) translate([0.75*i,0.75*j,0.1*((i*7+j*3)%5)]) cube(1);\n"});
+  }
   for (int level = 3; level <= (level4 ? 4 : 3); ++level)
     cases.push_back({"Menger sponge, level " + std::to_string(level), [=] { return Sponge(level); },
                      "difference(){cube(" + std::to_string(int(std::pow(3, level))) + ");" + SpongeScadBars(level) + "}\n"});
@@ -264,7 +335,8 @@ std::vector<Case> Cases(bool level4, bool thousand) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool withOpenScad = false, level4 = false, thousand = false;
+  bool withOpenScad = false, level4 = false, thousand = false, tenThousand = false;
+  bool runFast = true, runExact = true;
   std::string only;
   int openscadTimeout = 120;
   bool inProcess = false;
@@ -272,23 +344,33 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--openscad")) withOpenScad = true;
     if (!std::strcmp(argv[i], "--level4")) level4 = true;
     if (!std::strcmp(argv[i], "--1000")) thousand = true;
+    if (!std::strcmp(argv[i], "--10000")) tenThousand = true;
+    if (!std::strcmp(argv[i], "--engine") && i + 1 < argc) {
+      const std::string e = argv[++i];
+      runFast = e != "exact";
+      runExact = e != "fast";
+    }
     if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     if (!std::strcmp(argv[i], "--in-process")) inProcess = true;
     if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) gRepeat = std::max(1, std::atoi(argv[++i]));
     if (!std::strcmp(argv[i], "--openscad-timeout") && i + 1 < argc) openscadTimeout = std::atoi(argv[++i]);
   }
-  std::printf("| %-34s | %11s | %9s | %9s | %8s | %-5s | %s\n", "case", "gestalt", "CPU", "triangles", "peak MB", "valid",
-              "openscad 2021.01: time, peak MB, ratio");
-  std::printf("|%s|%s|%s|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(13, '-').c_str(), std::string(11, '-').c_str(),
-              std::string(11, '-').c_str(), std::string(10, '-').c_str(), std::string(7, '-').c_str(), std::string(38, '-').c_str());
-  for (const Case& c : Cases(level4, thousand)) {
+  std::printf("| %-34s | %-40s | %-40s | %-7s | %-9s | %s\n", "case", "fast: wall, CPU, triangles, peak, valid",
+              "exact: wall, CPU, triangles, peak, valid", "speedup", "vol diff", "openscad 2021.01: time, peak, ratio");
+  std::printf("|%s|%s|%s|%s|%s|%s\n", std::string(36, '-').c_str(), std::string(42, '-').c_str(), std::string(42, '-').c_str(),
+              std::string(9, '-').c_str(), std::string(11, '-').c_str(), std::string(38, '-').c_str());
+  for (const Case& c : Cases(level4, thousand, tenThousand)) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
-    Row r = inProcess ? Measure(c.name, c.make) : MeasureInChild(c.name, c.make);
+    auto run = [&](BooleanEngine e) { return inProcess ? Measure(c.name, c.make, e) : MeasureInChild(c.name, c.make, e); };
+    Row fast, exact;
+    if (runFast) fast = run(BooleanEngine::kFast);
+    if (runExact) exact = run(BooleanEngine::kExact);
+    Row& r = runFast ? fast : exact;
     if (withOpenScad && !c.scad.empty()) {
       const std::string key = std::to_string(std::hash<std::string>{}(c.name));
       r.openscad = OpenScadSeconds(key, c.scad, openscadTimeout, r.openscadPeakMb);
     }
-    Print(r);
+    Print(fast, exact, runFast, runExact);
   }
   return 0;
 }

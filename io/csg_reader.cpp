@@ -454,7 +454,7 @@ Solid EvaluateCsgDesign(const CsgDesign& design, const std::string& name, const 
                               "or rotate_extrude");
   }
   if (design.dimension == CsgDesign::Dimension::kEmpty) return {};
-  return design.tree.Evaluate({.cache = options.cache});
+  return design.tree.Evaluate({.cache = options.cache, .engine = options.engine});
 }
 
 Solid ReadCsgSolid(const std::string& path, const CsgReadOptions& options) {

@@ -48,6 +48,7 @@ struct CsgReadOptions {
   bool nonFiniteAsUndef = true;
   // Receives each warning ("file:line:column: warning: ..."); null: printed to stderr.
   std::function<void(const std::string&)> warn = {};
+  BooleanEngine engine = BooleanEngine::kExact;  // which engine evaluates the booleans
 };
 
 // What a .csg file describes. OpenSCAD renders one dimension, the first top-level object's:

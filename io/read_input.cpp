@@ -28,8 +28,10 @@ bool IsCsgPath(const std::string& path) { return LowerExtension(path) == ".csg";
 Mesh ReadAnyMesh(const std::string& path, const InputOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw FileError("read", path, EISDIR);
-  if (IsCsgPath(path)) return ReadCsgMesh(path, {.tolerance = options.tolerance});
-  if (IsScadPath(path)) return ReadScadSolid(path, {.defines = options.defines}, {.tolerance = options.tolerance}).ToMesh();
+  const BooleanEngine engine = options.fast ? BooleanEngine::kFast : BooleanEngine::kExact;
+  if (IsCsgPath(path)) return ReadCsgMesh(path, {.tolerance = options.tolerance, .engine = engine});
+  if (IsScadPath(path))
+    return ReadScadSolid(path, {.defines = options.defines}, {.tolerance = options.tolerance, .engine = engine}).ToMesh();
   // .bpt Bézier patches: tessellated crack-free to the chordal tolerance (1e-3 by default).
   if (LowerExtension(path) == ".bpt") {
     return ReadBptAsMesh(path, Tolerance::Chordal(options.tolerance > 0.0 ? options.tolerance : 1e-3));

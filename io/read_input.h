@@ -12,6 +12,7 @@ namespace gestalt {
 struct InputOptions {
   double tolerance = 0.0;  // .csg: > 0 uses gestalt's tessellation (CsgReadOptions); .bpt: chordal (default 1e-3)
   std::map<std::string, std::string> defines;  // .scad: OpenSCAD's -D name=value
+  bool fast = false;       // .csg: booleans on the fast engine (CsgReadOptions::engine)
 };
 
 // True when the path names a .csg file (case-insensitive extension).

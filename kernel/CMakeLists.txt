@@ -39,14 +39,20 @@ add_library(gestalt_kernel STATIC
   mesh/internal/topology.cpp
   mesh/internal/rounding_repair.cpp
   mesh/snap.cpp
+  csg/boolean_dispatch.cpp
+  csg/canonical_order.cpp
   csg/csg_tree.cpp
+  csg/fast/box_tree.cpp
   csg/fast/ear_clip.cpp
+  csg/fast/fast_boolean.cpp
+  csg/fast/fast_repair.cpp
   csg/fast/hole_bridge.cpp
   csg/fast/loop_normalize.cpp
   csg/fast/node_grid.cpp
   csg/fast/orient2d.cpp
   csg/fast/polygon_triangulation.cpp
   csg/fast/coplanar_simplify.cpp
+  csg/fast/predicates.cpp
   shape2d/shape2d.cpp
   shape2d/extrude.cpp
   shape2d/projection.cpp
@@ -89,7 +95,7 @@ target_compile_features(gestalt_kernel PUBLIC cxx_std_20)
 target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp and internal/subdivision_*.cpp only
 target_link_libraries(gestalt_kernel
   PUBLIC Eigen3::Eigen
-  PRIVATE TBB::tbb Polyclipping::polyclipping Gmp::gmpxx)  # GMP: csg/fast/orient2d.cpp's rare exact path
+  PRIVATE TBB::tbb Polyclipping::polyclipping Gmp::gmpxx)  # GMP: the rare exact paths of csg/fast/orient2d.cpp and predicates.cpp
 
 # The translation units that include CGAL (50-80 s each to compile here) are an OBJECT library
 # of their own, so nothing else pays for CGAL's headers or its -frounding-math. Their objects

@@ -43,9 +43,16 @@ OpenScadFragments Fragments(double fn, double fa, double fs) { return {fn, fa, f
 
 }  // namespace
 
+BooleanEngine EngineArg(const std::string& engine) {
+  if (engine == "fast") return BooleanEngine::kFast;
+  if (engine == "exact") return BooleanEngine::kExact;
+  throw InvalidInput("engine: expected 'fast' or 'exact', got '" + engine + "'");
+}
+
 void BindCsg(py::module_& m) {
   py::class_<Solid>(m, "Solid",
-      "A closed, outward-oriented, 2-manifold solid with exact coordinates (kernel/csg/solid.h).\n"
+      "A closed, outward-oriented, 2-manifold solid (kernel/csg/solid.h). Booleans run on the exact\n"
+      "engine (CGAL) unless engine='fast' (doubles, robust by construction, kernel/csg/fast).\n"
       "Solid(mesh) checks the mesh and raises GeometryError naming the first problem. Immutable;\n"
       "a + b is the union, a - b the difference, a & b the intersection (regularized).")
       .def(py::init<>(), "The empty solid.")
@@ -59,11 +66,21 @@ void BindCsg(py::module_& m) {
       .def("__add__", [](const Solid& a, const Solid& b) { return Union(a, b); })
       .def("__sub__", [](const Solid& a, const Solid& b) { return Difference(a, b); })
       .def("__and__", [](const Solid& a, const Solid& b) { return Intersection(a, b); })
+      .def("union", [](const Solid& a, const Solid& b, const std::string& engine) { return Union(a, b, {EngineArg(engine)}); },
+           py::arg("other"), py::arg("engine") = "exact", "The union; engine 'exact' (default, CGAL) or 'fast' (doubles).")
+      .def("difference", [](const Solid& a, const Solid& b, const std::string& engine) { return Difference(a, b, {EngineArg(engine)}); },
+           py::arg("other"), py::arg("engine") = "exact", "The difference; engine 'exact' (default) or 'fast'.")
+      .def("intersection", [](const Solid& a, const Solid& b, const std::string& engine) { return Intersection(a, b, {EngineArg(engine)}); },
+           py::arg("other"), py::arg("engine") = "exact", "The intersection; engine 'exact' (default) or 'fast'.")
       .def("__repr__", [](const Solid& s) {
         return "Solid(triangles=" + std::to_string(s.TriangleCount()) + ", volume=" + Repr(s.Volume()) + ")";
       });
-  m.def("union_all", [](std::vector<Solid> solids) { return UnionAll(std::move(solids)); }, py::arg("solids"),
+  m.def("union_all", [](std::vector<Solid> solids, const std::string& engine) {
+        return UnionAll(std::move(solids), {.engine = EngineArg(engine)});
+      }, py::arg("solids"), py::arg("engine") = "exact",
         "The union of many solids, reduced as a balanced tree in parallel (the same order as C++'s UnionAll).");
+  m.def("fast_engine_fallbacks", &FastEngineFallbacks,
+        "How many fast booleans so far handed their operation to the exact engine (process-wide).");
   m.def("hull", [](const std::vector<Solid>& solids) {
         std::vector<Vec3> pts;
         for (const Solid& s : solids) pts.insert(pts.end(), s.ToMesh().positions.begin(), s.ToMesh().positions.end());
@@ -85,8 +102,9 @@ void BindCsg(py::module_& m) {
       .def_static("intersection", &CsgTree::Intersection, py::arg("operands"))
       .def_static("difference", &CsgTree::Difference, py::arg("base"), py::arg("subtracted"))
       .def("transformed", &CsgTree::Transformed, py::arg("transform"))
-      .def("evaluate", [](const CsgTree& t, bool parallel) { return t.Evaluate({.parallel = parallel}); },
-           py::arg("parallel") = true, "The Solid (memoized).")
+      .def("evaluate", [](const CsgTree& t, bool parallel, const std::string& engine) {
+             return t.Evaluate({.parallel = parallel, .engine = EngineArg(engine)});
+           }, py::arg("parallel") = true, py::arg("engine") = "exact", "The Solid (memoized); engine 'exact' (default) or 'fast'.")
       .def_property_readonly("planned_operations", &CsgTree::PlannedOperations, "Booleans an evaluation would run at most (before culling).")
       .def("__add__", [](const CsgTree& a, const CsgTree& b) { return a + b; })
       .def("__sub__", [](const CsgTree& a, const CsgTree& b) { return a - b; })
@@ -147,10 +165,11 @@ void BindCsg(py::module_& m) {
         return RotateExtrude(s, {.angle = angle, .fragments = Fragments(fn, fa, fs)});
       }, py::arg("shape"), py::arg("angle") = 360.0, py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0,
       "OpenSCAD 2021.01's rotate_extrude (x >= 0 or x <= 0 only); a Solid.");
-  m.def("read_csg", [](const std::filesystem::path& path, std::optional<double> tolerance) {
-        return ReadCsgSolid(path.string(), {.tolerance = tolerance.value_or(0.0)});
-      }, py::arg("path"), py::arg("tolerance") = py::none(),
-      "Reads an OpenSCAD .csg file into a Solid: OpenSCAD's tessellation, or ours within `tolerance`.\n"
+  m.def("read_csg", [](const std::filesystem::path& path, std::optional<double> tolerance, const std::string& engine) {
+        return ReadCsgSolid(path.string(), {.tolerance = tolerance.value_or(0.0), .engine = EngineArg(engine)});
+      }, py::arg("path"), py::arg("tolerance") = py::none(), py::arg("engine") = "exact",
+      "Reads an OpenSCAD .csg file into a Solid: OpenSCAD's tessellation, or ours within `tolerance`;\n"
+      "booleans on the exact engine, or engine='fast'.\n"
       "A 2D design raises InvalidInput; a bad file ParseError with file, line and column.");
   m.def("read_scad", [](const std::filesystem::path& path, const std::map<std::string, std::string>& defines, std::optional<double> tolerance) {
         return ReadScadSolid(path.string(), {.defines = defines}, {.tolerance = tolerance.value_or(0.0)});

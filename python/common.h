@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kernel/core/vec.h"
+#include "kernel/csg/solid.h"
 #include "kernel/mesh/mesh.h"
 
 namespace gestalt::python {
@@ -52,6 +53,9 @@ double RadiusOrDiameter(std::optional<double> r, std::optional<double> d, const 
 // `mesh` after mesh.CheckIndices(where): every binding that passes a Mesh from Python to C++
 // checks it first, so an index written through a numpy view cannot crash the kernel.
 const Mesh& Checked(const Mesh& mesh, const char* where);
+
+// "fast" or "exact" (InvalidInput otherwise): the `engine` argument of the CSG bindings.
+BooleanEngine EngineArg(const std::string& engine);
 
 // Binders, one per area (bind_*.cpp); called in this order from module.cpp.
 void BindErrors(py::module_& m);

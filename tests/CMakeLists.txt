@@ -193,8 +193,10 @@ gestalt_gtest(test_csg
   hard/csg_bad_input_test.cpp
   hard/csg_rounding_test.cpp
 )
-# The fast boolean engine's parts (kernel/csg/fast), apart from test_csg's CGAL-heavy cases.
-gestalt_gtest(test_csg_fast csg/polygon_triangulation_test.cpp csg/polygon_triangulation_fuzz_test.cpp csg/coplanar_simplify_test.cpp)
+# The fast boolean engine (kernel/csg/fast), apart from test_csg's CGAL-heavy cases.
+gestalt_gtest(test_csg_fast csg/polygon_triangulation_test.cpp csg/polygon_triangulation_fuzz_test.cpp csg/coplanar_simplify_test.cpp
+              csg/fast_boolean_test.cpp)
+target_link_libraries(test_csg_fast PRIVATE Gmp::gmpxx)  # fast_boolean_test: rational reference
 gestalt_gtest(test_render_scene
   render/scene_view_test.cpp
   render/wheel_lines_test.cpp

@@ -51,6 +51,7 @@ int ParseBits(const std::string& flag, const std::string& text) {
 
 InputOptions InputFrom(const Parsed& p) {
   InputOptions input;
+  input.fast = p.Has("--fast");
   for (const auto& [flag, value] : p.flags) {
     if (flag != "-D") continue;
     const std::size_t eq = value.find('=');
@@ -114,7 +115,7 @@ bool WantsHelp(const Args& args, const char* text) {
 }
 
 int Info(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt info FILE [--json]\n"
+  if (WantsHelp(args, "usage: gestalt info FILE [--json] [--fast]\n"
                       "Prints vertex and triangle counts, bounding box, area, volume, whether the mesh is closed\n"
                       "and 2-manifold (if not, why: open edges and the loops they form, edges used three or more\n"
                       "times, vertices where sheets touch), and its genus. --json prints one JSON object with the\n"
@@ -122,7 +123,7 @@ int Info(const Args& args) {
                       "2-manifold), components, euler, open_edges, boundary_loops, non_manifold_edges,\n"
                       "non_manifold_vertices.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--json"}, {"-D"});
+  const Parsed p = Parse(args, {"--json", "--fast"}, {"-D"});
   ExpectPositional(p, 1, "one mesh file");
   const MeshInfo info = ComputeInfo(ReadAnyMesh(p.positional[0], InputFrom(p)));
   if (p.Has("--json")) {
@@ -134,15 +135,16 @@ int Info(const Args& args) {
 }
 
 int Convert(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T] [--draco-bits B]\n"
+  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T] [--draco-bits B] [--fast]\n"
                       "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off .3mf .gltf .glb .drc;\n"
                       "IN may also be an OpenSCAD .csg file, evaluated with OpenSCAD's $fn/$fa/$fs tessellation, or\n"
                       "with gestalt's own within chordal tolerance T when --tolerance is given, or a .scad model, exported\n"
-                      "to .csg by the installed openscad (cached; -D name=value passed to it, repeatable)).\n"
+                      "to .csg by the installed openscad (cached; -D name=value passed to it, repeatable)); the\n"
+                      "booleans run on the exact engine (CGAL), or on the fast one (doubles, kernel/csg/fast) with --fast.\n"
                       "STL and PLY are written binary unless --ascii is given. Draco quantizes positions to B bits\n"
                       "(default 14; 0 keeps float32 exactly): within half of (largest bounding-box side) / (2^B - 1).\n"))
     return 0;
-  const Parsed p = Parse(args, {"--ascii"}, {"--tolerance", "--draco-bits", "-D"});
+  const Parsed p = Parse(args, {"--ascii", "--fast"}, {"--tolerance", "--draco-bits", "-D"});
   ExpectPositional(p, 2, "an input and an output file");
   MeshFormatFromPath(p.positional[1]);  // refuse an unknown output format before reading
   InputOptions input = InputFrom(p);
@@ -169,12 +171,12 @@ int Convert(const Args& args) {
 }
 
 int Check(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt check FILE\n"
+  if (WantsHelp(args, "usage: gestalt check FILE [--fast]\n"
                       "Exits 0 only when FILE is a valid closed, outward-oriented 2-manifold without degenerate,\n"
                       "duplicate or self-intersecting triangles. Otherwise lists each problem (with indices and\n"
                       "coordinates) and exits 1.\n"))
     return 0;
-  const Parsed p = Parse(args, {}, {"-D"});
+  const Parsed p = Parse(args, {"--fast"}, {"-D"});
   ExpectPositional(p, 1, "one mesh file");
   const Mesh mesh = ReadAnyMesh(p.positional[0], InputFrom(p));
   const ValidationReport r = Validate(mesh);
@@ -226,7 +228,7 @@ std::string G(double v) {
 }  // namespace
 
 int Compare(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt compare A B [--json] [--rel-error E] [--max-hausdorff D] [--max-volume-diff R]\n"
+  if (WantsHelp(args, "usage: gestalt compare A B [--json] [--rel-error E] [--max-hausdorff D] [--max-volume-diff R] [--fast]\n"
                       "Volumes and areas of A and B with their relative differences, and the symmetric Hausdorff\n"
                       "distance, absolute and relative to the bbox diagonal of both, with its proven error bound:\n"
                       "by default at most 1% of the distance or 1e-9 of the diagonal, whichever is reached first;\n"
@@ -237,7 +239,7 @@ int Compare(const Args& args) {
                       "--json keys: volume_a, volume_b, rel_volume_diff, area_a, area_b, rel_area_diff, hausdorff,\n"
                       "hausdorff_bound, hausdorff_rel, diagonal.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--json"}, {"--rel-error", "--max-hausdorff", "--max-volume-diff", "-D"});
+  const Parsed p = Parse(args, {"--json", "--fast"}, {"--rel-error", "--max-hausdorff", "--max-volume-diff", "-D"});
   ExpectPositional(p, 2, "two mesh files");
   HausdorffOptions options;
   options.relativeError = 1e-9;

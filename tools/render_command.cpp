@@ -13,7 +13,7 @@ namespace gestalt::tools {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: gestalt render IN... -o OUT.svg|OUT.png [--view V] [--style S] [--size WxH] [--perspective] [options]\n"
+    "usage: gestalt render IN... -o OUT.svg|OUT.png [--view V] [--style S] [--size WxH] [--perspective] [--fast] [options]\n"
     "Draws the meshes IN (each one object: their intersection lines are drawn too).\n"
     "  --view V      iso (default), front, back, top, bottom, right, left, or x,y,z: the direction\n"
     "                from the model toward the eye (z up; front looks along +y)\n"
@@ -60,7 +60,7 @@ void ParseSize(const std::string& text, int& width, int& height) {
 
 int Render(const Args& args) {
   if (WantsHelp(args, kHelp)) return 0;
-  const Parsed p = Parse(args, {"--perspective", "--depth-cue"},
+  const Parsed p = Parse(args, {"--perspective", "--depth-cue", "--fast"},
                          {"-o", "--view", "--style", "--size", "--color", "--transparency", "--line-width", "--line-color", "--shading",
                           "--light", "--ambient", "--material", "--shadows", "-D"});
   if (p.positional.empty()) throw UsageError("expected at least one mesh file");

@@ -55,7 +55,7 @@ class Builder {
   void Warn(const CsgPlace& at, const std::string& message) const;
   std::string Where(const CsgNode& n) const;
   bool Tolerant() const { return options_.tolerance > 0.0; }
-  Solid Evaluate(const CsgTree& t) const { return t.Evaluate({.cache = options_.cache}); }
+  Solid Evaluate(const CsgTree& t) const { return t.Evaluate({.cache = options_.cache, .engine = options_.engine}); }
   Arguments Args(const CsgNode& n, std::initializer_list<const char*> known, std::initializer_list<const char*> positional = {}) const;
   // Children by OpenSCAD's rules (dimension of the first, polyhedra left out of booleans).
   std::vector<Geometry> Children(const std::vector<CsgNode>& nodes);

@@ -11,7 +11,8 @@
 //
 // Face provenance rides on a face property through a corefinement visitor: a split face's
 // pieces inherit its id, and faces copied from the second operand keep theirs.
-// Bounding boxes are checked first: disjoint operands need no corefinement at all.
+// The trivial cases (empty or disjoint operands, a solid with itself) are decided before
+// (boolean_dispatch.cpp).
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 
 #include "kernel/core/error.h"
 #include "kernel/csg/internal/exact_arrays.h"
+#include "kernel/csg/internal/exact_boolean.h"
 #include "kernel/csg/internal/exact_mesh.h"
 #include "kernel/csg/internal/touching.h"
 #include "kernel/csg/solid.h"
@@ -158,29 +160,9 @@ Solid Corefine(Op op, const Solid& a, const Solid& b) {
 }
 
 }  // namespace
+
+// The operands overlap and neither is empty (boolean_dispatch.cpp decided the trivial cases).
+Solid ExactBoolean(BooleanOp op, const Solid& a, const Solid& b) { return Corefine(op, a, b); }
+
 }  // namespace internal
-
-Solid Union(const Solid& a, const Solid& b) {
-  if (a.Empty()) return b;
-  if (b.Empty()) return a;
-  if (a.Exact() == b.Exact()) return a;
-  if (!a.Bounds().Overlaps(b.Bounds())) {
-    const std::array<Solid, 2> both = {a, b};
-    return JoinDisjoint(both);
-  }
-  return internal::Corefine(internal::Op::kUnion, a, b);
-}
-
-Solid Intersection(const Solid& a, const Solid& b) {
-  if (a.Empty() || b.Empty() || !a.Bounds().Overlaps(b.Bounds())) return {};
-  if (a.Exact() == b.Exact()) return a;
-  return internal::Corefine(internal::Op::kIntersection, a, b);
-}
-
-Solid Difference(const Solid& a, const Solid& b) {
-  if (a.Empty() || b.Empty() || !a.Bounds().Overlaps(b.Bounds())) return a;
-  if (a.Exact() == b.Exact()) return {};
-  return internal::Corefine(internal::Op::kDifference, a, b);
-}
-
 }  // namespace gestalt

@@ -31,8 +31,8 @@ struct CsgTree::Node {
   BBox bounds;
   std::size_t planned = 0;
   mutable std::mutex memoMutex;
-  mutable bool evaluated = false;
-  mutable Solid memo;
+  mutable bool evaluated[2] = {false, false};  // per BooleanEngine
+  mutable Solid memo[2];
 };
 
 namespace {
@@ -89,23 +89,22 @@ std::uint32_t Spread(std::uint32_t x) {  // 10 bits -> every third bit
   return x;
 }
 
-Solid Reduce(std::vector<Solid>& s, std::size_t lo, std::size_t hi, bool parallel, ProgressCounter& progress) {
+Solid Reduce(std::vector<Solid>& s, std::size_t lo, std::size_t hi, const CsgEvaluateOptions& o, ProgressCounter& progress) {
   if (hi - lo == 1) return s[lo];
   const std::size_t mid = lo + (hi - lo) / 2;
   Solid left, right;
-  if (parallel && hi - lo > 2) {
-    tbb::parallel_invoke([&] { left = Reduce(s, lo, mid, parallel, progress); },
-                         [&] { right = Reduce(s, mid, hi, parallel, progress); });
+  if (o.parallel && hi - lo > 2) {
+    tbb::parallel_invoke([&] { left = Reduce(s, lo, mid, o, progress); }, [&] { right = Reduce(s, mid, hi, o, progress); });
   } else {
-    left = Reduce(s, lo, mid, parallel, progress);
-    right = Reduce(s, mid, hi, parallel, progress);
+    left = Reduce(s, lo, mid, o, progress);
+    right = Reduce(s, mid, hi, o, progress);
   }
-  Solid u = Union(left, right);
+  Solid u = Union(left, right, {o.engine});
   progress.Step();
   return u;
 }
 
-Solid UnionWith(std::vector<Solid> solids, bool parallel, ProgressCounter& progress) {
+Solid UnionWith(std::vector<Solid> solids, const CsgEvaluateOptions& o, ProgressCounter& progress) {
   const std::size_t n = solids.size();
   std::erase_if(solids, [](const Solid& s) { return s.Empty(); });
   if (solids.size() < n) progress.Step(std::min(n - 1, n - solids.size()));
@@ -122,7 +121,7 @@ Solid UnionWith(std::vector<Solid> solids, bool parallel, ProgressCounter& progr
   std::vector<Solid> sorted;
   sorted.reserve(solids.size());
   for (const auto& k : keys) sorted.push_back(solids[k.second]);
-  return Reduce(sorted, 0, sorted.size(), parallel, progress);
+  return Reduce(sorted, 0, sorted.size(), o, progress);
 }
 
 }  // namespace
@@ -264,23 +263,25 @@ class CsgEvaluator {
 
   Solid Evaluate(const CsgTree& tree) {
     const CsgTree::Node& n = *tree.node_;
+    const int engine = options_.engine == BooleanEngine::kExact ? 1 : 0;
     {
       std::lock_guard<std::mutex> lock(n.memoMutex);
-      if (n.evaluated) {
+      if (n.evaluated[engine]) {
         progress_.Step(n.planned);
-        return n.memo;
+        return n.memo[engine];
       }
     }
     Solid result;
-    if (options_.cache && options_.cache->Find(n.hash, result)) {
+    const std::uint64_t key = Mix(n.hash, 0xe9 + engine);
+    if (options_.cache && options_.cache->Find(key, result)) {
       progress_.Step(n.planned);
     } else {
       result = Compute(n);
-      if (options_.cache) options_.cache->Insert(n.hash, result);
+      if (options_.cache) options_.cache->Insert(key, result);
     }
     std::lock_guard<std::mutex> lock(n.memoMutex);
-    n.memo = result;
-    n.evaluated = true;
+    n.memo[engine] = result;
+    n.evaluated[engine] = true;
     return result;
   }
 
@@ -300,7 +301,7 @@ class CsgEvaluator {
       case CsgOp::kLeaf: return n.solid.Transformed(n.transform);
       case CsgOp::kUnion: {
         if (n.operands.empty()) return {};
-        return UnionWith(EvaluateAll(n.operands), options_.parallel, progress_);
+        return UnionWith(EvaluateAll(n.operands), options_, progress_);
       }
       case CsgOp::kIntersection: {
         // Disjoint boxes anywhere: empty, without evaluating anything.
@@ -314,7 +315,7 @@ class CsgEvaluator {
         });
         Solid r = s.front();
         for (std::size_t i = 1; i < s.size(); ++i) {
-          r = r.Empty() ? r : gestalt::Intersection(r, s[i]);
+          r = r.Empty() ? r : gestalt::Intersection(r, s[i], {options_.engine});
           progress_.Step();
         }
         return r;
@@ -335,9 +336,9 @@ class CsgEvaluator {
         // One union of the cutters (hits.size() - 1 planned steps), then one difference.
         const std::size_t n1 = hits.size();
         const std::size_t kept = cutters.size();
-        Solid cutter = UnionWith(std::move(cutters), options_.parallel, progress_);
+        Solid cutter = UnionWith(std::move(cutters), options_, progress_);
         if (kept < n1) progress_.Step(n1 - std::max<std::size_t>(kept, 1));
-        Solid r = gestalt::Difference(base, cutter);
+        Solid r = gestalt::Difference(base, cutter, {options_.engine});
         progress_.Step();
         return r;
       }
@@ -356,7 +357,7 @@ Solid CsgTree::Evaluate(const CsgEvaluateOptions& options) const {
 
 Solid UnionAll(std::vector<Solid> solids, const CsgEvaluateOptions& options) {
   ProgressCounter progress(options.progress, solids.empty() ? 0 : solids.size() - 1);
-  return UnionWith(std::move(solids), options.parallel, progress);
+  return UnionWith(std::move(solids), options, progress);
 }
 
 }  // namespace gestalt

@@ -43,6 +43,7 @@ struct CsgEvaluateOptions {
   CsgProgress progress = {};   // optional
   CsgCache* cache = nullptr;   // optional, shared across evaluations
   bool parallel = true;        // evaluate operands and balanced unions with TBB
+  BooleanEngine engine = BooleanEngine::kExact;  // which engine computes each operation
 };
 
 class CsgTree {
@@ -73,7 +74,8 @@ class CsgTree {
   // first: union operands that do not overlap are joined without a boolean, subtracted
   // operands that miss the base are dropped unevaluated, an intersection with disjoint boxes
   // is empty. Unions are reduced as a balanced tree over operands sorted along a Morton
-  // curve, in parallel. Throws what the booleans throw (GeometryError).
+  // curve, in parallel. Memoized per engine (the cache keys include the engine). Throws what
+  // the booleans throw (GeometryError).
   Solid Evaluate(const CsgEvaluateOptions& options = {}) const;
 
  private:

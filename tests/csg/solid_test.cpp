@@ -86,9 +86,10 @@ TEST(Solid, ATransformFollowedByItsInverseGivesTheExactOriginal) {
   // Given a sphere moved by (0.1, 0.2, 0.3) (sums that are not doubles: the moved solid holds
   // them as exact rationals) and then moved back, and the same with a rotation by 90 degrees
   // about z (matrix entries 0, 1, -1: exact inverses), then the result has exactly the
-  // original's coordinates: nothing was rounded on the way.
+  // original's coordinates: nothing was rounded on the way. (The exact representation: a
+  // solid on the fast engine maps its doubles, and rounds.)
   const Mesh sphere = Sphere(1.0, Tolerance::Chordal(1e-2)).mesh;
-  const Solid s(sphere);
+  const Solid s = Solid::FromExact(Solid(sphere).Exact());
   const Vec3 t(0.1, 0.2, 0.3);
   const Solid moved = s.Transformed(Transform::Translate(t));
   const Solid back = moved.Transformed(Transform::Translate(-t));
@@ -113,10 +114,11 @@ TEST(Solid, BooleansOfOverlappingCubes) {
   EXPECT_DOUBLE_EQ((a + b).Volume(), 1.5);
   EXPECT_DOUBLE_EQ((a & b).Volume(), 0.5);
   EXPECT_DOUBLE_EQ((a - b).Volume(), 0.5);
-  // Coplanar merge: each result is a box, 12 triangles.
-  EXPECT_EQ((a + b).TriangleCount(), 12u);
-  EXPECT_EQ((a & b).TriangleCount(), 12u);
-  EXPECT_EQ((a - b).TriangleCount(), 12u);
+  // The exact engine's coplanar merge: each result is a box, 12 triangles.
+  constexpr BooleanOptions kExact{BooleanEngine::kExact};
+  EXPECT_EQ(Union(a, b, kExact).TriangleCount(), 12u);
+  EXPECT_EQ(Intersection(a, b, kExact).TriangleCount(), 12u);
+  EXPECT_EQ(Difference(a, b, kExact).TriangleCount(), 12u);
   for (const Solid& s : {a + b, a & b, a - b}) EXPECT_TRUE(Validate(s.ToMesh()).ValidSolid());
 }
 

@@ -11,13 +11,12 @@
 
 #include <vector>
 
+#include "kernel/csg/internal/boolean_op.h"
 #include "kernel/csg/internal/exact_arrays.h"
 #include "kernel/csg/internal/exact_mesh.h"
 #include "kernel/csg/solid.h"
 
 namespace gestalt::internal {
-
-enum class BooleanOp { kUnion, kIntersection, kDifference };
 
 // The faces of the regularized result of `op` from two surfaces corefined with each other (no
 // face of one crosses the other's surface). Each face is classified exactly (Epeck) as

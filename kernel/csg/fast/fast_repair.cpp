@@ -1,0 +1,52 @@
+#include "kernel/csg/fast/fast_repair.h"
+
+#include <algorithm>
+#include <string>
+
+#include "kernel/core/error.h"
+#include "kernel/mesh/internal/rounding_repair.h"
+#include "kernel/csg/solid.h"
+#include "kernel/mesh/validate.h"
+
+namespace gestalt::internal {
+
+bool RepairFast(FastMesh& fast, std::string* why) {
+  Mesh& m = fast.mesh;
+  if (std::find(fast.constructed.begin(), fast.constructed.end(), 1) == fast.constructed.end()) return true;
+  double scale = 0.0;
+  for (const Vec3& p : m.positions) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  // The repair keeps face ids aligned with the triangles it keeps: carry the triangle's index
+  // there, then look its face id and plane class up.
+  const std::vector<std::uint32_t> ids = m.faceIds, planes = fast.planes;
+  for (std::uint32_t t = 0; t < m.triangles.size(); ++t) m.faceIds[t] = t;
+  std::vector<char> moved = fast.constructed;
+  moved.resize(m.positions.size(), 0);
+  const RoundingRepairReport repair = RepairRounding(m, moved, kFastBooleanRelativeEpsilon * scale);
+  fast.planes.resize(m.triangles.size());
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const std::uint32_t from = m.faceIds[t];
+    m.faceIds[t] = ids[from];
+    fast.planes[t] = planes[from];
+  }
+  fast.constructed.assign(m.positions.size(), 0);
+  if (!repair.bad.empty()) {
+    if (why)
+      *why = std::to_string(repair.bad.size()) + " triangles are still degenerate or intersecting after " +
+             std::to_string(repair.rounds) + " rounds of repair";
+    return false;
+  }
+  if (repair.rounds == 0) return true;
+  const ValidationReport r = Validate(m, {.selfIntersections = false, .maxDefectsPerKind = 1});
+  if (r.ValidSolid()) return true;
+  if (why) *why = "the repaired mesh is not a valid solid: " + r.defects.front().Describe(m);
+  return false;
+}
+
+Mesh RepairedMesh(const FastMesh& fast) {
+  FastMesh copy = fast;
+  std::string why;
+  if (!RepairFast(copy, &why)) throw GeometryError("CSG (fast engine): " + why);
+  return std::move(copy.mesh);
+}
+
+}  // namespace gestalt::internal
