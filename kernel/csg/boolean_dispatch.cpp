@@ -1,12 +1,14 @@
 // Union, Intersection, Difference: the trivial cases (an empty operand, disjoint boxes, a solid
 // with itself), then the engine the options name. The fast engine hands an operation to the
 // exact one where its decisions do not close up (fast_boolean.h); FastEngineFallbacks counts it.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "kernel/csg/fast/coplanar_simplify.h"
 #include "kernel/csg/fast/fast_boolean.h"
 #include "kernel/csg/fast/fast_repair.h"
 #include "kernel/csg/internal/canonical_order.h"
@@ -30,6 +32,12 @@ Solid Compute(internal::BooleanOp op, const Solid& a, const Solid& b, const Bool
     return internal::ExactBoolean(op, a, b);
   }
   if (r->mesh.triangles.empty()) return {};
+  // Fewer triangles: the vertices the boolean left inside plane regions or on straight edges
+  // between two (coplanar_simplify.h; no vertex moves).
+  double scale = 0.0;
+  for (const Vec3& p : r->mesh.positions) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  internal::SimplifyCoplanar(r->mesh, r->planes, kFastBooleanRelativeEpsilon * scale);
+  r->constructed.assign(r->mesh.positions.size(), 0);
   const std::vector<std::uint32_t> from = internal::CanonicalizeOrder(r->mesh, nullptr);
   std::vector<std::uint32_t> planes(from.size());
   for (std::size_t t = 0; t < from.size(); ++t) planes[t] = r->planes[from[t]];

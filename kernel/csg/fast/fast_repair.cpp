@@ -21,7 +21,8 @@ bool RepairFast(FastMesh& fast, std::string* why) {
   for (std::uint32_t t = 0; t < m.triangles.size(); ++t) m.faceIds[t] = t;
   std::vector<char> moved = fast.constructed;
   moved.resize(m.positions.size(), 0);
-  const RoundingRepairReport repair = RepairRounding(m, moved, kFastBooleanRelativeEpsilon * scale);
+  const RoundingRepairReport repair =
+      RepairRounding(m, BadTriangles(m, TrianglesWithMovedCorner(m, moved)), kFastBooleanRelativeEpsilon * scale);
   fast.planes.resize(m.triangles.size());
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const std::uint32_t from = m.faceIds[t];
