@@ -129,4 +129,25 @@ Material ParseMaterial(const std::string& text) {
   return {Vec3::Constant(v[0]), Vec3::Constant(v[1]), Vec3::Constant(v[2]), v[3]};
 }
 
+std::function<Vec3(const Vec3&)> ParseTexture(const std::string& text) {
+  const std::vector<std::string> parts = Split(text, ':');
+  if (parts.size() != 2 || parts[0] != "checker") throw InvalidInput("texture '" + text + "' is not checker:SIZE");
+  const double size = Numbers(parts[1], 1, "texture '" + text + "'")[0];
+  if (!(size > 0)) throw InvalidInput("texture '" + text + "': the cell size must be positive");
+  return [size](const Vec3& p) {
+    const long long cell = static_cast<long long>(std::floor(p.x() / size) + std::floor(p.y() / size) + std::floor(p.z() / size));
+    return (cell & 1) ? Vec3(Vec3::Constant(0.45)) : Vec3(Vec3::Ones());
+  };
+}
+
+void ParseBump(const std::string& text, Material& material) {
+  const std::vector<std::string> parts = Split(text, ':');
+  if (parts.size() != 3 || parts[0] != "ripple") throw InvalidInput("bump '" + text + "' is not ripple:AMPLITUDE:WAVELENGTH");
+  const double a = Numbers(parts[1], 1, "bump '" + text + "'")[0], l = Numbers(parts[2], 1, "bump '" + text + "'")[0];
+  if (!(l > 0)) throw InvalidInput("bump '" + text + "': the wavelength must be positive");
+  const double k = 2 * std::numbers::pi / l;
+  material.bump = [a, k](const Vec3& p) { return a * std::sin(k * p.x()) * std::sin(k * p.y()); };
+  material.bumpStep = l / 1000;
+}
+
 }  // namespace gestalt

@@ -3,6 +3,7 @@
 // command line and Python share.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,12 @@ ShadowMode ParseShadows(const std::string& text);
 Light ParseLight(const std::string& text);
 // "KA,KD,KS,EXPONENT": grey reflection coefficients (7.2.1-7.2.3) and the Phong exponent.
 Material ParseMaterial(const std::string& text);
+// A solid texture (7.5.2): "checker:S", a 3D checkerboard of cells S wide whose odd cells
+// scale the colour by 0.45. Throws InvalidInput otherwise.
+std::function<Vec3(const Vec3&)> ParseTexture(const std::string& text);
+// A bump map (7.5.2): "ripple:A:L", height A sin(2 pi x / L) sin(2 pi y / L), set on
+// `material` with a difference step of L / 1000. Throws InvalidInput otherwise.
+void ParseBump(const std::string& text, Material& material);
 
 
 }  // namespace gestalt

@@ -47,7 +47,7 @@ void BindRender(py::module_& m) {
          std::pair<int, int> size, bool perspective, const std::vector<std::string>& colors, double lineWidth,
          const std::string& lineColor, const std::string& shading, const std::vector<std::string>& lights,
          double ambient, const std::string& material, const std::string& shadows, bool depthCue,
-         const std::vector<double>& transparency) {
+         const std::vector<double>& transparency, const std::string& texture, const std::string& bump) {
         // Meshes as they are; every other solid result (Solid, Tessellated, CsgTree, ...) through
         // its Solid's rounded mesh, which `solids` keeps alive.
         std::vector<Solid> solids;
@@ -68,7 +68,8 @@ void BindRender(py::module_& m) {
           }
         }
         RenderOptions options = MakeRenderOptions(view, style, size, perspective);
-        ApplyShading({colors, lights, transparency, lineWidth, lineColor, shading, shadows, material, ambient, depthCue},
+        ApplyShading({colors, lights, transparency, lineWidth, lineColor, shading, shadows, material, texture, bump, ambient,
+                      depthCue},
                      options);
         py::gil_scoped_release release;
         RenderToFile(objects, options, path.string());
@@ -78,7 +79,7 @@ void BindRender(py::module_& m) {
       py::arg("colors") = std::vector<std::string>{}, py::arg("line_width") = 1.0, py::arg("line_color") = "#000000",
       py::arg("shading") = "phong", py::arg("lights") = std::vector<std::string>{}, py::arg("ambient") = 1.0,
       py::arg("material") = "", py::arg("shadows") = "none", py::arg("depth_cue") = false,
-      py::arg("transparency") = std::vector<double>{},
+      py::arg("transparency") = std::vector<double>{}, py::arg("texture") = "", py::arg("bump") = "",
       "Draws a Mesh, Solid or any solid result, or a list of them (one object each), to path (.svg or\n"
       ".png; str or os.PathLike), as `gestalt render` does.\n"
       "view: iso, front, back, top, bottom, right, left or 'x,y,z' (direction from the model toward the eye).\n"
@@ -90,7 +91,8 @@ void BindRender(py::module_& m) {
       "('directional:x,y,z', 'point:x,y,z', 'spot:x,y,z:dx,dy,dz:cone[:exponent]', each optionally\n"
       "'@colour'); ambient intensity; material 'ka,kd,ks,exponent'; shadows 'none', 'hard' or 'soft'\n"
       "(per pixel with phong); depth_cue fades toward the background with depth. transparency: one R_t in\n"
-      "[0, 1] per mesh (painter and shaded styles).");
+      "[0, 1] per mesh (painter and shaded styles). texture 'checker:S' (solid 3D checkerboard), bump\n"
+      "'ripple:A:L' (bump map A sin(2 pi x / L) sin(2 pi y / L)).");
 
   m.def(
       "read_png",

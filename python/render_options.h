@@ -27,7 +27,7 @@ struct ShadingArgs {
   std::vector<std::string> colors, lights;
   std::vector<double> transparency;
   double lineWidth = 1.0;
-  std::string lineColor = "#000000", shading = "phong", shadows = "none", material = "";
+  std::string lineColor = "#000000", shading = "phong", shadows = "none", material = "", texture = "", bump = "";
   double ambient = 1.0;
   bool depthCue = false;
 };
@@ -40,6 +40,8 @@ inline void ApplyShading(const ShadingArgs& a, RenderOptions& options) {
   options.shading = ParseShading(a.shading);
   options.shadows = ParseShadows(a.shadows);
   if (!a.material.empty()) options.material = ParseMaterial(a.material);
+  if (!a.texture.empty()) options.material.texture = ParseTexture(a.texture);
+  if (!a.bump.empty()) ParseBump(a.bump, options.material);
   options.ambient = a.ambient;
   options.depthCue = a.depthCue;
   options.objectTransparency = a.transparency;

@@ -45,7 +45,19 @@ bool InsideFlaps(const Light& light, const Vec3& point) {
 Vec3 Illuminate(const Lighting& lighting, const Material& material, const Vec3& point, Vec3 normal,
                 const Vec3& toViewer, bool twoSided) {
   if (twoSided && normal.dot(toViewer) < 0) normal = -normal;
-  Vec3 color = lighting.ambient.cwiseProduct(material.ambient);  // 7.2.1
+  if (material.bump) {  // 7.5.2: tilt the normal against the bump's tangential gradient
+    const double h = material.bumpStep;
+    Vec3 g;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = h * Vec3::Unit(k);
+      g[k] = (material.bump(point + e) - material.bump(point - e)) / (2 * h);
+    }
+    const Vec3 tilted = normal - (g - g.dot(normal) * normal);
+    if (tilted.squaredNorm() > 0) normal = tilted.normalized();
+  }
+  const Vec3 texel = material.texture ? material.texture(point) : Vec3::Ones();
+  const Vec3 diffuse = material.diffuse.cwiseProduct(texel);
+  Vec3 color = lighting.ambient.cwiseProduct(material.ambient.cwiseProduct(texel));  // 7.2.1
   for (const Light& light : lighting.lights) {
     Vec3 toLight;
     double distance = 0;
@@ -66,7 +78,7 @@ Vec3 Illuminate(const Lighting& lighting, const Material& material, const Vec3& 
     const Vec3 s = 2 * cosPhi * normal - toLight;  // mirror direction (7.2.3)
     const double cosPsi = toViewer.dot(s);
     const double specular = cosPsi > 0 ? std::pow(cosPsi, material.shininess) : 0.0;
-    color += f * light.intensity.cwiseProduct(cosPhi * material.diffuse + specular * material.specular);
+    color += f * light.intensity.cwiseProduct(cosPhi * diffuse + specular * material.specular);
   }
   return color;
 }

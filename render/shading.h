@@ -7,6 +7,7 @@
 // I = sigma I + (1 - sigma) I_far (7.2.5). All per channel R, G, B (remark 7.6), in world space.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -45,6 +46,15 @@ struct Material {
   Vec3 diffuse = Vec3(0.7, 0.7, 0.7);
   Vec3 specular = Vec3(0.25, 0.25, 0.25);
   double shininess = 20;
+  // Solid texture (7.5.2, volume mapping): a factor per channel on the ambient and diffuse
+  // coefficients at a world point; empty = none.
+  std::function<Vec3(const Vec3&)> texture;
+  // Bump map (7.5.2) over space: the point is displaced by bump(P) along the normal, so the
+  // normal tilts against the gradient of bump in the tangent plane, n' ~ n - (g - (g . n) n)
+  // (the lecture's n + beta_t (P_s x n) + beta_s (n x P_t) for a solid map); the gradient by
+  // central differences of step bumpStep. Empty = none.
+  std::function<double(const Vec3&)> bump;
+  double bumpStep = 1e-4;
 };
 
 // Depth cueing (7.2.5): sigma linear in camera depth between (nearDepth, sigmaNear) and

@@ -38,6 +38,8 @@ constexpr const char* kHelp =
     "                degrees), each optionally @COLOUR for its intensity\n"
     "  --ambient A   ambient intensity (default 1)\n"
     "  --material KA,KD,KS,N   reflection coefficients and Phong exponent (default 0.15,0.7,0.25,20)\n"
+    "  --texture checker:S     a solid 3D checkerboard texture of cells S wide\n"
+    "  --bump ripple:A:L       a bump map of height A sin(2 pi x / L) sin(2 pi y / L)\n"
     "  --shadows S   none (default), hard or soft (shadow maps, filtered 7x7; per pixel with phong)\n"
     "  --depth-cue   fade toward the background with depth over the model\n"
     "SVG groups: <g class=\"visible\">, <g class=\"hidden\">; lines carry their kind as a class too\n"
@@ -62,7 +64,7 @@ int Render(const Args& args) {
   if (WantsHelp(args, kHelp)) return 0;
   const Parsed p = Parse(args, {"--perspective", "--depth-cue", "--fast"},
                          {"-o", "--view", "--style", "--size", "--color", "--transparency", "--line-width", "--line-color", "--shading",
-                          "--light", "--ambient", "--material", "--shadows", "-D"});
+                          "--light", "--ambient", "--material", "--shadows", "--texture", "--bump", "-D"});
   if (p.positional.empty()) throw UsageError("expected at least one mesh file");
   if (!p.Has("-o")) throw UsageError("expected -o OUT.svg or -o OUT.png");
   RenderOptions options;
@@ -87,6 +89,8 @@ int Render(const Args& args) {
   if (p.Has("--shading")) options.shading = ParseShading(p.Value("--shading"));
   if (p.Has("--ambient")) options.ambient = p.Number("--ambient", 1.0);
   if (p.Has("--material")) options.material = ParseMaterial(p.Value("--material"));
+  if (p.Has("--texture")) options.material.texture = ParseTexture(p.Value("--texture"));
+  if (p.Has("--bump")) ParseBump(p.Value("--bump"), options.material);
   if (p.Has("--shadows")) options.shadows = ParseShadows(p.Value("--shadows"));
   std::vector<Mesh> meshes;
   for (const std::string& in : p.positional) meshes.push_back(ReadAnyMesh(in, InputFrom(p)));

@@ -115,6 +115,47 @@ TEST(RasterShading, RevolvedCapShadesFlat) {
   }
 }
 
+TEST(RasterShading, BumpAndSolidTextureMatchHandValues) {
+  // Given the plane z = 0 seen from above, lit from +z (diffuse 1, nothing else), with the bump
+  // map beta = a sin(k x), when Phong shaded, then a pixel at x shows the Lambert term of the
+  // tilted normal (-a k cos kx, 0, 1): 1 / sqrt(1 + (a k cos kx)^2); with a 3D checkerboard
+  // texture instead, 1 in even cells and 0.45 in odd ones.
+  Mesh plane;
+  plane.positions = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+  plane.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Camera c = Camera::LookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
+  c.Orthographic(2, 2, 1, 10).Viewport(100, 100);
+  const double a = 0.05, k = 3.0;
+  Material bumpy{.ambient = Vec3::Zero(), .diffuse = Vec3::Ones(), .specular = Vec3::Zero()};
+  bumpy.bump = [&](const Vec3& p) { return a * std::sin(k * p.x()); };
+  ZBuffer z(c, {.background = {0, 0, 0, 1}});
+  z.Draw(plane, LambertLight(), {.shading = Shading::kPhong, .material = bumpy});
+  double worst = 0;
+  for (int x = 2; x < 100; x += 7) {
+    const Vec3 p = c.WorldFromPixel({x + 0.5, 50.5, 0});
+    const double slope = a * k * std::cos(k * p.x());
+    worst = std::max(worst, std::abs(z.GetImage().At(x, 50).r - 1 / std::sqrt(1 + slope * slope)));
+  }
+  EXPECT_LT(worst, 1e-6);
+  Material checker{.ambient = Vec3::Zero(), .diffuse = Vec3::Ones(), .specular = Vec3::Zero()};
+  checker.texture = [](const Vec3& p) {
+    return (static_cast<long long>(std::floor(p.x() / 0.5) + std::floor(p.y() / 0.5)) & 1) ? Vec3(Vec3::Constant(0.45))
+                                                                                              : Vec3(Vec3::Ones());
+  };
+  ZBuffer t(c, {.background = {0, 0, 0, 1}});
+  t.Draw(plane, LambertLight(), {.shading = Shading::kPhong, .material = checker});
+  int odd = 0, even = 0;
+  for (int y = 3; y < 100; y += 5)
+    for (int x = 3; x < 100; x += 5) {  // pixel centres never on a cell border (0.5 = 12.5 px)
+      const Vec3 p = c.WorldFromPixel({x + 0.5, y + 0.5, 0});
+      const bool isOdd = (static_cast<long long>(std::floor(p.x() / 0.5) + std::floor(p.y() / 0.5)) & 1) != 0;
+      EXPECT_NEAR(t.GetImage().At(x, y).r, isOdd ? 0.45 : 1.0, 1e-6) << x << " " << y;
+      (isOdd ? odd : even) += 1;
+    }
+  EXPECT_GT(odd, 100);
+  EXPECT_GT(even, 100);
+}
+
 TEST(RasterShading, PhongModelTermsMatchHandValues) {
   Lighting l;
   l.ambient = Vec3(0.5, 0.5, 0.5);

@@ -259,8 +259,12 @@ def test_render_shaded_options_lights_shadows_colours(cube, tmp_path):
     assert run(*common, "-o", str(clear), "--transparency", "1").returncode == 0
     assert run(*common, "-o", str(half), "--transparency", "0.5").returncode == 0
     assert red(clear) == 0 and 0 < red(half) <= red(plain)
+    textured = tmp_path / "textured.png"
+    assert run(*common, "-o", str(textured), "--texture", "checker:0.5", "--bump", "ripple:0.05:0.7").returncode == 0
+    assert png_rows(textured) != png_rows(plain)
     for flag, value in (("--light", "sun:1,1,1"), ("--shadows", "yes"), ("--shading", "smooth"), ("--color", "red"),
-                        ("--material", "1,2"), ("--transparency", "2")):
+                        ("--material", "1,2"), ("--transparency", "2"), ("--texture", "wood:1"),
+                        ("--bump", "ripple:1:0")):
         err = one_line_error(run(*common, "-o", str(tmp_path / "x.png"), flag, value))
         assert value in err, err
 
