@@ -8,12 +8,14 @@ set(GESTALT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/gestalt")
 install(TARGETS gestalt_kernel gestalt_render gestalt_io gestalt_all
   EXPORT gestaltTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT cpp)
-# Public headers only: internal/ folders (which may include CGAL, OpenVDB, OpenSubdiv) stay in
-# the source tree; no public header includes one (the installed consumer test compiles them all).
+# Public headers only: internal/ folders (which may include CGAL, OpenVDB, OpenSubdiv) and the
+# fast boolean engine's kernel/csg/fast/ (all internal::) stay in the source tree; no public
+# header includes one (the installed consumer test compiles them all).
 install(DIRECTORY kernel render io
   DESTINATION ${GESTALT_INSTALL_INCLUDEDIR} COMPONENT cpp
   FILES_MATCHING PATTERN "*.h"
-  PATTERN "internal" EXCLUDE)
+  PATTERN "internal" EXCLUDE
+  PATTERN "fast" EXCLUDE)
 install(EXPORT gestaltTargets NAMESPACE gestalt:: DESTINATION ${GESTALT_INSTALL_CMAKEDIR} COMPONENT cpp)
 configure_package_config_file(cmake/gestaltConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/gestaltConfig.cmake
