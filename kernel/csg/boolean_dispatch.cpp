@@ -34,9 +34,7 @@ Solid Compute(internal::BooleanOp op, const Solid& a, const Solid& b, const Bool
   if (r->mesh.triangles.empty()) return {};
   // Fewer triangles: the vertices the boolean left inside plane regions or on straight edges
   // between two (coplanar_simplify.h; no vertex moves).
-  double scale = 0.0;
-  for (const Vec3& p : r->mesh.positions) scale = std::max(scale, p.cwiseAbs().maxCoeff());
-  internal::SimplifyCoplanar(r->mesh, r->planes, kFastBooleanRelativeEpsilon * scale);
+  internal::SimplifyCoplanar(r->mesh, r->planes, kFastBooleanRelativeEpsilon * internal::LargestCoordinate(r->mesh));
   r->constructed.assign(r->mesh.positions.size(), 0);
   const std::vector<std::uint32_t> from = internal::CanonicalizeOrder(r->mesh, nullptr);
   std::vector<std::uint32_t> planes(from.size());

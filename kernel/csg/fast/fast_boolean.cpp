@@ -34,6 +34,7 @@
 #include <atomic>
 #include <climits>
 #include <memory>
+#include <span>
 
 #include <Eigen/Cholesky>
 
@@ -41,6 +42,7 @@
 #include "kernel/csg/fast/box_tree.h"
 #include "kernel/csg/fast/polygon_triangulation.h"
 #include "kernel/csg/fast/predicates.h"
+#include "kernel/csg/solid.h"
 
 namespace gestalt::internal {
 namespace {
@@ -407,11 +409,31 @@ bool FaceLoops(const Operand& o, std::uint32_t f, const EdgePieces& pieces, std:
   return FormLoops(edges, loops);
 }
 
-struct FaceOutput {
-  std::vector<Triangle> triangles;
-};
-
 std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); }
+
+// Among the triangles on edge {u, v} (`uses`), flips the first pair that one split face made,
+// one running u -> v and the other v -> u, to the quadrilateral's other diagonal, unless that
+// is an edge already or either triangle changed this round.
+template <class Exists>
+void FlipOneDiagonal(Mesh& m, const std::vector<std::uint32_t>& origin, std::uint32_t u, std::uint32_t v,
+                     std::span<const std::pair<std::uint64_t, std::uint32_t>> uses, const Exists& exists, std::vector<char>& touched) {
+  for (const auto& x : uses)
+    for (const auto& y : uses) {
+      const std::uint32_t t1 = x.second, t2 = y.second;
+      if (t1 == t2 || origin[t1] == kNone || origin[t1] != origin[t2] || touched[t1] || touched[t2]) continue;
+      // Rotate both so the shared edge comes first: t1 u -> v, t2 v -> u.
+      Triangle a = m.triangles[t1], b = m.triangles[t2];
+      for (int k = 0; k < 3 && !(a[0] == u && a[1] == v); ++k) std::rotate(a.begin(), a.begin() + 1, a.end());
+      for (int k = 0; k < 3 && !(b[0] == v && b[1] == u); ++k) std::rotate(b.begin(), b.begin() + 1, b.end());
+      if (a[0] != u || a[1] != v || b[0] != v || b[1] != u) continue;
+      const std::uint32_t apexA = a[2], apexB = b[2];
+      if (apexA == apexB || exists(EdgeKey(apexA, apexB))) continue;
+      m.triangles[t1] = {u, apexB, apexA};
+      m.triangles[t2] = {apexB, v, apexA};
+      touched[t1] = touched[t2] = 1;
+      return;
+    }
+}
 
 // Faces triangulated apart may both choose a diagonal between the same two vertices (two
 // vertices on one edge of the input triangle they share, e.g. where the kept region there is
@@ -430,7 +452,7 @@ bool DedupeEdges(Mesh& m, const std::vector<std::uint32_t>& origin) {
       auto it = std::lower_bound(uses.begin(), uses.end(), std::pair<std::uint64_t, std::uint32_t>{key, 0});
       return it != uses.end() && it->first == key;
     };
-    bool any = false, flipped = false;
+    bool any = false;
     std::vector<char> touched(m.triangles.size(), 0);
     for (std::size_t i = 0; i < uses.size();) {
       std::size_t j = i;
@@ -438,24 +460,7 @@ bool DedupeEdges(Mesh& m, const std::vector<std::uint32_t>& origin) {
       if (j - i > 2) {
         any = true;
         const std::uint32_t u = std::uint32_t(uses[i].first >> 32), v = std::uint32_t(uses[i].first);
-        for (std::size_t x = i; x < j && !flipped; ++x)
-          for (std::size_t y = i; y < j; ++y) {
-            const std::uint32_t t1 = uses[x].second, t2 = uses[y].second;
-            if (t1 == t2 || origin[t1] == kNone || origin[t1] != origin[t2] || touched[t1] || touched[t2]) continue;
-            // t1 runs u -> v, t2 runs v -> u: rotate both so the shared edge comes first.
-            Triangle a = m.triangles[t1], b = m.triangles[t2];
-            for (int k = 0; k < 3 && !(a[0] == u && a[1] == v); ++k) std::rotate(a.begin(), a.begin() + 1, a.end());
-            for (int k = 0; k < 3 && !(b[0] == v && b[1] == u); ++k) std::rotate(b.begin(), b.begin() + 1, b.end());
-            if (a[0] != u || a[1] != v || b[0] != v || b[1] != u) continue;
-            const std::uint32_t apexA = a[2], apexB = b[2];
-            if (apexA == apexB || exists(EdgeKey(apexA, apexB))) continue;
-            m.triangles[t1] = {u, apexB, apexA};
-            m.triangles[t2] = {apexB, v, apexA};
-            touched[t1] = touched[t2] = 1;
-            flipped = true;
-            break;
-          }
-        flipped = false;
+        FlipOneDiagonal(m, origin, u, v, std::span(uses).subspan(i, j - i), exists, touched);
       }
       i = j;
     }
@@ -466,6 +471,12 @@ bool DedupeEdges(Mesh& m, const std::vector<std::uint32_t>& origin) {
 }
 
 }  // namespace
+
+double LargestCoordinate(const Mesh& mesh) {
+  double scale = 0.0;
+  for (const Vec3& p : mesh.positions) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  return scale;
+}
 
 std::vector<std::uint32_t> ClassifyPlanes(const Mesh& mesh) {
   const std::size_t nf = mesh.triangles.size();
@@ -589,9 +600,7 @@ std::optional<FastMesh> FastBoolean(BooleanOp op, const FastMesh& a, const FastM
 
   // 4. Faces.
   const bool reverseB = op == BooleanOp::kDifference;
-  double scale = 0.0;
-  for (const Vec3& p : m.positions) scale = std::max(scale, p.cwiseAbs().maxCoeff());
-  const double epsilon = 1e-12 * scale;
+  const double epsilon = kFastBooleanRelativeEpsilon * LargestCoordinate(m);
   std::uint32_t planeOffset = 0;
   for (std::uint32_t p : a.planes) planeOffset = std::max(planeOffset, p + 1);
 
@@ -606,7 +615,7 @@ std::optional<FastMesh> FastBoolean(BooleanOp op, const FastMesh& a, const FastM
     std::vector<std::uint32_t> split;
     for (std::uint32_t f = 0; f < nf; ++f)
       if (segStart[f] != segStart[f + 1]) split.push_back(f);
-    std::vector<FaceOutput> results(split.size());
+    std::vector<std::vector<Triangle>> results(split.size());
     std::atomic<bool> good{true};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, split.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
       std::vector<std::vector<std::uint32_t>> loops;
@@ -617,7 +626,7 @@ std::optional<FastMesh> FastBoolean(BooleanOp op, const FastMesh& a, const FastM
           good = false;
           return;
         }
-        results[i].triangles = TriangulateLoops(m.positions, loops, FaceNormal(src, f), epsilon);
+        results[i] = TriangulateLoops(m.positions, loops, FaceNormal(src, f), epsilon);
       }
     });
     if (!good) {
@@ -636,7 +645,7 @@ std::optional<FastMesh> FastBoolean(BooleanOp op, const FastMesh& a, const FastM
         origin.push_back(from);
       };
       if (next < split.size() && split[next] == f) {
-        for (const Triangle& t : results[next].triangles) emit(t, splitCount);
+        for (const Triangle& t : results[next]) emit(t, splitCount);
         ++splitCount;
         ++next;
         continue;

@@ -25,6 +25,9 @@ struct FastMesh {
   std::vector<char> constructed;
 };
 
+// The largest absolute coordinate: the scale the engine's epsilon is relative to.
+double LargestCoordinate(const Mesh& mesh);
+
 // Plane classes of a mesh: neighbours across an edge with all four corners exactly coplanar and
 // the same orientation share a class.
 std::vector<std::uint32_t> ClassifyPlanes(const Mesh& mesh);

@@ -13,8 +13,7 @@ namespace gestalt::internal {
 bool RepairFast(FastMesh& fast, std::string* why) {
   Mesh& m = fast.mesh;
   if (std::find(fast.constructed.begin(), fast.constructed.end(), 1) == fast.constructed.end()) return true;
-  double scale = 0.0;
-  for (const Vec3& p : m.positions) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  const double scale = LargestCoordinate(m);
   // The repair keeps face ids aligned with the triangles it keeps: carry the triangle's index
   // there, then look its face id and plane class up.
   const std::vector<std::uint32_t> ids = m.faceIds, planes = fast.planes;
