@@ -11,9 +11,15 @@
 #include "io/internal/number_text.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/crease_normals.h"
+#include "kernel/mesh/weld.h"
 
 namespace gestalt {
 namespace {
+
+// glTF and Draco hold one normal per vertex, so a writer (ours too: SplitAtCreases) copies a
+// vertex for each side of a crease or seam; welding the copies (exactly equal positions) gives
+// the closed mesh back. A welded vertex keeps its first copy's normal.
+Mesh WeldCopies(const Mesh& mesh) { return Weld(mesh, 0.0, /*dropCollapsed=*/false).mesh; }
 
 // `baseDir`: the directory of the file read (glTF external buffers); empty for memory.
 Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDir) {
@@ -24,9 +30,9 @@ Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDi
     case MeshFormat::kPly: return internal::ReadPly(in);
     case MeshFormat::kOff: return internal::ReadOff(in);
     case MeshFormat::k3mf: return internal::Read3mf(in);
-    case MeshFormat::kGltf: return internal::ReadGltf(in, false, baseDir);
-    case MeshFormat::kGlb: return internal::ReadGltf(in, true, baseDir);
-    case MeshFormat::kDraco: return internal::ReadDraco(in);
+    case MeshFormat::kGltf: return WeldCopies(internal::ReadGltf(in, false, baseDir));
+    case MeshFormat::kGlb: return WeldCopies(internal::ReadGltf(in, true, baseDir));
+    case MeshFormat::kDraco: return WeldCopies(internal::ReadDraco(in));
   }
   throw InvalidInput("ReadMesh: unknown MeshFormat value " + std::to_string(static_cast<int>(format)));
 }
@@ -55,7 +61,8 @@ const Mesh& Prepare(const Mesh& mesh, MeshFormat format, const MeshWriteOptions&
   const SnapGrid grid = format == MeshFormat::kDraco && options.dracoPositionBits > 0
                             ? SnapGrid::Quantized(box.origin, box.range, options.dracoPositionBits)
                             : SnapGrid::Float32();
-  snapped = SnapToGrid(mesh, grid, {.weldsEqualPositions = format == MeshFormat::kStl});
+  // Every float32 format is welded on read (STL is a soup; glTF and Draco copy vertices at creases).
+  snapped = SnapToGrid(mesh, grid, {.weldsEqualPositions = true});
   report.snapped = snapped.report.inputWasSolid;
   report.snap = snapped.report;
   if (report.snapped && snapped.mesh.Empty() && format == MeshFormat::kDraco) {

@@ -13,7 +13,10 @@
 // vertices and triangles; it carries normals too. A mesh with normals is written to glTF and
 // Draco with its vertices split at creases (kernel/mesh/crease_normals.h: a vertex whose
 // triangles turn by more than kShadingCreaseAngle gets one copy per side), as viewers shade
-// by vertex; a smooth mesh keeps its vertices. README.md says what each format keeps.
+// by vertex; a smooth mesh keeps its vertices. glTF and Draco are welded on read (exactly
+// equal positions, like STL), so those copies, and the ones other programs write at creases
+// and seams, read back as one vertex (with the first copy's normal) and a closed mesh stays
+// closed. README.md says what each format keeps.
 //
 // A valid solid written to a float32 format (binary STL, glTF, GLB, Draco) is snapped to the
 // values the file holds and repaired there (SnapToGrid, kernel/mesh/snap.h), so the file reads
@@ -45,8 +48,9 @@ MeshFormat MeshFormatFromPath(const std::string& path);
 
 // Reads a mesh. A file with several objects (3MF build items and components, glTF nodes and
 // primitives) is read as one mesh,
-// each part placed by its transform. STL has no shared vertices: exactly equal positions are welded on read, so
-// a closed STL reads as a closed mesh. `name` is used in error messages.
+// each part placed by its transform. STL has no shared vertices, and glTF and Draco copy
+// vertices at creases: exactly equal positions are welded on read, so a closed STL, glTF or
+// Draco file reads as a closed mesh. `name` is used in error messages.
 Mesh ReadMesh(const std::string& path);
 Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name);
 

@@ -37,8 +37,9 @@ struct SnapGrid {
 };
 
 struct SnapOptions {
-  // The file welds equal positions (STL is a triangle soup, welded on read): distinct vertices
-  // may not share a position in the result (a solid touching itself cannot be written then).
+  // The file welds equal positions on read (STL, a triangle soup; glTF and Draco, whose
+  // writers copy vertices at creases): distinct vertices may not share a position in the
+  // result (a solid touching itself cannot be written then).
   bool weldsEqualPositions = false;
 };
 

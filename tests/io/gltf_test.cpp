@@ -15,8 +15,11 @@
 #include <unistd.h>
 
 #include "io/internal/base64.h"
+#include "io/internal/byte_stream.h"
+#include "io/internal/mesh_formats.h"
 #include "io/mesh_io.h"
 #include "kernel/core/error.h"
+#include "kernel/mesh/validate.h"
 #include "kernel/surface/revolve.h"
 #include "tests/io/io_test_support.h"
 
@@ -61,14 +64,21 @@ void ExpectGltfError(const Json& doc, const std::string& text) {
   EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << "expected '" << text << "' in: " << e.what();
 }
 
-TEST(Gltf, CapsOfARevolvedCylinderReadBackWithTheCapNormal) {
+// The vertices as the file holds them (before ReadMesh welds the copies).
+Mesh FileVertices(const std::string& bytes, MeshFormat f) {
+  internal::ByteStream in(bytes, "t");
+  return f == MeshFormat::kDraco ? internal::ReadDraco(in) : internal::ReadGltf(in, f == MeshFormat::kGlb, "");
+}
+
+TEST(Gltf, CapsOfARevolvedCylinderAreWrittenWithTheCapNormal) {
   // Given revolve(caps = true) of a cylinder, whose rim vertices carry one normal for wall and
-  // cap, when written as GLB and read back, then every corner of a cap triangle has the cap's
-  // normal (a viewer shades it flat), and the wall's rim corners stay horizontal; Draco too.
+  // cap, when written as GLB or Draco, then the file holds each rim vertex twice: every corner
+  // of a cap triangle has the cap's normal (a viewer shades it flat), and the wall's rim
+  // corners stay horizontal.
   const Nurbs<2> seg = Nurbs<2>::FromBSpline(BSpline<2>::Clamped(1, {Vec2(1, 0), Vec2(1, 2)}));
   const Mesh m = Revolve(seg, {.caps = true, .tolerance = Tolerance::Chordal(1e-3)}).mesh;
   for (MeshFormat f : {MeshFormat::kGlb, MeshFormat::kDraco}) {
-    const Mesh r = ReadMeshFromMemory(WriteMeshToMemory(m, f), f, "t");
+    const Mesh r = FileVertices(WriteMeshToMemory(m, f), f);
     ASSERT_EQ(r.normals.size(), r.positions.size());
     EXPECT_GT(r.positions.size(), m.positions.size());  // the rims doubled
     const double tol = f == MeshFormat::kDraco ? 5e-3 : 1e-7;  // Draco's 10-bit normals
@@ -90,6 +100,38 @@ TEST(Gltf, CapsOfARevolvedCylinderReadBackWithTheCapNormal) {
     EXPECT_GT(caps, 0);
     EXPECT_GT(wallRims, 0);
   }
+}
+
+TEST(Gltf, SolidsWithNormalsReadBackClosed) {
+  // Given solids with vertex normals (a cube whose corners carry the diagonal's direction, a
+  // capped revolved cylinder), when written to .gltf, .glb and .drc files (which split the
+  // vertices at creases, 24 for the cube) and read back, then the mesh read is the valid solid
+  // again, with the input's number of vertices: the copies are welded.
+  Mesh cube = testing::UnitCube();
+  for (const Vec3& p : cube.positions) cube.normals.push_back((p - Vec3::Constant(0.5)).normalized());
+  const Nurbs<2> seg = Nurbs<2>::FromBSpline(BSpline<2>::Clamped(1, {Vec2(1, 0), Vec2(1, 2)}));
+  const Mesh can = Revolve(seg, {.caps = true, .tolerance = Tolerance::Chordal(1e-3)}).mesh;
+  ASSERT_TRUE(Validate(can).ValidSolid());
+  const std::string dir = ::testing::TempDir() + "gltf_weld_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const Mesh& cubeRef = cube;
+  for (const Mesh* m : {&cubeRef, &can})
+    for (const char* ext : {".gltf", ".glb", ".drc"}) {
+      const std::string path = dir + "/solid" + ext;
+      WriteMesh(*m, path);
+      std::ifstream in(path, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const MeshFormat f = MeshFormatFromPath(path);
+      if (m == &cubeRef) {
+        EXPECT_EQ(FileVertices(bytes, f).positions.size(), 24u) << ext;
+      }
+      const Mesh r = ReadMesh(path);
+      EXPECT_EQ(r.positions.size(), m->positions.size()) << ext;
+      EXPECT_EQ(r.triangles.size(), m->triangles.size()) << ext;
+      EXPECT_EQ(r.normals.size(), r.positions.size()) << ext;
+      EXPECT_TRUE(Validate(r).ValidSolid()) << ext;
+    }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Gltf, RoundTripIsFloat32WithNormals) {
@@ -142,7 +184,10 @@ TEST(Gltf, NodesTransformsAndSeveralMeshesAreMerged) {
                   {{"mesh", 1}, {"scale", {2, 2, 2}}, {"rotation", {0, 0, h, h}}},
                   {{"mesh", 0}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, 1}}}};
   doc["scenes"][0]["nodes"] = {0, 2};
-  const Mesh m = ReadGltf(doc);
+  // ReadMesh welds equal positions: node 0's (10, 0, 0) is shared by its triangle and node
+  // 1's strip and fan, which share their four positions.
+  EXPECT_EQ(ReadGltf(doc).VertexCount(), 3u + 3 + 3);
+  const Mesh m = FileVertices(doc.dump(), MeshFormat::kGltf);  // the primitives as merged, before welding
   ASSERT_EQ(m.VertexCount(), 3u + 4 + 4 + 3);
   ASSERT_EQ(m.TriangleCount(), 1u + 2 + 2 + 1);
   EXPECT_EQ(m.positions[1], Vec3(11, 0, 0));                     // node 0
@@ -158,7 +203,7 @@ TEST(Gltf, NodesTransformsAndSeveralMeshesAreMerged) {
   // Without scenes every mesh is read once, untransformed; with normals everywhere they stay.
   doc.erase("scenes");
   doc["meshes"].erase(0);
-  const Mesh bare = ReadGltf(doc);
+  const Mesh bare = FileVertices(doc.dump(), MeshFormat::kGltf);
   EXPECT_EQ(bare.VertexCount(), 8u);
   ASSERT_EQ(bare.normals.size(), 8u);
   EXPECT_EQ(bare.normals[5], Vec3(0, 0, 1));
