@@ -16,7 +16,6 @@ add_library(gestalt_io STATIC
   svg_writer.cpp
   png_writer.cpp
   render_file.cpp
-  render_options.cpp
   bpt_reader.cpp
   internal/byte_stream.cpp
   internal/text_scanner.cpp

@@ -54,14 +54,7 @@ std::string Xml(const std::string& s) {
   return out;
 }
 
-bool IsOutline(EdgeClass c) { return c == EdgeClass::kSilhouette || c == EdgeClass::kBoundary || c == EdgeClass::kIntersection; }
-
 }  // namespace
-
-Stroke LineStroke(const SvgOptions& opt, LineKind kind, EdgeClass edgeClass) {
-  if (kind == LineKind::kHidden) return {opt.hiddenWidth, opt.hiddenStroke, opt.hiddenDash};
-  return {IsOutline(edgeClass) ? opt.outlineWidth : opt.visibleWidth, opt.stroke, ""};
-}
 
 std::string SvgString(const Drawing& d, const SvgOptions& opt) {
   if (d.width <= 0 || d.height <= 0) throw InvalidInput("SvgString: the drawing has no positive width and height");

@@ -5,11 +5,11 @@
 #include <string>
 
 #include "io/png_writer.h"
-#include "io/render_file.h"
 #include "io/svg_writer.h"
 #include "kernel/csg/csg_tree.h"
 #include "kernel/csg/solid.h"
 #include "python/common.h"
+#include "render/render_view.h"
 
 namespace gestalt::python {
 namespace {

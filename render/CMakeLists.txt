@@ -18,6 +18,9 @@ add_library(gestalt_render STATIC
   color_model.cpp
   shadow_map.cpp
   scene_render.cpp
+  line_strokes.cpp
+  render_options.cpp
+  render_view.cpp
 )
 add_library(gestalt::render ALIAS gestalt_render)
 set_target_properties(gestalt_render PROPERTIES EXPORT_NAME render)

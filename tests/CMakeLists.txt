@@ -59,7 +59,6 @@ gestalt_gtest(test_io
   io/draco_test.cpp
   io/gltf_test.cpp
   io/threemf_test.cpp
-  io/render_options_test.cpp
 )
 
 # ---- Python: the module's pytest suite and the Python wheel example ------------------------
@@ -182,6 +181,7 @@ gestalt_gtest(test_render_raster
   render/raster_color_test.cpp
   render/raster_shadow_test.cpp
   render/raster_transparency_test.cpp
+  render/render_options_test.cpp
 )
 gestalt_gtest(test_csg
   csg/solid_test.cpp

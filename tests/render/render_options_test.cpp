@@ -1,10 +1,10 @@
-// The rendering options shared by gestalt render and Python (io/render_options.h): parsers by
+// The rendering options shared by gestalt render and Python (render/render_options.h): parsers by
 // hand, and the shaded style's colour of a face seen head-on against the Phong model by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "io/render_file.h"
+#include "render/render_view.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/primitives.h"
 

@@ -1,4 +1,4 @@
-#include "io/render_options.h"
+#include "render/render_options.h"
 
 #include <cmath>
 #include <cstdlib>
