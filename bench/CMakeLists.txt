@@ -39,3 +39,6 @@ target_link_libraries(bench_polygon_triangulation PRIVATE gestalt_kernel)
 # Coplanar simplification (kernel/csg/fast/coplanar_simplify.h): time against size.
 add_executable(bench_coplanar_simplify coplanar_simplify_bench.cpp)
 target_link_libraries(bench_coplanar_simplify PRIVATE gestalt_kernel)
+# Particle systems: particle-steps per second at 10k and 1M particles; RK4 error per step size.
+add_executable(bench_particles particles_bench.cpp)
+target_link_libraries(bench_particles PRIVATE gestalt_kernel)

@@ -80,6 +80,10 @@ add_library(gestalt_kernel STATIC
   procedural/internal/terrain_block.cpp
   procedural/lsystem.cpp
   procedural/turtle.cpp
+  procedural/particles.cpp
+  procedural/particle_collider.cpp
+  procedural/particle_geometry.cpp
+  procedural/internal/particle_emit.cpp
   scene/shape.cpp
   scene/scene.cpp
   volume/octree.cpp

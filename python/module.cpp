@@ -121,6 +121,7 @@ void BindCurve(py::module_& m);    // python/bind_curve.cpp
 void BindSurface(py::module_& m);  // python/bind_surface.cpp (after BindCurve: uses its classes)
 void BindCubic(py::module_& m);    // python/bind_cubic.cpp (after BindSurface: returns BezierSurface)
 void BindProcedural(py::module_& m);  // python/bind_procedural.cpp
+void BindParticles(py::module_& m);   // python/bind_particles.cpp
 void BindVolume(py::module_& m);   // python/bind_volume.cpp (after BindCsg: takes Solid)
 void BindCompose(py::module_& m);  // python/bind_compose.cpp (after all classes: adds to them)
 void BindPickle(py::module_& m);   // python/bind_pickle.cpp (likewise)
@@ -150,6 +151,7 @@ PYBIND11_MODULE(gestalt, m) {
   BindSurface(m);
   BindCubic(m);
   BindProcedural(m);
+  BindParticles(m);
   BindVolume(m);
   BindCompose(m);
   BindPickle(m);

@@ -21,6 +21,7 @@ add_library(gestalt_render STATIC
   line_strokes.cpp
   render_options.cpp
   render_view.cpp
+  particle_render.cpp
 )
 add_library(gestalt::render ALIAS gestalt_render)
 set_target_properties(gestalt_render PROPERTIES EXPORT_NAME render)

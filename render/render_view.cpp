@@ -150,6 +150,19 @@ Image RenderImage(const std::vector<const Mesh*>& objects, const RenderOptions& 
   return ImageFor(objects, FrameAll(objects, options), options);
 }
 
+Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
+  for (const Mesh* m : objects) m->CheckIndices("render");
+  return DrawingFor(objects, camera, options);
+}
+
+Image RenderImage(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options) {
+  for (const Mesh* m : objects) m->CheckIndices("render");
+  RenderOptions sized = options;
+  sized.width = camera.Width();
+  sized.height = camera.Height();
+  return ImageFor(objects, camera, sized);
+}
+
 Drawing RenderDrawing(const Scene& scene, const RenderOptions& options) {
   const Camera camera = FrameScene(scene, options);
   const SceneMeshes meshes = TessellateForView(scene, camera);

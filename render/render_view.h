@@ -9,6 +9,7 @@
 
 #include "kernel/mesh/mesh.h"
 #include "kernel/scene/scene.h"
+#include "render/camera.h"
 #include "render/drawing.h"
 #include "render/image.h"
 #include "render/line_strokes.h"
@@ -21,6 +22,10 @@ Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const RenderOptio
 // The picture: shaded through the z-buffer, ray cast, or the line / painter drawing rasterised
 // as the SVG writer strokes it (StrokesFor).
 Image RenderImage(const std::vector<const Mesh*>& objects, const RenderOptions& options);
+// The same through a given camera (its viewport is the picture's size; options.width and
+// height are not used): for overlays that must line up, such as particles over their colliders.
+Drawing RenderDrawing(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options);
+Image RenderImage(const std::vector<const Mesh*>& objects, const Camera& camera, const RenderOptions& options);
 
 // The same for a Scene: the camera frames the scene's bounds (no tessellation needed for
 // that), then only the nodes in view are tessellated, each at half a pixel of error for its

@@ -41,6 +41,7 @@ int Compare(const Args& args);
 int Render(const Args& args);
 int Terrain(const Args& args);         // tools/procedural_command.cpp
 int LSystemCommand(const Args& args);  // tools/procedural_command.cpp
+int Particles(const Args& args);      // tools/particles_command.cpp
 int Offset(const Args& args);          // tools/volume_command.cpp
 int Voxelize(const Args& args);        // tools/volume_command.cpp
 

@@ -20,6 +20,7 @@ constexpr const char* kUsage =
     "  render IN... -o OUT         draw meshes as SVG or PNG (hidden-line, painter, shaded, raycast-*, ...)\n"
     "  terrain -o OUT              fractal terrain (or a closed block) at a chordal tolerance\n"
     "  lsystem -o OUT --axiom W    an L-system's turtle tubes (--rule X=W, -n generations)\n"
+    "  particles --preset P -o OUT one frame of a particle system (fountain, firework) as SVG, PNG or mesh\n"
     "  offset IN OUT --distance D  grow / shrink a closed mesh by D (level set; rounds its edges)\n"
     "  voxelize IN OUT [--depth N] octree of a closed mesh: the full cells' boundary, volume bracket\n"
     "\n"
@@ -29,7 +30,7 @@ constexpr const char* kUsage =
     "Outputs (OUT): the mesh formats; render writes .svg and .png.\n"
     "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
 
-constexpr const char* kCommands[] = {"info", "convert", "check", "compare", "render", "terrain", "lsystem", "offset", "voxelize"};
+constexpr const char* kCommands[] = {"info", "convert", "check", "compare", "render", "terrain", "lsystem", "particles", "offset", "voxelize"};
 
 bool IsCommand(const std::string& name) {
   for (const char* c : kCommands)
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
     if (command == "render") return Render(args);
     if (command == "terrain") return Terrain(args);
     if (command == "lsystem") return LSystemCommand(args);
+    if (command == "particles") return Particles(args);
     if (command == "offset") return Offset(args);
     if (command == "voxelize") return Voxelize(args);
     throw UsageError("unknown command '" + command + "'");

@@ -300,6 +300,34 @@ def test_lsystem_derives_prints_and_writes_tubes(tmp_path):
     assert "X=SUCCESSOR" in one_line_error(run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "FF"))
 
 
+def test_particles_frames_are_reproducible_and_written_as_pictures_and_meshes(tmp_path):
+    # The same frame twice: the same bytes (each frame is computed alone from the seeded hash).
+    a, b = tmp_path / "a.png", tmp_path / "b.png"
+    for out in (a, b):
+        r = run("particles", "--preset", "fountain", "--frame", "12", "--size", "200x150", "-o", str(out))
+        assert r.returncode == 0, r.stderr
+    assert a.read_bytes() == b.read_bytes()
+    # 4000 particles a second for 0.5 s, none dead yet (lifetimes >= 1.7 s)
+    assert "t 0.5 s, alive 2000," in r.stdout
+    other = tmp_path / "c.png"
+    assert run("particles", "--preset", "fountain", "--frame", "12", "--size", "200x150", "--seed", "5",
+               "-o", str(other)).returncode == 0
+    assert other.read_bytes() != a.read_bytes()
+    svg = tmp_path / "f.svg"
+    r = run("particles", "--preset", "firework", "--time", "2.5", "-o", str(svg))
+    assert r.returncode == 0, r.stderr
+    assert 'id="emitter-1"' in svg.read_text()
+    stl = tmp_path / "f.stl"
+    r = run("particles", "--preset", "fountain", "--frame", "6", "--radius", "0.02", "-o", str(stl))
+    assert r.returncode == 0, r.stderr
+    alive = int(r.stdout.split("alive ")[1].split(",")[0])
+    info = json.loads(run("info", str(stl), "--json").stdout)
+    assert info["triangles"] % alive == 0 and info["triangles"] >= 8 * alive
+    assert "fountain or firework" in one_line_error(run("particles", "--preset", "rain", "-o", str(stl)))
+    assert "--frame" in one_line_error(run("particles", "--preset", "fountain", "--frame", "1.5", "-o", str(stl)))
+    assert "nothing to write" in one_line_error(run("particles", "--preset", "fountain", "-o", str(stl)))
+
+
 def test_offset_grows_the_cube_by_the_distance(cube, tmp_path):
     # The unit cube grown by 0.2: the Minkowski sum, volume 1 + 6 d + 3 pi d^2 + 4/3 pi d^3.
     out = tmp_path / "grown.stl"
