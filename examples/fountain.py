@@ -37,7 +37,7 @@ def main(argv=None):
     width, height = (int(v) for v in args.size.split("x"))
     system, colliders = scene()
     ramp = ["#c0e6ff", "#408cff", "#0d3399"]
-    last = None
+    frames = {}
     for n in range(0, args.frames + 1, 12):
         frame = system.frame(n / args.fps, shutter=1 / args.fps)
         for ext in ("png", "svg"):
@@ -45,8 +45,9 @@ def main(argv=None):
                                      box=((-2.5, -2.5, 0), (2.5, 2.5, 2.2)), view="1,-1.4,0.6", size=(width, height),
                                      meshes=colliders, ramp=ramp, intensity=0.25)
         print(f"fountain: frame {n:3d}, t {frame.time:.3f} s, particles {len(frame)}, steps {frame.steps}")
-        last = (n, frame)
-    n, frame = last
+        frames[n] = frame
+    n = max(frames)
+    frame = frames[n]
     again = system.frame(n / args.fps, shutter=1 / args.fps)
     same = (again.positions == frame.positions).all() and again.indices == frame.indices
     print(f"fountain: frame {n} recomputed alone is bitwise the same: {'yes' if same else 'NO'}")

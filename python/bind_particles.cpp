@@ -173,6 +173,8 @@ void BindSystem(py::module_& m) {
            py::arg("wind") = Vec3Arg{Vec3::Zero()}, py::arg("swirl") = 0.0, py::arg("swirl_center") = Vec3Arg{Vec3::Zero()},
            py::arg("step") = 1.0 / 240.0, py::arg("restitution") = 0.5, py::arg("friction") = 0.0, py::arg("seed") = 0,
            py::arg("colliders") = std::vector<Mesh>{}, "A system; InvalidInput names a bad option.")
+      .def_property_readonly("emitter_count", [](const ParticleSystem& s) { return s.Options().emitters.size(); },
+                             "The number of emitters.")
       .def("count", &ParticleSystem::Count, py::arg("emitter"), "Particles the emitter gives over the whole run.")
       .def(
           "at",
