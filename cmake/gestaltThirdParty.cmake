@@ -16,6 +16,19 @@ macro(gestalt_find_polyclipping)
   endif()
 endmacro()
 
+# -> FONTS_FOUND. FreeType, HarfBuzz and fontconfig (OpenSCAD's text(), io/text_shape.cpp):
+# Debian ships pkg-config files for all three. Gestalt::fonts is the target gestalt links.
+macro(gestalt_find_fonts)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(FONTS QUIET IMPORTED_TARGET freetype2 harfbuzz fontconfig)
+  endif()
+  if(FONTS_FOUND AND NOT TARGET Gestalt::fonts)
+    add_library(Gestalt::fonts INTERFACE IMPORTED)
+    set_target_properties(Gestalt::fonts PROPERTIES INTERFACE_LINK_LIBRARIES PkgConfig::FONTS)
+  endif()
+endmacro()
+
 # -> OpenVDB_FOUND. OpenVDB ships only a find module, and that module sets BUILD_SHARED_LIBS ON
 # in its caller's scope: put back as it was.
 macro(gestalt_find_openvdb)

@@ -25,6 +25,7 @@ add_library(gestalt_io STATIC
   csg_reader_ops.cpp
   surface.cpp
   dxf.cpp
+  text_shape.cpp
   scad_input.cpp
   read_input.cpp
   file_error.cpp
@@ -33,4 +34,4 @@ add_library(gestalt_io STATIC
 add_library(gestalt::io ALIAS gestalt_io)
 set_target_properties(gestalt_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(gestalt_io PUBLIC gestalt_kernel gestalt_render)
-target_link_libraries(gestalt_io PRIVATE PNG::PNG ZLIB::ZLIB draco::draco Eigen3::Eigen)
+target_link_libraries(gestalt_io PRIVATE PNG::PNG ZLIB::ZLIB draco::draco Eigen3::Eigen Gestalt::fonts)

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <set>
 
 #include "io/internal/csg_builder.h"
@@ -174,15 +173,13 @@ Geometry Builder::NodeUnchecked(const CsgNode& n) {
   if (k == "resize") return Resize(n);
   if (k == "surface") return Surface(n);
   if (k == "projection") return ProjectionNode(n);
-  static const std::map<std::string, std::string> kUnsupported = {
-      {"text", "text() needs font rendering"},
-      {"fill", "fill() is not implemented"},
-      {"roof", "roof() is not implemented"},
-  };
-  if (auto it = kUnsupported.find(k); it != kUnsupported.end()) Fail(n.place, "unsupported: " + it->second);
-  Fail(n.place, "unknown node '" + k + "': expected one of group, union, difference, intersection, multmatrix, "
-                "color, render, cube, sphere, cylinder, polyhedron, square, circle, polygon, linear_extrude, "
-                "rotate_extrude, hull, minkowski, offset, import, resize, surface, projection");
+  if (k == "text") return Text2(n);
+  // OpenSCAD 2021.01 ignores a module it does not know, with its children, and warns.
+  const bool later = k == "fill" || k == "roof";
+  Warn(n.place, "ignoring unknown module '" + k + "'" +
+                    (later ? " (" + k + "() came after OpenSCAD 2021.01, which ignores it)" : "") +
+                    " and its children: nothing made (as OpenSCAD 2021.01)");
+  return {};
 }
 
 Geometry Builder::Boolean(const CsgNode& n) {

@@ -5,8 +5,8 @@
 // cylinder, polyhedron (repaired as internal/csg_polyhedron.h says), square, circle, polygon,
 // linear_extrude, rotate_extrude, hull, offset, minkowski (any operands, 2D and 3D:
 // kernel/ops/minkowski.h, Minkowski2d), resize (with auto), surface (io/surface.h),
-// projection (cut and shadow: kernel/shape2d/projection.h), import of STL, OFF and 3MF (a
-// relative path against the .csg file's folder). Modifiers:
+// projection (cut and shadow: kernel/shape2d/projection.h), text (io/text_shape.h), import of
+// STL, OFF, 3MF and DXF (a relative path against the .csg file's folder). Modifiers:
 // '%' (background) and '*' (disabled) subtrees are left out, as OpenSCAD renders them; '#' and
 // '!' are read as plain nodes. Circles, spheres, cylinders and extrusions follow OpenSCAD
 // 2021.01's $fn / $fa / $fs rules vertex for vertex, so a file gives the vertices OpenSCAD
@@ -20,11 +20,12 @@
 // determinant removes its object; the .csg's inf and nan are read as OpenSCAD reads them
 // (CsgReadOptions::nonFiniteAsUndef), and where they stay numbers, primitives with inf or NaN
 // sizes make nothing; polyhedron() with bad points or indices makes nothing, one OpenSCAD cannot convert
-// for booleans is left out of them (standing alone it is repaired, or refused if open).
+// for booleans is left out of them (standing alone it is repaired, or refused if open); a
+// module OpenSCAD 2021.01 does not know (fill, roof, a typo) is ignored with its children.
 //
 // Errors: a malformed file, a wrong argument type or value give a ParseError at
-// file:line:column saying what was expected; nodes gestalt does not implement (text, import
-// of DXF / SVG, ...) a ParseError starting "unsupported:". A boolean that cannot give a valid
+// file:line:column saying what was expected; what gestalt does not implement (import of
+// SVG, ...) a ParseError starting "unsupported:". A boolean that cannot give a valid
 // solid is a GeometryError naming the node and its place. No input crashes the reader.
 #pragma once
 

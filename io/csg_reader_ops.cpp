@@ -1,5 +1,5 @@
 // The .csg reader's derived nodes: extrusions, hull, minkowski, offset, import, resize,
-// surface and projection (Builder, internal/csg_builder.h).
+// surface, projection and text (Builder, internal/csg_builder.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +9,7 @@
 #include "io/internal/csg_builder.h"
 #include "io/mesh_io.h"
 #include "io/surface.h"
+#include "io/text_shape.h"
 #include "kernel/core/error.h"
 #include "kernel/ops/minkowski.h"
 #include "kernel/shape2d/extrude.h"
@@ -167,6 +168,29 @@ Geometry Builder::Import(const CsgNode& n) {
   Mesh mesh = ReadMesh(path);
   if (mesh.Empty()) return {};
   return Geometry::Of(LeafOf(mesh));
+}
+
+// text(): the .csg holds every parameter after OpenSCAD's detection of script and direction;
+// the Bezier pieces get OpenSCAD's chord count from size and $fn/$fa/$fs (also when a
+// tolerance is set: glyphs are OpenSCAD's shapes).
+Geometry Builder::Text2(const CsgNode& n) {
+  Arguments a = Args(n, {"text", "size", "font", "spacing", "direction", "language", "script", "halign", "valign", GESTALT_FRAGMENT_ARGS},
+                     {"text", "size", "font"});
+  TextOptions o;
+  o.text = a.String("text");
+  o.size = a.Number("size", 10.0);
+  o.font = a.String("font");
+  o.spacing = a.Number("spacing", 1.0);
+  o.direction = a.String("direction");
+  if (a.Has("language")) o.language = a.String("language");
+  o.script = a.String("script");
+  if (a.Has("halign")) o.halign = a.String("halign");
+  if (a.Has("valign")) o.valign = a.String("valign");
+  if (!std::isfinite(o.size) || !std::isfinite(o.spacing)) return NotFinite(n);
+  o.segments = TextSegments(o.size, a.Fragments());
+  const Shape2d shape = TextShape(o, [&](const std::string& m) { Warn(n.place, m); });
+  if (shape.Empty()) return {};
+  return Geometry::Of(shape);
 }
 
 // resize(newsize, auto): OpenSCAD's PolySet::resize: scale factor newsize / size per axis

@@ -1,7 +1,7 @@
 // The .csg reader's builder: the syntax tree (csg_syntax.h) turned into CSG trees and 2D
 // shapes with OpenSCAD's semantics. csg_reader.cpp holds the rules common to all nodes (dimension,
 // leniency, warnings), booleans, transforms and primitives; csg_reader_ops.cpp the extrusions,
-// hull, minkowski, offset, import, resize, surface and projection.
+// hull, minkowski, offset, import, resize, surface, projection and text.
 #pragma once
 
 #include <cmath>
@@ -90,6 +90,7 @@ class Builder {
   Geometry Resize(const CsgNode& n);
   Geometry Surface(const CsgNode& n);
   Geometry ProjectionNode(const CsgNode& n);
+  Geometry Text2(const CsgNode& n);
 
   std::string file_;
   std::string base_;

@@ -42,6 +42,17 @@ TEST(CsgLeniencyTest, UnknownArgumentsAreIgnoredWithAWarning) {
   ASSERT_TRUE(r.Warned("t.csg:1:16: warning: unknown argument 'timestamp' for cube()"));
 }
 
+TEST(CsgLeniencyTest, UnknownModulesAreIgnoredWithTheirChildren) {
+  // Given modules OpenSCAD 2021.01 does not know (fill() and roof() came later): as OpenSCAD,
+  // each is ignored with its children and a warning at its place
+  const Result r = Read("fill() { square(size = 5); }\nroof(method = \"straight\") { square(size = 3); }\n"
+                        "cube(size = 2);\n  frobnicate() { cube(size = 9); }\n");
+  EXPECT_NEAR(r.solid.Volume(), 8.0, 1e-12);
+  EXPECT_TRUE(r.Warned("t.csg:1:1: warning: ignoring unknown module 'fill' (fill() came after OpenSCAD 2021.01"));
+  EXPECT_TRUE(r.Warned("t.csg:2:1: warning: ignoring unknown module 'roof'"));
+  EXPECT_TRUE(r.Warned("t.csg:4:3: warning: ignoring unknown module 'frobnicate' and its children"));
+}
+
 TEST(CsgLeniencyTest, TheFirstChildSetsTheDimension) {
   // Given a 3D object first and a 2D one after it: the 2D one is ignored with a warning
   Result r = Read("cube(size = 2);\nsquare(size = 5);\n");

@@ -150,13 +150,11 @@ TEST(CsgReaderTest, TwoDAtTopLevelIsRefusedForA3dMesh) {
 }
 
 TEST(CsgReaderTest, ErrorsHaveLineAndColumn) {
-  ExpectParseError("cube(size = 1);\n  frobnicate();", 2, 3, "unknown node 'frobnicate'");
   ExpectParseError("cube(size = 1)", 1, 15, "expected ';' or '{'");
   ExpectParseError("cube(size = 1;", 1, 14, "expected ',' or ')'");
   ExpectParseError("union() {\n cube(size = 1);\n", 3, 1, "expected '}' closing union()");
   ExpectParseError("sphere(r = foo);", 1, 12, "found 'foo'");
   ExpectParseError("sphere(r = 1e999);", 1, 12, "expected a number");
-  ExpectParseError("\n\n   text(text = \"A\", size = 10);", 3, 4, "unsupported: text()");
   {
     std::ofstream(std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.svg") << "<svg/>";
     ExpectParseError("import(file = \"" + (std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.svg").string() + "\");", 1, 1,

@@ -65,10 +65,10 @@ def test_read_csg(tmp_path):
     assert 0 < s.volume < 8 and 0 < ours.volume < 8
     assert gestalt.validate(s.to_mesh()).valid_solid
     bad = tmp_path / "bad.csg"
-    bad.write_text("cube(size = 1);\n  frobnicate();\n")
+    bad.write_text("cube(size = 1);\n  sphere(r = foo);\n")
     with pytest.raises(gestalt.ParseError) as e:
         gestalt.read_csg(str(bad))
-    assert e.value.line == 2 and e.value.column == 3
+    assert e.value.line == 2 and e.value.column == 14
 
 
 @pytest.mark.skipif(shutil.which("openscad") is None, reason="openscad is not installed")
