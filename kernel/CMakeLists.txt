@@ -80,6 +80,9 @@ add_library(gestalt_kernel STATIC
   procedural/internal/terrain_block.cpp
   procedural/lsystem.cpp
   procedural/turtle.cpp
+  procedural/parametric_lsystem.cpp
+  procedural/internal/lsystem_expr.cpp
+  procedural/lsystem_interpretation.cpp
   procedural/particles.cpp
   procedural/particle_collider.cpp
   procedural/particle_geometry.cpp

@@ -17,6 +17,7 @@ pybind11_add_module(gestalt_python
   bind_cubic.cpp
   bind_procedural.cpp
   bind_particles.cpp
+  bind_grammars.cpp
   bind_volume.cpp
   bind_compose.cpp
   bind_pickle.cpp

@@ -32,6 +32,7 @@ void BindRepr(py::module_& m) {
       {"LevelSetMesh", {"voxel_size", "level_set_deviation"}},
       {"LimitSurface", {"face_count"}},
       {"NurbsSurface", {"degree_u", "degree_v", "count_u", "count_v"}},
+      {"ParametricLSystem", {"rule_count"}},
       {"ParticleEmitter", {"shape", "rate", "burst", "parent", "lifetime"}},
       {"ParticleFrame", {"time", "#ages", "steps"}},
       {"ParticleSystem", {"emitter_count"}},

@@ -46,7 +46,7 @@ endforeach()
 add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
 gestalt_gtest(test_hausdorff mesh/hausdorff_test.cpp)
 gestalt_gtest(test_procedural procedural/terrain_test.cpp procedural/lsystem_test.cpp procedural/turtle_test.cpp
-  procedural/particles_test.cpp)
+  procedural/particles_test.cpp procedural/parametric_lsystem_test.cpp)
 gestalt_gtest(test_volume volume/octree_test.cpp volume/voxel_mesh_test.cpp volume/level_set_test.cpp
   hard/volume_exact_test.cpp)
 gestalt_gtest(test_io
@@ -144,7 +144,7 @@ if(GESTALT_BUILD_PYTHON)
   set(GESTALT_SHARED_DATA_DIR "${_gestalt_shared_default}" CACHE PATH "Shared data directory (teapot.bpt)")
   if(GESTALT_PYTEST_PYTHON)
     foreach(example IN ITEMS vase spring subdivision_cage terrain_patch terrain_block lsystem_tree rounded_part rendering_gallery
-                            fountain firework)
+                            fountain firework zk_tree)
       add_test(NAME python_example_${example}
         COMMAND ${GESTALT_PYTEST_PYTHON} ${PROJECT_SOURCE_DIR}/examples/${example}.py --out ${CMAKE_BINARY_DIR}/out/python)
       set_tests_properties(python_example_${example} PROPERTIES ENVIRONMENT "${_gestalt_python_env}")

@@ -15,11 +15,6 @@
 namespace gestalt {
 namespace {
 
-struct State {
-  Vec3 pos, h, l, u;
-  double step = 1.0, width = 1.0;
-};
-
 // (cos, sin) of an angle in degrees; exact at multiples of 90 degrees.
 Vec2 CosSinDeg(double deg) {
   double r = std::fmod(deg, 360.0);
@@ -78,69 +73,112 @@ void CheckOptions(const TurtleOptions& o) {
   }
 }
 
+void CheckFinite(double v, const char* what) {
+  if (!std::isfinite(v)) throw InvalidInput(std::string("Turtle: ") + what + " must be finite");
+}
+
 }  // namespace
+
+Turtle::Turtle(const TurtleOptions& options) : options_(options) {
+  CheckOptions(options);
+  s_.pos = options.start;
+  s_.h = options.heading.normalized();
+  s_.u = (options.up - options.up.dot(s_.h) * s_.h).normalized();
+  s_.l = s_.u.cross(s_.h);  // H x L = U
+  s_.step = options.step;
+  s_.width = options.width;
+}
+
+void Turtle::Forward(double length) {
+  if (!(length > 0.0) || !std::isfinite(length)) throw InvalidInput("Turtle: a forward step must be positive and finite");
+  const Vec3 end = s_.pos + length * s_.h;
+  path_.segments.push_back({s_.pos, end, s_.l, s_.u, s_.width, Depth()});
+  if (run_.empty()) run_.push_back(s_.pos);
+  run_.push_back(end);
+  s_.pos = end;
+}
+
+void Turtle::Move(double length) {
+  CheckFinite(length, "a move");
+  Flush();
+  s_.pos += length * s_.h;
+}
+
+void Turtle::Turn(double degrees) {
+  CheckFinite(degrees, "an angle");
+  Rotate(s_.h, s_.l, CosSinDeg(degrees));
+}
+void Turtle::Pitch(double degrees) {
+  CheckFinite(degrees, "an angle");
+  Rotate(s_.u, s_.h, CosSinDeg(degrees));
+}
+void Turtle::Roll(double degrees) {
+  CheckFinite(degrees, "an angle");
+  Rotate(s_.l, s_.u, CosSinDeg(degrees));
+}
+void Turtle::TurnAround() { Rotate(s_.h, s_.l, Vec2(-1.0, 0.0)); }
+
+void Turtle::Push() {
+  Flush();
+  stack_.push_back(s_);
+  s_.step *= options_.stepScale;
+  s_.width *= options_.widthScale;
+}
+
+void Turtle::Pop() {
+  if (stack_.empty()) throw InvalidInput("Turtle: pop without a saved state");
+  Flush();
+  s_ = stack_.back();
+  stack_.pop_back();
+}
+
+void Turtle::SetWidth(double width) {
+  if (!(width > 0.0) || !std::isfinite(width)) throw InvalidInput("Turtle: a width must be positive and finite");
+  s_.width = width;
+}
+
+void Turtle::Instance(std::uint32_t geometry, double scale) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) throw InvalidInput("Turtle: an instance scale must be positive and finite");
+  instances_.push_back({geometry, s_.pos, s_.h, s_.l, s_.u, scale});
+}
+
+void Turtle::Flush() {
+  if (run_.size() >= 2) path_.polylines.push_back(std::move(run_));
+  run_.clear();
+}
+
+TurtlePath Turtle::TakePath() {
+  Flush();
+  TurtlePath out = std::move(path_);
+  path_ = {};
+  return out;
+}
 
 TurtlePath InterpretTurtle(std::string_view word, const TurtleOptions& options) {
   CheckOptions(options);
   CheckBrackets(std::string(word), "InterpretTurtle: word");
-  State s;
-  s.pos = options.start;
-  s.h = options.heading.normalized();
-  s.u = (options.up - options.up.dot(s.h) * s.h).normalized();
-  s.l = s.u.cross(s.h);  // H x L = U
-  s.step = options.step;
-  s.width = options.width;
-  const Vec2 cs = CosSinDeg(options.angleDeg), turnAround(-1.0, 0.0);
-  std::vector<State> stack;
-  TurtlePath out;
-  out.segments.reserve(static_cast<std::size_t>(std::count(word.begin(), word.end(), 'F') + std::count(word.begin(), word.end(), 'G')));
-  std::vector<Vec3> run;
-  const auto flush = [&] {
-    if (run.size() >= 2) out.polylines.push_back(std::move(run));
-    run.clear();
-  };
+  Turtle t(options);
   for (std::size_t i = 0; i < word.size(); ++i) {
     const char c = word[i];
     const std::optional<double> arg = Argument(word, i);
-    const double step = arg ? *arg : s.step;
-    const Vec2 turn = arg ? CosSinDeg(*arg) : cs, turnNeg(turn.x(), -turn.y());
+    const double angle = arg ? *arg : options.angleDeg;
     switch (c) {
       case 'F':
-      case 'G': {
-        const Vec3 end = s.pos + step * s.h;
-        out.segments.push_back({s.pos, end, s.l, s.u, s.width, static_cast<int>(stack.size())});
-        if (run.empty()) run.push_back(s.pos);
-        run.push_back(end);
-        s.pos = end;
-        break;
-      }
-      case 'f':
-        flush();
-        s.pos += step * s.h;
-        break;
-      case '+': Rotate(s.h, s.l, turn); break;     // about U
-      case '-': Rotate(s.h, s.l, turnNeg); break;
-      case '|': Rotate(s.h, s.l, turnAround); break;
-      case '&': Rotate(s.u, s.h, turn); break;     // about L: H toward -U
-      case '^': Rotate(s.u, s.h, turnNeg); break;
-      case '\\': Rotate(s.l, s.u, turn); break;    // about H: L toward U
-      case '/': Rotate(s.l, s.u, turnNeg); break;
-      case '[':
-        flush();
-        stack.push_back(s);
-        s.step *= options.stepScale;
-        s.width *= options.widthScale;
-        break;
-      case ']':
-        flush();
-        s = stack.back();  // CheckBrackets: never empty here
-        stack.pop_back();
-        break;
+      case 'G': t.Forward(arg ? *arg : t.Step()); break;
+      case 'f': t.Move(arg ? *arg : t.Step()); break;
+      case '+': t.Turn(angle); break;
+      case '-': t.Turn(-angle); break;
+      case '|': t.TurnAround(); break;
+      case '&': t.Pitch(angle); break;
+      case '^': t.Pitch(-angle); break;
+      case '\\': t.Roll(angle); break;
+      case '/': t.Roll(-angle); break;
+      case '[': t.Push(); break;
+      case ']': t.Pop(); break;
       default: break;  // a non-terminal: no command
     }
   }
-  flush();
-  return out;
+  return t.TakePath();
 }
 
 Tessellated TurtleTubes(const TurtlePath& path, const Tolerance& tol) {

@@ -15,6 +15,7 @@
 // sine and cosine are 0 and ±1, not cos(pi/2) ~ 6e-17), so a 90° curve's points are exact.
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -47,6 +48,61 @@ struct TurtlePath {
   // an `f`, a '[' or a ']' (the branch or the parent continues as a new polyline).
   std::vector<std::vector<Vec3>> polylines;
   std::vector<TurtleSegment> segments;  // every F / G, in word order
+};
+
+// One placed copy of a geometry (a leaf, a blossom): its frame x = H, y = L, z = U scaled by
+// `scale`, origin at the turtle's position.
+struct TurtleInstance {
+  std::uint32_t geometry = 0;  // index into the geometries given to InstanceMesh
+  Vec3 position, heading, left, up;
+  double scale = 1.0;
+};
+
+// The turtle's state machine, for interpreting a word symbol by symbol (InterpretTurtle, the
+// tables of lsystem_interpretation.h, a Python callable per symbol). Angles in degrees; a
+// multiple of 90 rotates exactly.
+class Turtle {
+ public:
+  // Throws InvalidInput for bad options (naming the field).
+  explicit Turtle(const TurtleOptions& options);
+
+  void Forward(double length);   // draw a segment (length > 0, else InvalidInput)
+  void Move(double length);      // move without drawing (ends the current polyline)
+  void Turn(double degrees);     // about U: + turns H toward L (the '+' command)
+  void Pitch(double degrees);    // about L: + turns H toward -U (the '&' command)
+  void Roll(double degrees);     // about H: + turns L toward U (the '\' command)
+  void TurnAround();             // 180 degrees about U ('|')
+  void Push();                   // save the state; step and width scale by the options' factors
+  void Pop();                    // restore the last saved state (InvalidInput when none)
+  void SetWidth(double width);   // > 0
+  void Instance(std::uint32_t geometry, double scale = 1.0);  // place a copy here (scale > 0)
+
+  const Vec3& Position() const { return s_.pos; }
+  const Vec3& Heading() const { return s_.h; }
+  const Vec3& Left() const { return s_.l; }
+  const Vec3& Up() const { return s_.u; }
+  double Step() const { return s_.step; }
+  double Width() const { return s_.width; }
+  double AngleDeg() const { return options_.angleDeg; }
+  int Depth() const { return static_cast<int>(stack_.size()); }
+
+  // What was drawn so far, moved out (the turtle starts a new, empty path); ends the current
+  // polyline.
+  TurtlePath TakePath();
+  const std::vector<TurtleInstance>& Instances() const { return instances_; }
+
+ private:
+  struct State {
+    Vec3 pos, h, l, u;
+    double step = 1.0, width = 1.0;
+  };
+  void Flush();
+  TurtleOptions options_;
+  State s_;
+  std::vector<State> stack_;
+  TurtlePath path_;
+  std::vector<Vec3> run_;
+  std::vector<TurtleInstance> instances_;
 };
 
 // Interprets `word`. Throws InvalidInput for bad options (naming the field), for unbalanced

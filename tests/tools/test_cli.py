@@ -300,6 +300,25 @@ def test_lsystem_derives_prints_and_writes_tubes(tmp_path):
     assert "X=SUCCESSOR" in one_line_error(run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "FF"))
 
 
+def test_lsystem_parametric_context_and_zk_rules(tmp_path):
+    r = run("lsystem", "--axiom", "A(4)", "--rule", "A(x): x > 1 -> F(x)[+A(x/2)]", "-n", "5", "--print")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "F(4)[+F(2)[+A(1)]]\n"
+    r = run("lsystem", "--axiom", "baaa", "--rule", "b < a -> b", "--rule", "b -> a", "-n", "2", "--print")
+    assert r.stdout == "aaba\n"
+    out = tmp_path / "zk.stl"
+    r = run("lsystem", "--zk", "--axiom", "zK", "--rule", "K -> (K)[K]zK", "-n", "3", "--angle", "30", "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    # each K gives one z and three K per generation: 1 + (1 + 3 + 9) = 14 segments after 3
+    assert "segments 14," in r.stdout
+    r = run("lsystem", "--axiom", "A(1)", "--rule", "A(x) -> A(x)", "--action", "A=forward(p0*3)", "-n", "1",
+            "-o", str(out))
+    assert "segments 1," in r.stdout
+    assert "rule 0 'A(x): y -> B'" in one_line_error(run("lsystem", "--axiom", "A", "--rule", "A(x): y -> B", "--print"))
+    assert "unknown command" in one_line_error(run("lsystem", "--axiom", "A", "--rule", "A -> B", "--action", "A=jump",
+                                                   "-o", str(out)))
+
+
 def test_particles_frames_are_reproducible_and_written_as_pictures_and_meshes(tmp_path):
     # The same frame twice: the same bytes (each frame is computed alone from the seeded hash).
     a, b = tmp_path / "a.png", tmp_path / "b.png"
