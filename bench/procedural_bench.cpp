@@ -7,6 +7,8 @@
 #include <string>
 
 #include "kernel/procedural/lsystem.h"
+#include "kernel/procedural/lsystem_interpretation.h"
+#include "kernel/procedural/parametric_lsystem.h"
 #include "kernel/procedural/terrain.h"
 #include "kernel/procedural/turtle.h"
 
@@ -79,8 +81,33 @@ void LSystems() {
 
 }  // namespace
 
+// Parametric rules: expressions evaluated per module, context walks, interpretation by table.
+void Parametric() {
+  std::printf("\nParametric and context-sensitive L-systems (derive, then the standard interpretation)\n");
+  std::printf("%-40s %4s %10s %10s %10s %10s\n", "system", "n", "modules", "derive ms", "segments", "interp ms");
+  struct Case {
+    const char* name;
+    std::string axiom;
+    std::vector<gestalt::ParametricRule> rules;
+    int n;
+  };
+  const Case cases[] = {
+      {"A(l): l>0.01 -> F(l)[+A(.75l)][-A(.8l)]", "A(1)", {{"A(l): l > 0.01 -> F(l)[+(40)A(l*0.75)][-(30)A(l*0.8)]"}}, 18},
+      {"signal b < a -> b on 1M modules", "b" + std::string(999999, 'a'), {{"b < a -> b"}, {"b -> a"}}, 10},
+  };
+  for (const Case& c : cases) {
+    const gestalt::ParametricLSystem s(c.axiom, c.rules);
+    gestalt::ModuleWord w;
+    const double derive = BestMs(3, [&] { w = s.Derive(c.n); });
+    gestalt::TurtleDrawing d;
+    const double interp = BestMs(3, [&] { d = gestalt::Interpret(w, gestalt::Interpretation::Standard()); });
+    std::printf("%-40s %4d %10zu %10.2f %10zu %10.2f\n", c.name, c.n, w.size(), derive, d.path.segments.size(), interp);
+  }
+}
+
 int main() {
   Terrain();
   LSystems();
+  Parametric();
   return 0;
 }
