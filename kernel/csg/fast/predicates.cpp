@@ -1,7 +1,9 @@
-// The exact stages of the perturbed predicates (predicates.h). Each coefficient of the
-// perturbation polynomial is evaluated first in doubles whose every operation is checked to be
-// exact (two-sum and fma residuals), which decides the axis-aligned and dyadic inputs that make
-// most degenerate cases, and otherwise in GMP rationals (mpq_class: exact for any double).
+// The exact stages of the perturbed predicates (predicates.h). The sequence of coefficients of
+// the perturbation polynomial is evaluated first in doubles that carry a bound on their error
+// (bounded_double.h: exact zeros of axis-aligned and dyadic inputs are proven there, and
+// clearly non-zero coefficients of rounded inputs decided), and only where a coefficient stays
+// undecided in CGAL's Mpzf (exact sums and products of doubles: a big integer with a binary
+// exponent, no gcd, no allocation for small values).
 //
 // Orient3d of a' = a + e A + h D_a, ... (D_x = (1, h, h^2) if x is moved, else 0; pure e
 // terms come first because h << e^3):
@@ -19,20 +21,20 @@
 // So the sign is that of one real configuration for all small enough e and h.
 #include "kernel/csg/fast/predicates.h"
 
-#include "kernel/csg/fast/checked_double.h"
+#include "kernel/csg/fast/bounded_double.h"
 
-#include <gmpxx.h>
+#include <CGAL/Mpzf.h>
 
 #include <array>
 #include <cmath>
 
 namespace gestalt::internal::predicates_detail {
 
-inline int Sign(const CheckedDouble& a) { return (a.v > 0) - (a.v < 0); }
-inline bool Exact(const CheckedDouble& a) { return a.exact; }
+inline int Sign(const BoundedDouble& a) { return (a.v > 0) - (a.v < 0); }
+inline bool Exact(const BoundedDouble& a) { return SignKnown(a); }
 
-inline int Sign(const mpq_class& a) { return sgn(a); }
-inline bool Exact(const mpq_class&) { return true; }
+inline int Sign(const CGAL::Mpzf& a) { return static_cast<int>(a.sign()); }
+inline bool Exact(const CGAL::Mpzf&) { return true; }
 
 template <class T>
 using V3 = std::array<T, 3>;
@@ -73,8 +75,8 @@ V3<T> Direction(const PerturbedPoint& p) {
 }
 
 // Evaluates the sequence of coefficients; returns the first non-zero sign, 0 when all vanish,
-// and sets `exact` false when a CheckedDouble evaluation lost a bit (the caller then retries
-// with rationals).
+// and sets `exact` false when a BoundedDouble coefficient's sign is not known (the caller then
+// retries exactly).
 template <class T>
 int Orient3dSequence(const PerturbedPoint& a, const PerturbedPoint& b, const PerturbedPoint& c, const PerturbedPoint& e,
                      bool& exact) {
@@ -145,16 +147,16 @@ int Orient2dSequence(const PerturbedPoint& a, const PerturbedPoint& b, const Per
 
 int Orient3dExact(const PerturbedPoint& a, const PerturbedPoint& b, const PerturbedPoint& c, const PerturbedPoint& e) {
   bool exact = true;
-  const int s = Orient3dSequence<CheckedDouble>(a, b, c, e, exact);
+  const int s = Orient3dSequence<BoundedDouble>(a, b, c, e, exact);
   if (exact) return s;
-  return Orient3dSequence<mpq_class>(a, b, c, e, exact);
+  return Orient3dSequence<CGAL::Mpzf>(a, b, c, e, exact);
 }
 
 int Orient2dExact(const PerturbedPoint& a, const PerturbedPoint& b, const PerturbedPoint& c) {
   bool exact = true;
-  const int s = Orient2dSequence<CheckedDouble>(a, b, c, exact);
+  const int s = Orient2dSequence<BoundedDouble>(a, b, c, exact);
   if (exact) return s;
-  return Orient2dSequence<mpq_class>(a, b, c, exact);
+  return Orient2dSequence<CGAL::Mpzf>(a, b, c, exact);
 }
 
 }  // namespace gestalt::internal::predicates_detail
