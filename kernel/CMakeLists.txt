@@ -3,6 +3,7 @@
 # listed explicitly.
 add_library(gestalt_kernel STATIC
   core/error.cpp
+  core/exact_predicates.cpp
   core/tolerance.cpp
   core/transform.cpp
   core/transform_stack.cpp

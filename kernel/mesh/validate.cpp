@@ -1,5 +1,7 @@
 #include "kernel/mesh/validate.h"
 
+#include "kernel/core/exact_predicates.h"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -101,7 +103,7 @@ ValidationReport Validate(const Mesh& mesh, const ValidateOptions& options) {
     const Triangle& t = mesh.triangles[f];
     const auto id = static_cast<std::uint32_t>(f);
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
-        internal::Collinear(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]])) {
+        Collinear(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]])) {
       add.Add(DefectKind::kDegenerateTriangle, {id}, {t[0], t[1], t[2]});
     }
     Triangle key = t;

@@ -54,7 +54,7 @@ ValidationReport Validate(const Mesh& mesh, const ValidateOptions& options = {})
 
 namespace internal {
 // Pairs of triangles that intersect other than in shared vertices or edges, decided with
-// exact predicates (CGAL Epick). At most `maxPairs` are returned; the count is exact.
+// exact predicates (kernel/core/exact_predicates.h, CGAL's for the general cases). At most `maxPairs` are returned; the count is exact.
 struct SelfIntersections {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::size_t count = 0;
@@ -64,8 +64,6 @@ SelfIntersections FindSelfIntersections(const Mesh& mesh, std::size_t maxPairs);
 // distinct triangle indices): what a caller needs who knows that two triangles outside the
 // set cannot intersect (they are unchanged from a mesh known to be free of intersections).
 SelfIntersections FindSelfIntersections(const Mesh& mesh, std::span<const std::uint32_t> candidates, std::size_t maxPairs);
-// True when the three points are collinear (exact).
-bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c);
 }  // namespace internal
 
 }  // namespace gestalt

@@ -21,7 +21,7 @@
 // So the sign is that of one real configuration for all small enough e and h.
 #include "kernel/csg/fast/predicates.h"
 
-#include "kernel/csg/fast/bounded_double.h"
+#include "kernel/core/bounded_double.h"
 
 #include <CGAL/Mpzf.h>
 

@@ -36,6 +36,7 @@
 #include <iterator>
 #include <utility>
 
+#include "kernel/core/exact_predicates.h"
 #include "kernel/mesh/validate.h"
 
 namespace gestalt::internal {

@@ -14,7 +14,9 @@
 //     shared positions with distinct vertices are two coincident triangles: intersecting.
 // Triangles with collinear corners are skipped (validation reports them as degenerate): the
 // predicates above assume proper triangles. Numbers are exact: Epick's filtered predicates
-// fall back to exact arithmetic when the double filter cannot decide.
+// fall back to exact arithmetic when the double filter cannot decide; the shared-edge case and
+// collinearity, whose coplanar configurations are the common case of CAD meshes and need the
+// exact stage every time, use exact_predicates.h (exact zeros proven in doubles).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
@@ -24,6 +26,7 @@
 #include <tuple>
 #include <vector>
 
+#include "kernel/core/exact_predicates.h"
 #include "kernel/mesh/validate.h"
 
 namespace gestalt::internal {
@@ -62,10 +65,12 @@ bool Intersect(const Mesh& mesh, std::uint32_t fa, std::uint32_t fb) {
     }
     case 2: {
       const int apexA = 3 - sharedA[0] - sharedA[1], apexB = 3 - sharedB[0] - sharedB[1];
-      const P3& e0 = pa[sharedA[0]];
-      const P3& e1 = pa[sharedA[1]];
-      if (!CGAL::coplanar(e0, e1, pa[apexA], pb[apexB])) return false;
-      return CGAL::coplanar_orientation(e0, e1, pa[apexA], pb[apexB]) == CGAL::POSITIVE;
+      const Vec3& e0 = mesh.positions[a[sharedA[0]]];
+      const Vec3& e1 = mesh.positions[a[sharedA[1]]];
+      const Vec3& ca = mesh.positions[a[apexA]];
+      const Vec3& cb = mesh.positions[b[apexB]];
+      if (Orient3dSign(e0, e1, ca, cb) != 0) return false;
+      return CoplanarSide(e0, e1, ca, cb) > 0;
     }
     default:
       return !(std::is_permutation(a.begin(), a.end(), b.begin()));
@@ -73,8 +78,6 @@ bool Intersect(const Mesh& mesh, std::uint32_t fa, std::uint32_t fb) {
 }
 
 }  // namespace
-
-bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c) { return CGAL::collinear(ToCgal(a), ToCgal(b), ToCgal(c)); }
 
 namespace {
 

@@ -3,8 +3,9 @@
 // bounds of its factors (a running forward error analysis, as a dynamic filter). The sign of
 // the exact value is known when the value is farther from zero than the bound, and the exact
 // value is the double itself when the bound is zero (the axis-aligned and dyadic inputs that
-// make most degenerate predicates). Used by the perturbed predicates (predicates.cpp) between
-// the static filter and exact arithmetic.
+// make most degenerate predicates). The middle stage of the exact predicates
+// (exact_predicates.h, kernel/csg/fast/predicates.cpp), between a static filter and exact
+// arithmetic.
 #pragma once
 
 #include <cmath>
