@@ -15,11 +15,41 @@
 #include "kernel/csg/internal/exact_boolean.h"
 #include "kernel/csg/internal/solid_rep.h"
 #include "kernel/csg/solid.h"
+#include "kernel/mesh/internal/rounding_repair.h"
+#include "kernel/mesh/validate.h"
 
 namespace gestalt {
 namespace {
 
 std::atomic<std::size_t> gFallbacks{0};
+
+// Fewer triangles: the vertices the boolean left inside plane regions or on straight edges
+// between two (coplanar_simplify.h; no vertex moves). Its collapses keep each region's triangles
+// unflipped but can, where rounding left a region a few ulps from planar, fold a triangle into a
+// near neighbour: the changed triangles are tested exactly, and where one is bad the
+// simplification is redone keeping every vertex in reach of the bad triangles (twice; then the
+// result stays unsimplified).
+void SimplifyChecked(internal::FastMesh& r) {
+  const double epsilon = kFastBooleanRelativeEpsilon * internal::LargestCoordinate(r.mesh);
+  std::vector<char> keep;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    internal::FastMesh simplified = r;
+    const internal::CoplanarSimplifyReport report = internal::SimplifyCoplanar(simplified.mesh, simplified.planes, epsilon, keep);
+    const std::vector<std::uint32_t> bad =
+        report.changed.empty() ? std::vector<std::uint32_t>{} : internal::BadTriangles(simplified.mesh, report.changed);
+    if (bad.empty()) {
+      r = std::move(simplified);
+      return;
+    }
+    std::vector<BBox> reach(std::min<std::size_t>(bad.size(), 64));  // one box per bad triangle (a few)
+    for (std::size_t i = 0; i < bad.size(); ++i)
+      for (std::uint32_t v : simplified.mesh.triangles[bad[i]]) reach[i % reach.size()].Add(simplified.mesh.positions[v]);
+    keep.resize(r.mesh.positions.size(), 0);
+    for (std::size_t v = 0; v < r.mesh.positions.size(); ++v)
+      for (const BBox& box : reach)
+        if (box.Contains(r.mesh.positions[v])) keep[v] = 1;
+  }
+}
 
 Solid Compute(internal::BooleanOp op, const Solid& a, const Solid& b, const BooleanOptions& options) {
   if (options.engine == BooleanEngine::kExact) return internal::ExactBoolean(op, a, b);
@@ -32,9 +62,7 @@ Solid Compute(internal::BooleanOp op, const Solid& a, const Solid& b, const Bool
     return internal::ExactBoolean(op, a, b);
   }
   if (r->mesh.triangles.empty()) return {};
-  // Fewer triangles: the vertices the boolean left inside plane regions or on straight edges
-  // between two (coplanar_simplify.h; no vertex moves).
-  internal::SimplifyCoplanar(r->mesh, r->planes, kFastBooleanRelativeEpsilon * internal::LargestCoordinate(r->mesh));
+  SimplifyChecked(*r);
   r->constructed.assign(r->mesh.positions.size(), 0);
   const std::vector<std::uint32_t> from = internal::CanonicalizeOrder(r->mesh, nullptr);
   std::vector<std::uint32_t> planes(from.size());

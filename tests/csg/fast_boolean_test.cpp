@@ -172,5 +172,33 @@ TEST(FastBoolean, RandomChainsAgreeWithTheExactEngine) {
   std::printf("  %zu steps, %zu handed to the exact engine\n", steps, FastEngineFallbacks() - fallbacksBefore);
 }
 
+TEST(FastBoolean, LongChainOfRotatedPartsStaysValid) {
+  // The chain of bench_csg ("chain of 300 random steps", its first 200): unions and differences
+  // of rotated boxes and spheres on one part, through the fast engine alone. Regression: the
+  // coplanar simplification once folded a triangle into a near neighbour (self-intersection
+  // at step ~150) where rounding left a plane region a few ulps from planar.
+  const Solid sphere(OpenScadSphere(1.0, {.fn = 24}));
+  const Solid box(Box(Vec3::Constant(1.0), true));
+  std::uint64_t state = 12345;
+  auto next = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return double(state >> 11) / double(1ull << 53);
+  };
+  Solid part(Box(Vec3::Constant(4.0), true));
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 at(4 * next() - 2, 4 * next() - 2, 4 * next() - 2);
+    const double size = 0.3 + 0.7 * next();
+    const Transform t = Transform::Translate(at) * Transform::RotateDegrees(360 * next(), Vec3(next(), next(), next() + 0.1)) *
+                        Transform::Scale(Vec3::Constant(size));
+    const Solid op = (next() < 0.5 ? sphere : box).Transformed(t);
+    const double k = next();
+    part = k >= 0.5 && k < 0.9 ? Difference(part, op, kFast) : Union(part, op, kFast);
+    if (i % 50 == 49) {
+      SCOPED_TRACE("step " + std::to_string(i));
+      ExpectValid(part);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gestalt

@@ -36,8 +36,8 @@ constexpr std::uint32_t kNone = UINT32_MAX;
 
 class Simplifier {
  public:
-  Simplifier(Mesh& mesh, std::vector<std::uint32_t>& planeIds, double epsilon)
-      : m_(mesh), planeIds_(planeIds), epsilon_(epsilon), around_(mesh.positions.size()), alive_(mesh.triangles.size(), 1),
+  Simplifier(Mesh& mesh, std::vector<std::uint32_t>& planeIds, double epsilon, const std::vector<char>& keep)
+      : m_(mesh), planeIds_(planeIds), epsilon_(epsilon), keep_(keep), around_(mesh.positions.size()), alive_(mesh.triangles.size(), 1), changed_(mesh.triangles.size(), 0),
         mark_(mesh.positions.size(), 0) {
     for (std::uint32_t t = 0; t < m_.triangles.size(); ++t)
       for (std::uint32_t v : m_.triangles[t]) around_[v].push_back(t);
@@ -137,6 +137,7 @@ class Simplifier {
   }
 
   bool TryRemove(std::uint32_t v) {
+    if (!keep_.empty() && keep_[v]) return false;
     if (!Link(v)) return false;
     const std::size_t k = link_.size();
     std::vector<std::size_t> boundary;  // i where the edge (v, w_i) separates two regions
@@ -189,6 +190,7 @@ class Simplifier {
       for (std::uint32_t& w : m_.triangles[t])
         if (w == v) w = u;
       around_[u].push_back(t);
+      changed_[t] = 1;
     }
     around_[v].clear();
   }
@@ -199,6 +201,7 @@ class Simplifier {
     const bool ids = !m_.faceIds.empty();
     for (std::size_t t = 0; t < m_.triangles.size(); ++t) {
       if (!alive_[t]) continue;
+      if (changed_[t]) report_.changed.push_back(static_cast<std::uint32_t>(n));
       m_.triangles[n] = m_.triangles[t];
       planeIds_[n] = planeIds_[t];
       if (ids) m_.faceIds[n] = m_.faceIds[t];
@@ -227,8 +230,9 @@ class Simplifier {
   Mesh& m_;
   std::vector<std::uint32_t>& planeIds_;
   double epsilon_;
+  const std::vector<char>& keep_;
   std::vector<std::vector<std::uint32_t>> around_;  // vertex -> its live triangles
-  std::vector<char> alive_;
+  std::vector<char> alive_, changed_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> link_, fan_;
@@ -237,14 +241,18 @@ class Simplifier {
 
 }  // namespace
 
-CoplanarSimplifyReport SimplifyCoplanar(Mesh& mesh, std::vector<std::uint32_t>& planeIds, double epsilon) {
+CoplanarSimplifyReport SimplifyCoplanar(Mesh& mesh, std::vector<std::uint32_t>& planeIds, double epsilon,
+                                        const std::vector<char>& keep) {
   mesh.CheckIndices("SimplifyCoplanar");
   if (planeIds.size() != mesh.triangles.size()) {
     throw InvalidInput("SimplifyCoplanar: " + std::to_string(planeIds.size()) + " plane ids for " +
                        std::to_string(mesh.triangles.size()) + " triangles");
   }
   if (!(epsilon >= 0.0)) throw InvalidInput("SimplifyCoplanar: epsilon must be >= 0");
-  return Simplifier(mesh, planeIds, epsilon).Run();
+  if (!keep.empty() && keep.size() != mesh.positions.size())
+    throw InvalidInput("SimplifyCoplanar: " + std::to_string(keep.size()) + " keep marks for " +
+                       std::to_string(mesh.positions.size()) + " vertices");
+  return Simplifier(mesh, planeIds, epsilon, keep).Run();
 }
 
 }  // namespace gestalt::internal

@@ -18,6 +18,10 @@ struct CoplanarSimplifyReport {
   // plane of the triangles that replaced its fan (interior; rounding of intersection points)
   // or from the line of its two boundary edges' far ends (boundary: at most epsilon).
   double maxDistance = 0.0;
+  // The triangles a collapse re-attached (indices into the simplified mesh, sorted): the only
+  // ones that can intersect another triangle where the input did not (kernel/mesh/validate.h's
+  // FindSelfIntersections with these candidates checks that).
+  std::vector<std::uint32_t> changed;
 };
 
 // `planeIds[t]`: triangles with equal ids are coplanar by construction (up to rounding of
@@ -34,6 +38,8 @@ struct CoplanarSimplifyReport {
 // together; vertices no triangle uses are dropped (normals follow). Vertices are visited in
 // order of increasing degree, each collapse re-queues its neighbours: O(n log n) for bounded
 // degrees. Throws InvalidInput when planeIds does not have one id per triangle.
-CoplanarSimplifyReport SimplifyCoplanar(Mesh& mesh, std::vector<std::uint32_t>& planeIds, double epsilon);
+// Vertices marked in `keep` (per vertex, or empty) are never removed.
+CoplanarSimplifyReport SimplifyCoplanar(Mesh& mesh, std::vector<std::uint32_t>& planeIds, double epsilon,
+                                        const std::vector<char>& keep = {});
 
 }  // namespace gestalt::internal
