@@ -26,6 +26,7 @@ add_library(gestalt_io STATIC
   surface.cpp
   dxf.cpp
   text_shape.cpp
+  svg_import.cpp
   scad_input.cpp
   read_input.cpp
   file_error.cpp

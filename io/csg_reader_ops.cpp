@@ -9,6 +9,7 @@
 #include "io/internal/csg_builder.h"
 #include "io/mesh_io.h"
 #include "io/surface.h"
+#include "io/svg_import.h"
 #include "io/text_shape.h"
 #include "kernel/core/error.h"
 #include "kernel/ops/minkowski.h"
@@ -164,7 +165,19 @@ Geometry Builder::Import(const CsgNode& n) {
     if (shape.Empty()) return {};
     return Geometry::Of(shape);
   }
-  if (ext != ".stl" && ext != ".off" && ext != ".3mf") Fail(n.place, "unsupported: import of '" + ext + "' files (STL, OFF, 3MF and DXF are implemented)");
+  if (ext == ".svg") {
+    SvgImportOptions o;
+    o.dpi = a.Number("dpi", 72.0);
+    if (!(o.dpi >= 0.001) || !std::isfinite(o.dpi)) {
+      Warn(n.place, "import(): invalid dpi: 72 used (as OpenSCAD)");
+      o.dpi = 72.0;
+    }
+    o.center = a.Bool("center", false);
+    const Shape2d shape = ReadSvg(path, o, [&](const std::string& m) { Warn(n.place, m); });
+    if (shape.Empty()) return {};
+    return Geometry::Of(shape);
+  }
+  if (ext != ".stl" && ext != ".off" && ext != ".3mf") Fail(n.place, "unsupported: import of '" + ext + "' files (STL, OFF, 3MF, DXF and SVG are implemented)");
   Mesh mesh = ReadMesh(path);
   if (mesh.Empty()) return {};
   return Geometry::Of(LeafOf(mesh));

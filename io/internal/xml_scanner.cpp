@@ -35,8 +35,8 @@ void AppendUtf8(std::string& out, std::uint32_t c) {
 
 }  // namespace
 
-XmlScanner::XmlScanner(std::string_view text, std::string name)
-    : text_(text), file_(std::move(name)), cur_(text.data()), end_(text.data() + text.size()) {
+XmlScanner::XmlScanner(std::string_view text, std::string name, bool allowDoctype)
+    : text_(text), file_(std::move(name)), cur_(text.data()), end_(text.data() + text.size()), allowDoctype_(allowDoctype) {
   if (text_.starts_with("\xEF\xBB\xBF")) cur_ += 3;  // UTF-8 byte order mark
 }
 
@@ -106,8 +106,29 @@ XmlScanner::Event XmlScanner::Next() {
     } else if (rest.starts_with("<![CDATA[")) {
       cur_ += 9;
       SkipPast("]]>", "CDATA section");
+    } else if (allowDoctype_ && !rootSeen_ && rest.starts_with("<!DOCTYPE")) {
+      // Up to the '>' that is not inside the internal subset [...] or a quoted literal.
+      char quote = 0;
+      int depth = 0;
+      for (cur_ += 9; cur_ < end_; ++cur_) {
+        const char c = *cur_;
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '[') {
+          ++depth;
+        } else if (c == ']') {
+          --depth;
+        } else if (c == '>' && depth <= 0) {
+          break;
+        }
+      }
+      if (cur_ >= end_) FailAt(lt, "the DOCTYPE declaration is not closed");
+      ++cur_;
     } else if (rest.starts_with("<!")) {
-      FailAt(lt, "DOCTYPE and other declarations are not accepted in 3MF");
+      FailAt(lt, allowDoctype_ ? "a declaration other than one DOCTYPE before the root element"
+                               : "DOCTYPE and other declarations are not accepted in 3MF");
     } else if (rest.starts_with("</")) {
       elementAt_ = lt;
       cur_ += 2;

@@ -1,6 +1,7 @@
-// A small pull parser for the XML parts of 3MF (namespace gestalt::internal): elements and
-// their attributes, in order; text, comments, processing instructions and CDATA are skipped,
-// a DOCTYPE is refused. Well-formedness is checked (matching end tags, one root, quoted
+// A small pull parser for the XML parts of 3MF and for SVG (namespace gestalt::internal):
+// elements and their attributes, in order; text, comments, processing instructions and CDATA
+// are skipped, a DOCTYPE is refused unless `allowDoctype` (SVG: skipped with its internal
+// subset, whose entities are not defined). Well-formedness is checked (matching end tags, one root, quoted
 // attributes, no duplicates); every failure is a ParseError at the part's line:column.
 #pragma once
 
@@ -17,7 +18,7 @@ class XmlScanner {
   enum class Event { kStart, kEnd, kDone };
 
   // `text` must outlive the scanner; `name` is the file in error messages.
-  XmlScanner(std::string_view text, std::string name);
+  XmlScanner(std::string_view text, std::string name, bool allowDoctype = false);
 
   // The next start or end of an element (an empty element gives both), or kDone after the root.
   Event Next();
@@ -62,6 +63,7 @@ class XmlScanner {
   Event event_ = Event::kDone;
   bool pendingEnd_ = false;  // an empty element's end comes next
   bool rootSeen_ = false;
+  bool allowDoctype_ = false;
 };
 
 }  // namespace gestalt::internal

@@ -222,6 +222,26 @@ Shape2d Offset(const Shape2d& shape, const OffsetOptions& o, const Grid2d& grid)
   return Clip(out, {}, cl::ctUnion, cl::pftNonZero, grid, "Offset");
 }
 
+Shape2d StrokePolyline(const std::vector<Vec2>& line, double width, LineCap cap, double scale) {
+  if (line.size() < 2 || !(width > 0.0)) return {};
+  const Grid2d grid{scale};
+  CheckGrid(grid, "StrokePolyline");
+  cl::Path p;
+  for (const Vec2& v : line) p.emplace_back(ToGrid(v.x(), grid, "StrokePolyline"), ToGrid(v.y(), grid, "StrokePolyline"));
+  const cl::EndType end = cap == LineCap::kButt ? cl::etOpenButt : cap == LineCap::kRound ? cl::etOpenRound : cl::etOpenSquare;
+  cl::ClipperOffset co;  // miter limit 2, arc tolerance 0.25 grid units: Clipper's defaults
+  cl::Paths out;
+  co.AddPath(p, cl::jtMiter, end);
+  co.Execute(out, width / 2.0 * scale);
+  std::vector<Contour2d> contours;
+  for (const cl::Path& q : out) {
+    Contour2d c;
+    for (const cl::IntPoint& v : q) c.emplace_back(double(v.X) / scale, double(v.Y) / scale);
+    contours.push_back(std::move(c));
+  }
+  return Shape2d(std::move(contours));
+}
+
 Shape2d ConvexHull2d(const Shape2d& shape) {
   std::vector<Vec2> pts;
   for (const auto& c : shape.Contours()) pts.insert(pts.end(), c.begin(), c.end());

@@ -83,6 +83,14 @@ struct OffsetOptions {
 };
 Shape2d Offset(const Shape2d& shape, const OffsetOptions& options, const Grid2d& grid = {});
 
+// The outline of an open polyline stroked `width` wide, as OpenSCAD 2021.01's SVG import
+// strokes lines, polylines and open paths (libsvg's offset_path): the points multiplied by
+// `scale` and truncated to integers, offset by width / 2 with mitred joins (Clipper's miter
+// limit 2) and butt, round or square ends, divided back. Not snapped to a Grid2d; the contours
+// are Clipper's (outer counter-clockwise). Empty for fewer than 2 points or a width <= 0.
+enum class LineCap { kButt, kRound, kSquare };
+Shape2d StrokePolyline(const std::vector<Vec2>& line, double width, LineCap cap, double scale = 10000.0);
+
 // The convex hull of all vertices (one counter-clockwise contour; empty when they span no area).
 Shape2d ConvexHull2d(const Shape2d& shape);
 // Minkowski sum of two shapes whose regions are convex: hull of the pairwise vertex sums.

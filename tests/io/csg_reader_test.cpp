@@ -156,9 +156,9 @@ TEST(CsgReaderTest, ErrorsHaveLineAndColumn) {
   ExpectParseError("sphere(r = foo);", 1, 12, "found 'foo'");
   ExpectParseError("sphere(r = 1e999);", 1, 12, "expected a number");
   {
-    std::ofstream(std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.svg") << "<svg/>";
-    ExpectParseError("import(file = \"" + (std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.svg").string() + "\");", 1, 1,
-                     "unsupported: import of '.svg'");
+    std::ofstream(std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.amf") << "<amf/>";
+    ExpectParseError("import(file = \"" + (std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.amf").string() + "\");", 1, 1,
+                     "unsupported: import of '.amf'");
   }
   ExpectParseError("rotate_extrude() { square(size = [2, 2], center = true); }", 1, 1, "crosses the axis");
   ExpectParseError("cube(center = \"yes\");", 1, 15, "expected true or false, found a string");
