@@ -2,7 +2,19 @@
 // part, sphere - 3 cylinders, at ~10k, 100k, 1M triangles), with the growth exponent between
 // sizes (1 = linear, 2 = quadratic) and the SVG size.
 // Run: build/bench/bench_render_hlr [--max 1000000] [--teapot teapot.bpt]
+// --fit: the growth exponent fitted (least squares on log time against log triangles) over
+// 100k, 200k, 400k, 700k and 1M triangles, serial (threads = 1), timed in thread CPU time so
+// other processes on the machine change it less than wall time; the edge phase (view,
+// facets, classification: FeatureEdges) is timed apart from the whole. --warm: freed memory
+// stays in the heap (mallopt), so the best of --runs measures the algorithm and not the page
+// faults of fresh memory: glibc maps blocks above its dynamic threshold (at most 32 MB) anew
+// for every call, so at 1M triangles each run faults in ~100 MB while at 100k the heap is
+// reused, which alone bends the growth exponent up (expensive in a virtual machine).
+#include <algorithm>
 #include <chrono>
+#include <ctime>
+
+#include <malloc.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -19,6 +31,7 @@
 #include "kernel/mesh/primitives.h"
 #include "kernel/surface/patch_mesh.h"
 #include "render/framing.h"
+#include "render/edges.h"
 #include "render/hidden_line.h"
 
 namespace {
@@ -82,6 +95,24 @@ double DrawSeconds(const std::vector<const Mesh*>& objects, int runs, int thread
   return best;
 }
 
+// CPU seconds of the calling thread.
+double ThreadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The slope of the least-squares line through (log x, log y).
+double FittedExponent(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
 std::string gSaveDir;  // --save DIR: our shapes are also written there as OFF files
 
 void PrintCase(const std::string& name, const Mesh& mesh, int runs, int threads) {
@@ -137,6 +168,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::vector<BezierSurface> teapot = ReadBpt(teapotPath);
+  const bool fit = std::any_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "--fit") == 0; });
+  if (std::any_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "--warm") == 0; })) {
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  }
   struct Shape {
     const char* name;
     std::function<Mesh(double)> make;
@@ -150,6 +186,39 @@ int main(int argc, char** argv) {
   };
   std::printf("%-7s %10s %10s %10s %10s %12s %8s\n", "shape", "triangles", "segments", "time_s", "growth",
               "svg_bytes", "runs");
+  if (fit) {
+    std::printf("%-7s %10s %10s %12s %12s %8s\n", "shape", "triangles", "edges", "edges_cpu_s", "total_cpu_s", "runs");
+    for (const Shape& shape : shapes) {
+      std::vector<double> n, tEdges, tTotal;
+      for (double target : {1e5, 2e5, 4e5, 7e5, 1e6}) {
+        if (target > maxTriangles) break;
+        const Mesh mesh = WithTriangles(shape.make, target);
+        const Camera camera = FrameBox(mesh.Bounds(), Vec3(1, -1, 1), 1920, 1080, {});
+        HiddenLineOptions opt;
+        opt.threads = 1;
+        double bestEdges = 1e300, bestTotal = 1e300;
+        std::size_t edgeCount = 0;
+        for (int r = 0; r < runs; ++r) {
+          double t0 = ThreadSeconds();
+          edgeCount = FeatureEdges({&mesh}, camera, opt.edges).size();
+          bestEdges = std::min(bestEdges, ThreadSeconds() - t0);
+          t0 = ThreadSeconds();
+          const std::vector<ScreenSegment> segs = HiddenLineSegments({&mesh}, camera, opt);
+          bestTotal = std::min(bestTotal, ThreadSeconds() - t0);
+        }
+        std::printf("%-7s %10zu %10zu %12.4f %12.4f %8d\n", shape.name, mesh.TriangleCount(), edgeCount, bestEdges,
+                    bestTotal, runs);
+        std::fflush(stdout);
+        n.push_back(static_cast<double>(mesh.TriangleCount()));
+        tEdges.push_back(bestEdges);
+        tTotal.push_back(bestTotal);
+      }
+      if (n.size() >= 2)
+        std::printf("%-7s fitted exponent 100k..1M: edges %.3f, total %.3f\n", shape.name, FittedExponent(n, tEdges),
+                    FittedExponent(n, tTotal));
+    }
+    return 0;
+  }
   for (const Shape& shape : shapes) {
     double prevN = 0, prevT = 0;
     for (double target : {1e4, 1e5, 1e6}) {

@@ -135,10 +135,12 @@ bool MayOcclude(const internal::MeshView& view, std::uint32_t f) {
 }
 
 // Occluders of one object: the triangles that may occlude, clipped to the near plane,
-// projected; edge-on and zero-area projections are dropped. Each vertex is mapped once.
-// Parallel chunks (`threads`) joined in triangle order.
+// projected; edge-on and zero-area projections are dropped, and so are those that touch no
+// cell of `raster` an edge passes through (they are never candidates: at 1M triangles most
+// of them, and making them cost more time and memory than the tests). Each vertex is mapped
+// once. Parallel chunks (`threads`) joined in triangle order.
 void AddOccluders(std::uint32_t object, const internal::MeshView& view, const ScreenMap& map, int threads,
-                  std::vector<Occluder>& out) {
+                  const internal::CellRaster& raster, std::vector<Occluder>& out) {
   constexpr std::size_t kChunk = 8192;
   const Mesh& mesh = *view.mesh;
   std::vector<Vec4> clip(mesh.positions.size());
@@ -188,6 +190,7 @@ void AddOccluders(std::uint32_t object, const internal::MeshView& view, const Sc
         }
         if (!ok) continue;
       }
+      if (!raster.Touches(std::span<const Vec2>(o.p, o.count))) continue;
       Vec2 mn = o.p[0], mx = o.p[0];
       for (int k = 1; k < o.count; ++k) mn = mn.cwiseMin(o.p[k]), mx = mx.cwiseMax(o.p[k]);
       const int orient = Orient2d(o.p[0], o.p[1], o.p[2]);
@@ -313,7 +316,7 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
   const int ny = std::clamp(static_cast<int>(std::lround(cells / std::sqrt(aspect))), 1, 4096);
   internal::CellRaster raster(lo, hi, nx, ny);
   for (const Work& w : work) raster.Mark(w.s0.head<2>(), w.s1.head<2>());
-  for (std::uint32_t o = 0; o < objects.size(); ++o) AddOccluders(o, scene.views[o], map, options.threads, scene.occluders);
+  for (std::uint32_t o = 0; o < objects.size(); ++o) AddOccluders(o, scene.views[o], map, options.threads, raster, scene.occluders);
   const std::vector<Occluder>& occ = scene.occluders;
   raster.Fill(occ.size(), [&](std::size_t i) { return std::span<const Vec2>(occ[i].p, occ[i].count); });
 

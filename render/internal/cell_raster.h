@@ -52,6 +52,15 @@ class CellRaster {
     for (const auto& [c, i] : pairs) items_[fill[c]++] = i;
   }
 
+  // Whether Fill would store the convex polygon in some cell (it touches a marked cell, or
+  // any cell when nothing is marked): an occluder for which this is false is never a
+  // candidate, so it need not be made at all.
+  bool Touches(std::span<const Vec2> polygon) const {
+    bool touches = false;
+    ForPolygonCells(polygon, [&](std::size_t c) { touches = touches || marked_.empty() || marked_[c]; });
+    return touches;
+  }
+
   // Cell index range covered by a box; false when it misses the raster.
   bool Range(const Vec2& mn, const Vec2& mx, int& x0, int& x1, int& y0, int& y1) const {
     const double fx0 = (mn.x() - lo_.x()) * inv_.x(), fx1 = (mx.x() - lo_.x()) * inv_.x();
