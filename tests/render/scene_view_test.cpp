@@ -3,6 +3,8 @@
 // screen-space error of a rendered sphere measured against its exact silhouette (<= 0.5 px).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -242,7 +244,9 @@ TEST(SceneView, RenderToFileWritesOneNamedGroupPerVisibleNode) {
   scene.Add(CylinderShape(0.4, 0.5, true), Transform(), "hub");
   scene.Add(box, Transform::Translate({1.5, 0, 0}), "left");
   scene.Add(box, Transform::Translate({-1.5, 0, 0}), "right");
-  const std::string dir = (std::filesystem::temp_directory_path() / "gestalt_scene_render_test").string();
+  // Per process: other checkouts may run this test at the same time.
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("gestalt_scene_render_test_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(dir);
   RenderOptions options;
   options.width = 400;
