@@ -21,7 +21,6 @@ namespace gestalt::internal {
 Geometry Builder::LinearExtrude2(const CsgNode& n) {
   Arguments a = Args(n, {"height", "v", "center", "convexity", "twist", "slices", "scale", "file", "layer", "origin", "segments", "timestamp", GESTALT_FRAGMENT_ARGS},
                      {"height"});
-  if (a.Has("file")) Fail(n.place, "unsupported: linear_extrude(file = ...) reads DXF, which is not implemented");
   LinearExtrudeOptions o;
   o.height = a.Number("height", 100.0);
   o.center = a.Bool("center", false);
@@ -33,7 +32,8 @@ Geometry Builder::LinearExtrude2(const CsgNode& n) {
   }
   o.fragments = a.Fragments();
   if (Tolerant()) o.chordal = options_.tolerance;
-  const Shape2d shape = Children2d(n);
+  // With file = ..., OpenSCAD 2021.01 extrudes the DXF drawing, read with the top's x scale.
+  const Shape2d shape = a.Has("file") ? DxfFile(n, a, o.scale.x()) : Children2d(n);
   if (!std::isfinite(o.height) || !std::isfinite(o.twist) || !o.scale.allFinite()) return NotFinite(n);
   if (shape.Empty() || !(o.height > 0.0)) return {};
   const Solid s = LinearExtrude(shape, o);
@@ -43,12 +43,11 @@ Geometry Builder::LinearExtrude2(const CsgNode& n) {
 
 Geometry Builder::RotateExtrude2(const CsgNode& n) {
   Arguments a = Args(n, {"angle", "convexity", "file", "layer", "origin", "scale", "timestamp", GESTALT_FRAGMENT_ARGS});
-  if (a.Has("file")) Fail(n.place, "unsupported: rotate_extrude(file = ...) reads DXF, which is not implemented");
   RotateExtrudeOptions o;
   o.angle = a.Number("angle", 360.0);
   o.fragments = a.Fragments();
   if (Tolerant()) o.chordal = options_.tolerance;
-  const Shape2d shape = Children2d(n);
+  const Shape2d shape = a.Has("file") ? DxfFile(n, a, a.Number("scale", 1.0)) : Children2d(n);
   if (!std::isfinite(o.angle)) return NotFinite(n);
   if (shape.Empty() || o.angle == 0.0) return {};
   o.angle = std::clamp(o.angle, -360.0, 360.0);
@@ -137,31 +136,46 @@ std::string Builder::PathOf(const std::string& name) const {
   return p.string();
 }
 
-Geometry Builder::Import(const CsgNode& n) {
-  Arguments a = Args(n, {"file", "layer", "origin", "scale", "convexity", "timestamp", "id", "dpi", "center", GESTALT_FRAGMENT_ARGS}, {"file"});
+// The file = argument as a path against the .csg's folder; empty (with OpenSCAD's warning)
+// when it is missing or cannot be opened.
+std::string Builder::FileOf(const CsgNode& n, const Arguments& a) const {
   const std::string name = a.String("file");
   if (name.empty()) {
-    Warn(n.place, "import() without a file: nothing made (as OpenSCAD)");
+    Warn(n.place, n.name + "() without a file: nothing made (as OpenSCAD)");
     return {};
   }
   const std::string path = PathOf(name);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    Warn(n.place, "import(): cannot open '" + path + "': nothing made (as OpenSCAD)");
+    Warn(n.place, n.name + "(): cannot open '" + path + "': nothing made (as OpenSCAD)");
     return {};
   }
+  return path;
+}
+
+// The DXF drawing of file = ..., layer = ..., origin = ... at `scale` (OpenSCAD's DxfData).
+Shape2d Builder::DxfFile(const CsgNode& n, const Arguments& a, double scale) {
+  const std::string path = FileOf(n, a);
+  if (path.empty()) return {};
+  DxfOptions o;
+  o.layer = a.String("layer");
+  if (const CsgValue* v = a.Find("origin")) {
+    const std::vector<double> xy = a.Numbers(*v, "origin", 2, false);
+    o.origin = Vec2(xy[0], xy[1]);
+  }
+  o.scale = scale;
+  o.fragments = a.Fragments();
+  return ReadDxf(path, o, [&](const std::string& m) { Warn(n.place, m); });
+}
+
+Geometry Builder::Import(const CsgNode& n) {
+  Arguments a = Args(n, {"file", "layer", "origin", "scale", "convexity", "timestamp", "id", "dpi", "center", GESTALT_FRAGMENT_ARGS}, {"file"});
+  const std::string path = FileOf(n, a);
+  if (path.empty()) return {};
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".dxf") {
-    DxfOptions o;
-    o.layer = a.String("layer");
-    if (const CsgValue* v = a.Find("origin")) {
-      const std::vector<double> xy = a.Numbers(*v, "origin", 2, false);
-      o.origin = Vec2(xy[0], xy[1]);
-    }
-    o.scale = a.Number("scale", 1.0);
-    o.fragments = a.Fragments();
-    const Shape2d shape = ReadDxf(path, o, [&](const std::string& m) { Warn(n.place, m); });
+    const Shape2d shape = DxfFile(n, a, a.Number("scale", 1.0));
     if (shape.Empty()) return {};
     return Geometry::Of(shape);
   }

@@ -76,6 +76,60 @@ int Run(const std::vector<std::string>& argv, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
+// The files a run read, from OpenSCAD's make rule (-d): "target: \\\n\tfile \\\n ..." with
+// spaces in names escaped as "\\ ". Relative names are made absolute against the current
+// folder, where openscad ran.
+std::vector<std::string> ReadDependencies(const fs::path& rule) {
+  std::vector<std::string> files;
+  std::string text = ReadAll(rule), token;
+  bool targetDone = false;
+  auto finish = [&]() {
+    if (token.empty()) return;
+    if (!targetDone) {
+      targetDone = token.back() == ':';
+    } else {
+      files.push_back(fs::absolute(token).string());
+    }
+    token.clear();
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\\' && i + 1 < text.size() && text[i + 1] == ' ') {
+      token += ' ';
+      ++i;
+    } else if (c == '\\' || std::isspace(static_cast<unsigned char>(c))) {
+      finish();
+    } else {
+      token += c;
+    }
+  }
+  finish();
+  return files;
+}
+
+// The hash of every dependency's content (a missing file counts as missing).
+std::string DependencyDigest(const std::vector<std::string>& files) {
+  std::vector<std::string> parts;
+  for (const std::string& f : files) {
+    std::error_code ec;
+    parts.push_back(f);
+    parts.push_back(fs::is_regular_file(f, ec) ? ReadAll(f) : std::string("\0missing", 8));
+  }
+  return Key(parts);
+}
+
+// True when the cached entry's recorded dependencies (first line: their digest, then one file
+// a line) still have the content they had when it was exported.
+bool DependenciesUnchanged(const fs::path& record) {
+  std::ifstream in(record);
+  std::string digest, line;
+  if (!std::getline(in, digest)) return false;
+  std::vector<std::string> files;
+  while (std::getline(in, line))
+    if (!line.empty()) files.push_back(line);
+  return DependencyDigest(files) == digest;
+}
+
 }  // namespace
 
 bool IsScadPath(const std::string& path) {
@@ -94,10 +148,11 @@ std::string ExportScadCsg(const std::string& scadPath, const ScadOptions& option
   fs::create_directories(dir, ec);
   if (ec) throw Error("cannot create the cache directory '" + dir.string() + "': " + ec.message());
   const fs::path csg = dir / (Key(keyParts) + ".csg");
-  if (fs::exists(csg)) return csg.string();
+  const fs::path record = dir / (Key(keyParts) + ".deps");
+  if (fs::exists(csg) && DependenciesUnchanged(record)) return csg.string();
   const std::string stem = csg.stem().string() + "." + std::to_string(getpid());
-  const fs::path temporary = dir / (stem + ".tmp.csg"), log = dir / (stem + ".log");
-  std::vector<std::string> argv{options.openscad, "-o", temporary.string()};
+  const fs::path temporary = dir / (stem + ".tmp.csg"), log = dir / (stem + ".log"), rule = dir / (stem + ".d");
+  std::vector<std::string> argv{options.openscad, "-o", temporary.string(), "-d", rule.string()};
   for (const auto& [name, value] : options.defines) argv.insert(argv.end(), {"-D", name + "=" + value});
   argv.push_back(scadPath);
   const int rc = Run(argv, log);
@@ -126,6 +181,7 @@ std::string ExportScadCsg(const std::string& scadPath, const ScadOptions& option
   }
   if (rc != 0 || !fs::exists(temporary)) {
     fs::remove(temporary, ec);
+    fs::remove(rule, ec);
     throw Error(scadPath + ": OpenSCAD failed (exit " + std::to_string(rc) + ")" + (errors.empty() ? "" : ": " + errors));
   }
   if (!errors.empty()) {  // OpenSCAD exported what it could evaluate; its errors are reported
@@ -134,6 +190,20 @@ std::string ExportScadCsg(const std::string& scadPath, const ScadOptions& option
     } else {
       std::fprintf(stderr, "%s: OpenSCAD: %s\n", scadPath.c_str(), errors.c_str());
     }
+  }
+  // The files the model read (includes, uses, imports), with their digest: a later change to
+  // any of them makes the entry stale. Written before the .csg, so a .csg has its record.
+  std::vector<std::string> files = fs::exists(rule) ? ReadDependencies(rule) : std::vector<std::string>{};
+  fs::remove(rule, ec);
+  {
+    const fs::path tmpRecord = dir / (stem + ".tmp.deps");
+    std::ofstream out(tmpRecord);
+    out << DependencyDigest(files) << "\n";
+    for (const std::string& f : files) out << f << "\n";
+    out.close();
+    if (!out) throw Error("cannot write '" + tmpRecord.string() + "'");
+    fs::rename(tmpRecord, record, ec);
+    if (ec) throw Error("cannot write '" + record.string() + "': " + ec.message());
   }
   fs::rename(temporary, csg, ec);
   if (ec) throw Error("cannot write '" + csg.string() + "': " + ec.message());

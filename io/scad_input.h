@@ -4,8 +4,10 @@
 // `openscad -o x.csg [-D name=value ...] part.scad` runs once per (file content, defines,
 // openscad program); its .csg is cached in `cacheDirectory` (default
 // $XDG_CACHE_HOME/gestalt/scad, else ~/.cache/gestalt/scad) under a hash of those, so a second
-// read costs no openscad run. Files the model includes or imports are not part of the key: a
-// changed library needs `cacheDirectory` cleared. OpenSCAD's warnings go to the warning sink; its
+// read costs no openscad run. Beside each .csg a .deps record lists the files the run read
+// (OpenSCAD's -d make rule: the model, its include / use libraries, imported files) with a
+// hash of their contents; when any of them has changed (or vanished, or appeared) the model
+// is exported again. OpenSCAD's warnings go to the warning sink; its
 // errors make an Error carrying OpenSCAD's own message (file and line in the .scad). Without
 // openscad on PATH the Error names the Debian package.
 #pragma once

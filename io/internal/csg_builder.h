@@ -86,6 +86,8 @@ class Builder {
   Geometry MinkowskiNode(const CsgNode& n);
   Geometry Offset2(const CsgNode& n);
   std::string PathOf(const std::string& name) const;
+  std::string FileOf(const CsgNode& n, const Arguments& a) const;
+  Shape2d DxfFile(const CsgNode& n, const Arguments& a, double scale);
   Geometry Import(const CsgNode& n);
   Geometry Resize(const CsgNode& n);
   Geometry Surface(const CsgNode& n);

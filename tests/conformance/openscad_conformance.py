@@ -91,6 +91,7 @@ EXPECTED = {
     "gestalt/dxf_arcs": "pass",
     "gestalt/dxf_blocks": "pass",
     "gestalt/dxf_polylines": "pass",
+    "gestalt/extrude_file": "pass",
     "gestalt/extrude_rotate_edges": "pass",
     "gestalt/extrude_scale_zero": "pass",
     "gestalt/extrude_twist_ties": "pass",

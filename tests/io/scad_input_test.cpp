@@ -47,6 +47,25 @@ TEST(ScadInputTest, DefinesAndTheCache) {
   EXPECT_NEAR(ReadScadSolid(scad.string(), o).Volume(), 1.0, 1e-12);
 }
 
+TEST(ScadInputTest, TheCacheNoticesChangedLibraries) {
+  if (!HaveOpenScad()) GTEST_SKIP() << "openscad is not installed";
+  // Given a model that uses one library (a name with a space) and includes another
+  Folder f;
+  f.Write("lib one.scad", "module part() cube(2);\n");
+  f.Write("sizes.scad", "n = 3;\n");
+  const fs::path scad = f.Write("main.scad", "use <lib one.scad>\ninclude <sizes.scad>\npart();\ntranslate([10, 0, 0]) cube(n);\n");
+  const ScadOptions o{.cacheDirectory = (f.dir / "cache").string()};
+  EXPECT_NEAR(ReadScadSolid(scad.string(), o).Volume(), 8.0 + 27.0, 1e-12);
+  const std::string first = ExportScadCsg(scad.string(), o);
+  EXPECT_EQ(ExportScadCsg(scad.string(), o), first);  // unchanged: the cached .csg
+  // when the included file changes, the model is exported again
+  f.Write("sizes.scad", "n = 1;\n");
+  EXPECT_NEAR(ReadScadSolid(scad.string(), o).Volume(), 8.0 + 1.0, 1e-12);
+  // and when the used library changes
+  f.Write("lib one.scad", "module part() cube(3);\n");
+  EXPECT_NEAR(ReadScadSolid(scad.string(), o).Volume(), 27.0 + 1.0, 1e-12);
+}
+
 TEST(ScadInputTest, OpenScadErrorsAndAMissingProgram) {
   if (!HaveOpenScad()) GTEST_SKIP() << "openscad is not installed";
   Folder f;
