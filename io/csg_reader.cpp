@@ -23,7 +23,7 @@ CsgDesign Builder::Build(const std::vector<CsgNode>& nodes) {
   const Geometry g = Group(nodes, CsgPlace{1, 1});
   CsgDesign d;
   if (g.dim == Geometry::Dim::k3d) {
-    if (g.open) Fail(g.place, "polyhedron(): " + g.csgProblem + ": no solid can be made of it");
+    if (g.open) Fail(g.place, g.csgNode + "(): " + g.csgProblem + ": no solid can be made of it");
     d.dimension = CsgDesign::Dimension::k3d;
     d.tree = g.tree;
   } else if (g.dim == Geometry::Dim::k2d) {
@@ -85,7 +85,7 @@ std::vector<Geometry> Builder::SameDimension(std::vector<Geometry> parts, const 
       continue;
     }
     if (withGeometry > 1 && !g.csgProblem.empty()) {
-      Warn(g.place, "polyhedron() left out of " + what + ": " + g.csgProblem + " (as OpenSCAD, which cannot convert it)");
+      Warn(g.place, g.csgNode + "() left out of " + what + ": " + g.csgProblem + " (as OpenSCAD, which cannot convert it)");
       if (first && firstLost) *firstLost = true;
       first = false;
       continue;

@@ -36,9 +36,25 @@ Geometry Builder::LinearExtrude2(const CsgNode& n) {
   const Shape2d shape = a.Has("file") ? DxfFile(n, a, o.scale.x()) : Children2d(n);
   if (!std::isfinite(o.height) || !std::isfinite(o.twist) || !o.scale.allFinite()) return NotFinite(n);
   if (shape.Empty() || !(o.height > 0.0)) return {};
-  const Solid s = LinearExtrude(shape, o);
-  if (s.Empty()) return {};
-  return Geometry::Of(CsgTree::Leaf(s));
+  return Extruded(n, [&] { return LinearExtrude(shape, o); });
+}
+
+// An extrusion's solid. One that touches itself along an edge or in a point (a top scaled to
+// a segment both walls reach) is a mesh OpenSCAD 2021.01 cannot convert for CGAL ("The given
+// mesh is not closed!"): as OpenSCAD, it is left out of booleans and unions with others, and
+// refused alone (OpenSCAD would write the non-manifold mesh). Other failures stay errors.
+Geometry Builder::Extruded(const CsgNode& n, const std::function<Solid()>& extrude) {
+  try {
+    const Solid s = extrude();
+    if (s.Empty()) return {};
+    return Geometry::Of(CsgTree::Leaf(s));
+  } catch (const GeometryError& e) {
+    const std::string m = e.what();
+    if (m.find("non-manifold mesh") == std::string::npos && m.find("open mesh") == std::string::npos) throw;
+    Geometry g{Geometry::Dim::k3d, {}, {}, "the given mesh is not closed (its walls touch: " + m.substr(m.find("Solid: ") + 7) + ")", true, n.place};
+    g.csgNode = n.name;
+    return g;
+  }
 }
 
 Geometry Builder::RotateExtrude2(const CsgNode& n) {
@@ -51,9 +67,7 @@ Geometry Builder::RotateExtrude2(const CsgNode& n) {
   if (!std::isfinite(o.angle)) return NotFinite(n);
   if (shape.Empty() || o.angle == 0.0) return {};
   o.angle = std::clamp(o.angle, -360.0, 360.0);
-  const Solid s = RotateExtrude(shape, o);
-  if (s.Empty()) return {};
-  return Geometry::Of(CsgTree::Leaf(s));
+  return Extruded(n, [&] { return RotateExtrude(shape, o); });
 }
 
 // The children of hull() and minkowski(), by OpenSCAD's dimension rule. OpenSCAD takes

@@ -25,8 +25,9 @@ struct Geometry {
   CsgTree tree;
   Shape2d shape;
   std::string csgProblem;
-  bool open = false;  // with csgProblem: no solid at all (an open polyhedron)
+  bool open = false;  // with csgProblem: no solid at all (an open polyhedron, a touching extrusion)
   CsgPlace place;
+  std::string csgNode = "polyhedron";  // the node the problem is in
   static Geometry Of(CsgTree t) { return {Dim::k3d, std::move(t), {}, {}, false, {}}; }
   static Geometry Of(Shape2d s) { return {Dim::k2d, {}, std::move(s), {}, false, {}}; }
 };
@@ -93,6 +94,7 @@ class Builder {
   Geometry Surface(const CsgNode& n);
   Geometry ProjectionNode(const CsgNode& n);
   Geometry Text2(const CsgNode& n);
+  Geometry Extruded(const CsgNode& n, const std::function<Solid()>& extrude);
 
   std::string file_;
   std::string base_;

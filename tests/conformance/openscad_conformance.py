@@ -94,6 +94,7 @@ EXPECTED = {
     "gestalt/extrude_file": "pass",
     "gestalt/extrude_rotate_edges": "pass",
     "gestalt/extrude_scale_zero": "pass",
+    "gestalt/extrude_touching": "pass",
     "gestalt/extrude_twist_ties": "pass",
     "gestalt/extrusions": "pass",
     "gestalt/hull_offset": "pass",

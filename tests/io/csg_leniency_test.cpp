@@ -53,6 +53,21 @@ TEST(CsgLeniencyTest, UnknownModulesAreIgnoredWithTheirChildren) {
   EXPECT_TRUE(r.Warned("t.csg:4:3: warning: ignoring unknown module 'frobnicate' and its children"));
 }
 
+TEST(CsgLeniencyTest, ExtrusionsTouchingThemselvesAreLeftOutOfUnions) {
+  // Given two squares side by side extruded to a top scaled to the segment x = 0 that both
+  // reach (walls meeting along it: OpenSCAD 2021.01 "The given mesh is not closed!") beside a cube
+  const std::string touching =
+      "linear_extrude(height = 3, slices = 20, scale = [0, 1]) {\n"
+      " multmatrix([[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) { square(size = [1, 1], center = true); }\n"
+      " multmatrix([[1, 0, 0, -1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) { square(size = [1, 1], center = true); }\n}\n";
+  const Result r = Read("multmatrix([[1, 0, 0, 50], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) { cube(size = 1); }\n" + touching);
+  // then, as OpenSCAD, the extrusion is left out with a warning at its line (volume of the cube)
+  EXPECT_NEAR(r.solid.Volume(), 1.0, 1e-12);
+  EXPECT_TRUE(r.Warned("t.csg:2:1: warning: linear_extrude() left out of the top level: the given mesh is not closed"));
+  // and alone it is an error (OpenSCAD would write the non-manifold mesh)
+  EXPECT_THROW(Read(touching), ParseError);
+}
+
 TEST(CsgLeniencyTest, TheFirstChildSetsTheDimension) {
   // Given a 3D object first and a 2D one after it: the 2D one is ignored with a warning
   Result r = Read("cube(size = 2);\nsquare(size = 5);\n");
