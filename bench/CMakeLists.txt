@@ -42,3 +42,7 @@ target_link_libraries(bench_coplanar_simplify PRIVATE gestalt_kernel)
 # Particle systems: particle-steps per second at 10k and 1M particles; RK4 error per step size.
 add_executable(bench_particles particles_bench.cpp)
 target_link_libraries(bench_particles PRIVATE gestalt_kernel)
+# Mesh level of detail: triangles against the proven Hausdorff bound (kernel/mesh/simplify.h).
+add_executable(bench_simplify simplify_bench.cpp)
+target_link_libraries(bench_simplify PRIVATE gestalt_io gestalt_kernel)
+target_compile_definitions(bench_simplify PRIVATE GESTALT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -35,6 +35,7 @@ add_library(gestalt_kernel STATIC
   mesh/validate.cpp
   mesh/info.cpp
   mesh/hausdorff.cpp
+  mesh/simplify.cpp
   mesh/internal/hausdorff_cells.cpp
   mesh/internal/triangle_bvh.cpp
   mesh/internal/topology.cpp
@@ -103,7 +104,8 @@ target_compile_features(gestalt_kernel PUBLIC cxx_std_20)
 target_link_libraries(gestalt_kernel PRIVATE OpenSubdiv::osdCPU)  # kernel/surface/subdivision.cpp and internal/subdivision_*.cpp only
 target_link_libraries(gestalt_kernel
   PUBLIC Eigen3::Eigen
-  PRIVATE TBB::tbb Polyclipping::polyclipping Gmp::gmpxx)  # GMP: the rare exact paths of csg/fast/orient2d.cpp and predicates.cpp
+  # GMP: the rare exact paths of csg/fast/orient2d.cpp and predicates.cpp; OpenMesh: mesh/simplify.cpp only
+  PRIVATE TBB::tbb Polyclipping::polyclipping Gmp::gmpxx OpenMeshCore OpenMeshTools)
 
 # The translation units that include CGAL (50-80 s each to compile here) are an OBJECT library
 # of their own, so nothing else pays for CGAL's headers or its -frounding-math. Their objects

@@ -18,6 +18,7 @@ pybind11_add_module(gestalt_python
   bind_procedural.cpp
   bind_particles.cpp
   bind_grammars.cpp
+  bind_simplify.cpp
   bind_volume.cpp
   bind_compose.cpp
   bind_pickle.cpp

@@ -122,6 +122,7 @@ void BindSurface(py::module_& m);  // python/bind_surface.cpp (after BindCurve: 
 void BindCubic(py::module_& m);    // python/bind_cubic.cpp (after BindSurface: returns BezierSurface)
 void BindProcedural(py::module_& m);  // python/bind_procedural.cpp
 void BindParticles(py::module_& m);   // python/bind_particles.cpp
+void BindSimplify(py::module_& m);    // python/bind_simplify.cpp (adds Mesh.simplified)
 void BindGrammars(py::module_& m);    // python/bind_grammars.cpp (after BindProcedural: returns TurtlePath)
 void BindVolume(py::module_& m);   // python/bind_volume.cpp (after BindCsg: takes Solid)
 void BindCompose(py::module_& m);  // python/bind_compose.cpp (after all classes: adds to them)
@@ -154,6 +155,7 @@ PYBIND11_MODULE(gestalt, m) {
   BindProcedural(m);
   BindParticles(m);
   BindGrammars(m);
+  BindSimplify(m);
   BindVolume(m);
   BindCompose(m);
   BindPickle(m);

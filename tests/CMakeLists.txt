@@ -19,6 +19,7 @@ gestalt_gtest(test_mesh
   mesh/validate_test.cpp
   mesh/weld_test.cpp
   mesh/crease_normals_test.cpp
+  mesh/simplify_test.cpp
 )
 gestalt_gtest(test_curve
   curve/bezier_test.cpp

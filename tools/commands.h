@@ -42,6 +42,7 @@ int Render(const Args& args);
 int Terrain(const Args& args);         // tools/procedural_command.cpp
 int LSystemCommand(const Args& args);  // tools/procedural_command.cpp
 int Particles(const Args& args);      // tools/particles_command.cpp
+int SimplifyCommand(const Args& args);  // tools/simplify_command.cpp
 int Offset(const Args& args);          // tools/volume_command.cpp
 int Voxelize(const Args& args);        // tools/volume_command.cpp
 

@@ -18,6 +18,7 @@ constexpr const char* kUsage =
     "  check FILE                  exit 0 only for a valid closed 2-manifold; else list problems, exit 1\n"
     "  compare A B [--json]        volumes, areas, Hausdorff distance; --max-hausdorff D, --max-volume-diff R for CI\n"
     "  render IN... -o OUT         draw meshes as SVG or PNG (hidden-line, painter, shaded, raycast-*, ...)\n"
+    "  simplify IN OUT --tolerance T  fewer triangles within a proven Hausdorff distance T\n"
     "  terrain -o OUT              fractal terrain (or a closed block) at a chordal tolerance\n"
     "  lsystem -o OUT --axiom W    an L-system's turtle tubes (--rule X=W, -n generations)\n"
     "  particles --preset P -o OUT one frame of a particle system (fountain, firework) as SVG, PNG or mesh\n"
@@ -30,7 +31,8 @@ constexpr const char* kUsage =
     "Outputs (OUT): the mesh formats; render writes .svg and .png.\n"
     "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
 
-constexpr const char* kCommands[] = {"info", "convert", "check", "compare", "render", "terrain", "lsystem", "particles", "offset", "voxelize"};
+constexpr const char* kCommands[] = {"info",    "convert", "check",     "compare", "render",  "simplify",
+                                     "terrain", "lsystem", "particles", "offset",  "voxelize"};
 
 bool IsCommand(const std::string& name) {
   for (const char* c : kCommands)
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
     if (command == "check") return Check(args);
     if (command == "compare") return Compare(args);
     if (command == "render") return Render(args);
+    if (command == "simplify") return SimplifyCommand(args);
     if (command == "terrain") return Terrain(args);
     if (command == "lsystem") return LSystemCommand(args);
     if (command == "particles") return Particles(args);

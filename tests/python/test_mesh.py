@@ -154,3 +154,17 @@ def test_append_keeps_optional_arrays_only_when_both_have_them():
     assert a.face_ids.shape == (24,)
     a.append(triangle_mesh())
     assert a.face_ids.shape == (0,)
+
+
+def test_simplified_stays_within_the_tolerance_and_closed():
+    sphere = gestalt.sphere(1.0, 1e-3).mesh
+    r = gestalt.simplify(sphere, 0.02)
+    assert r.hausdorff_upper <= 0.02 and r.valid
+    assert r.mesh.triangle_count < sphere.triangle_count / 4
+    # independently: every vertex within the tolerance (plus the input's own 1e-3) of the exact sphere
+    assert float(np.max(np.abs(np.linalg.norm(r.mesh.positions, axis=1) - 1.0))) <= 0.02 + 1e-3
+    coarse = sphere.simplified(0.02)
+    assert coarse.triangle_count == r.mesh.triangle_count
+    assert gestalt.hausdorff(sphere, coarse).upper <= 0.02
+    with pytest.raises(gestalt.InvalidInput, match="tolerance"):
+        sphere.simplified(0.0)

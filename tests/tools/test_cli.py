@@ -300,6 +300,24 @@ def test_lsystem_derives_prints_and_writes_tubes(tmp_path):
     assert "X=SUCCESSOR" in one_line_error(run("lsystem", "-o", str(out), "--axiom", "F", "--rule", "FF"))
 
 
+def test_simplify_writes_a_closed_mesh_within_the_tolerance(tmp_path):
+    fine = tmp_path / "fine.stl"
+    assert run("terrain", "-o", str(fine), "--size", "10", "--tolerance", "0.001", "--roughness", "2", "--seed", "2",
+               "--solid").returncode == 0
+    out = tmp_path / "coarse.stl"
+    r = run("simplify", str(fine), str(out), "--tolerance", "0.05")
+    assert r.returncode == 0, r.stderr
+    before, after = (int(v) for v in r.stdout.split("triangles ")[1].split(",")[0].split(" -> "))
+    assert after < before / 2
+    assert float(r.stdout.split("hausdorff <= ")[1].split(" ")[0]) <= 0.05
+    assert "valid closed" in r.stdout
+    assert run("check", str(out)).returncode == 0
+    # independently measured by `gestalt compare` (the float32 STL rounding adds at most ~1e-6)
+    c = run("compare", str(fine), str(out), "--max-hausdorff", "0.0501")
+    assert c.returncode == 0, c.stdout + c.stderr
+    assert "--tolerance" in one_line_error(run("simplify", str(fine), str(out)))
+
+
 def test_lsystem_parametric_context_and_zk_rules(tmp_path):
     r = run("lsystem", "--axiom", "A(4)", "--rule", "A(x): x > 1 -> F(x)[+A(x/2)]", "-n", "5", "--print")
     assert r.returncode == 0, r.stderr
