@@ -51,7 +51,16 @@ void BindScene(py::module_& m) {
            "shape placed by transform (e.g. a TransformStack's top) under parent; returns the geometry node.")
       .def_property_readonly("node_count", &Scene::NodeCount, "Nodes of the scene (transform and geometry).")
       .def_property_readonly("geometry_count", &Scene::GeometryCount, "Geometry nodes of the scene.")
-      .def_property_readonly("bounds", &Scene::Bounds, "World bounds of all shapes (from their boxes, untessellated).");
+      .def_property_readonly("bounds", &Scene::Bounds, "World bounds of all shapes (from their boxes, untessellated).")
+      .def(
+          "instances",
+          [](const Scene& s) {
+            std::vector<std::pair<std::string, Transform>> out;
+            for (const ShapeInstance& i : s.Instances()) out.emplace_back(i.name, i.worldFromShape);
+            return out;
+          },
+          "Every geometry node as (name, world_from_shape), depth first in insertion order: the product of\n"
+          "the transforms on its path, root first (lecture 4.3, remark 4.5).");
 
   py::class_<SceneMeshes>(m, "SceneMeshes", "What a view needed of a scene: world meshes and per-node statistics.")
       .def_readonly("meshes", &SceneMeshes::meshes, "World-space meshes, one per visible node (copies).")

@@ -147,7 +147,7 @@ if(GESTALT_BUILD_PYTHON)
   set(GESTALT_SHARED_DATA_DIR "${_gestalt_shared_default}" CACHE PATH "Shared data directory (teapot.bpt)")
   if(GESTALT_PYTEST_PYTHON)
     foreach(example IN ITEMS vase spring subdivision_cage terrain_patch terrain_block lsystem_tree rounded_part rendering_gallery
-                            fountain firework zk_tree)
+                            fountain firework zk_tree scooter)
       add_test(NAME python_example_${example}
         COMMAND ${GESTALT_PYTEST_PYTHON} ${PROJECT_SOURCE_DIR}/examples/${example}.py --out ${CMAKE_BINARY_DIR}/out/python)
       set_tests_properties(python_example_${example} PROPERTIES ENVIRONMENT "${_gestalt_python_env}")
