@@ -27,6 +27,7 @@ add_library(gestalt_io STATIC
   dxf.cpp
   text_shape.cpp
   svg_import.cpp
+  amf.cpp
   scad_input.cpp
   read_input.cpp
   file_error.cpp

@@ -6,8 +6,8 @@
 // linear_extrude, rotate_extrude, hull, offset, minkowski (any operands, 2D and 3D:
 // kernel/ops/minkowski.h, Minkowski2d), resize (with auto), surface (io/surface.h),
 // projection (cut and shadow: kernel/shape2d/projection.h), text (io/text_shape.h), import of
-// STL, OFF, 3MF, DXF (io/dxf.h) and SVG (io/svg_import.h; a relative path against the .csg
-// file's folder). Modifiers:
+// STL, OFF, 3MF, AMF (io/amf.h), DXF (io/dxf.h) and SVG (io/svg_import.h; a relative path
+// against the .csg file's folder; another format makes nothing, with a warning). Modifiers:
 // '%' (background) and '*' (disabled) subtrees are left out, as OpenSCAD renders them; '#' and
 // '!' are read as plain nodes. Circles, spheres, cylinders and extrusions follow OpenSCAD
 // 2021.01's $fn / $fa / $fs rules vertex for vertex, so a file gives the vertices OpenSCAD
@@ -25,9 +25,8 @@
 // module OpenSCAD 2021.01 does not know (fill, roof, a typo) is ignored with its children.
 //
 // Errors: a malformed file, a wrong argument type or value give a ParseError at
-// file:line:column saying what was expected; what gestalt does not implement (import of
-// AMF, extrusions of a file) a ParseError starting "unsupported:". A boolean that cannot give a valid
-// solid is a GeometryError naming the node and its place. No input crashes the reader.
+// file:line:column saying what was expected. A boolean that cannot give a valid solid is a
+// GeometryError naming the node and its place. No input crashes the reader.
 #pragma once
 
 #include <functional>

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/amf.h"
 #include "io/dxf.h"
 #include "io/internal/csg_builder.h"
 #include "io/mesh_io.h"
@@ -117,7 +118,7 @@ Geometry Builder::MinkowskiNode(const CsgNode& n) {
   }
   std::vector<CsgTree> trees;
   for (const Geometry& g : parts) trees.push_back(g.tree);
-  const Solid result = Minkowski(trees, {.evaluate = {.cache = options_.cache}});
+  const Solid result = Minkowski(trees, {.evaluate = {.cache = options_.cache, .engine = options_.engine}});
   if (result.Empty()) return {};
   return Geometry::Of(CsgTree::Leaf(result));
 }
@@ -205,7 +206,17 @@ Geometry Builder::Import(const CsgNode& n) {
     if (shape.Empty()) return {};
     return Geometry::Of(shape);
   }
-  if (ext != ".stl" && ext != ".off" && ext != ".3mf") Fail(n.place, "unsupported: import of '" + ext + "' files (STL, OFF, 3MF, DXF and SVG are implemented)");
+  if (ext == ".amf") {  // OpenSCAD 2021.01 unites the objects
+    std::vector<CsgTree> objects;
+    for (const Mesh& m : ReadAmf(path, [&](const std::string& w) { Warn(n.place, w); }))
+      if (!m.Empty()) objects.push_back(LeafOf(m));
+    if (objects.empty()) return {};
+    return Geometry::Of(objects.size() == 1 ? objects[0] : CsgTree::Union(std::move(objects)));
+  }
+  if (ext != ".stl" && ext != ".off" && ext != ".3mf") {
+    Warn(n.place, "import(): unsupported file format '" + ext + "' (OpenSCAD 2021.01 imports STL, OFF, AMF, 3MF, DXF and SVG): nothing made (as OpenSCAD)");
+    return {};
+  }
   Mesh mesh = ReadMesh(path);
   if (mesh.Empty()) return {};
   return Geometry::Of(LeafOf(mesh));

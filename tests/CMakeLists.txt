@@ -216,7 +216,7 @@ gestalt_gtest(test_shape2d
   shape2d/projection_test.cpp
 )
 gestalt_gtest(test_ops ops/minkowski_test.cpp)
-gestalt_gtest(test_csg_reader io/csg_reader_test.cpp io/csg_leniency_test.cpp io/surface_test.cpp io/scad_input_test.cpp io/text_shape_test.cpp io/svg_import_test.cpp)
+gestalt_gtest(test_csg_reader io/csg_reader_test.cpp io/csg_leniency_test.cpp io/surface_test.cpp io/scad_input_test.cpp io/text_shape_test.cpp io/svg_import_test.cpp io/amf_test.cpp)
 gestalt_gtest(test_snap mesh/snap_test.cpp hard/float32_export_test.cpp)
 gestalt_gtest(test_svg_chromium io/svg_chromium_test.cpp)
 gestalt_gtest(test_surface

@@ -263,6 +263,12 @@ std::uint32_t XmlScanner::Unsigned(std::string_view name) const {
   return u;
 }
 
+std::string_view XmlScanner::Text() const {
+  if (event_ != Event::kStart || pendingEnd_) return {};
+  const char* lt = static_cast<const char*>(std::memchr(cur_, '<', static_cast<std::size_t>(end_ - cur_)));
+  return std::string_view(cur_, static_cast<std::size_t>((lt ? lt : end_) - cur_));
+}
+
 void XmlScanner::SkipElement() {
   const std::size_t depth = open_.size();
   while (true) {

@@ -35,6 +35,9 @@ class XmlScanner {
   // missing (and no fallback given) or malformed.
   double Double(std::string_view name) const;
   std::uint32_t Unsigned(std::string_view name) const;
+  // The raw character data after the start element just read, up to the next markup ('<');
+  // empty for an empty element. Entities are not decoded.
+  std::string_view Text() const;
   // Skips the rest of the element just started (its children and its end).
   void SkipElement();
 

@@ -19,6 +19,8 @@ class ZipReader {
   // a ParseError at the byte for anything that is not a well-formed archive.
   ZipReader(std::string_view bytes, const ByteStream& in);
 
+  // The number of entries.
+  std::size_t Count() const { return entries_.size(); }
   // The entry named `name` (compared ASCII case-insensitively, without a leading '/'), or -1.
   int Find(std::string_view name) const;
   // The uncompressed bytes of entry `i`; a ParseError when they cannot be extracted.

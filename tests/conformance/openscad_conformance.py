@@ -98,6 +98,7 @@ EXPECTED = {
     "gestalt/extrude_twist_ties": "pass",
     "gestalt/extrusions": "pass",
     "gestalt/hull_offset": "pass",
+    "gestalt/import_amf": "pass",
     "gestalt/leniency_mixed": "pass",
     "gestalt/leniency_nonfinite": "pass",
     "gestalt/leniency_singular": "pass",
