@@ -36,6 +36,29 @@ struct PositionHash {
   }
 };
 
+// `order` (face indices) sorted by decreasing area2, equal ones kept in their order, as
+// std::stable_sort would, in linear time: an LSD radix sort on the bits of the doubles (they
+// are >= 0, so their bits order as their values), 16 bits a pass, passes whose digit is the
+// same for every key skipped.
+void SortByDecreasingArea(std::vector<std::uint32_t>& order, const std::vector<double>& area2) {
+  std::vector<std::uint64_t> key(area2.size());
+  for (std::uint32_t f : order) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &area2[f], sizeof bits);
+    key[f] = ~bits;  // ascending complement: decreasing area
+  }
+  std::vector<std::uint32_t> tmp(order.size());
+  std::vector<std::uint32_t> count(65537);
+  for (int shift = 0; shift < 64; shift += 16) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::uint32_t f : order) ++count[((key[f] >> shift) & 0xffff) + 1];
+    if (std::find(count.begin(), count.end(), order.size()) != count.end()) continue;  // one digit for all
+    for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    for (std::uint32_t f : order) tmp[count[(key[f] >> shift) & 0xffff]++] = f;
+    order.swap(tmp);
+  }
+}
+
 // Planar facets (see mesh_view.h): seeds in order of decreasing area, each grown across the
 // `across` edges over the triangles whose corners all lie within kPlanarRelative of the seed's
 // plane; then every triangle takes its seed's normal and facing.
@@ -51,7 +74,7 @@ void GrowFacets(MeshView& v) {
     if (!v.degenerate[f]) order.push_back(f);
   std::vector<double> area2(nf);
   for (std::uint32_t f : order) area2[f] = v.normals[f].squaredNorm();
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return area2[x] > area2[y]; });
+  SortByDecreasingArea(order, area2);
   v.facet.assign(nf, kNoFacet);
   v.facetSeed.clear();
   std::vector<std::uint32_t> stack;
