@@ -271,7 +271,15 @@ const Mesh& Solid::ToMesh() const {
   }
   const std::vector<char>& c = rep_->fast.constructed;
   if (std::find(c.begin(), c.end(), 1) == c.end()) return rep_->fast.mesh;
-  std::call_once(rep_->meshOnce, [this] { rep_->repaired = internal::RepairedMesh(rep_->fast); });
+  // The doubles of a transformed fast solid, repaired where the transform's rounding broke them;
+  // where the repair cannot finish, the exact form's rounding (always valid).
+  std::call_once(rep_->meshOnce, [this] {
+    internal::FastMesh copy = rep_->fast;
+    if (internal::RepairFast(copy, nullptr))
+      rep_->repaired = std::move(copy.mesh);
+    else
+      rep_->repaired = Exact()->Rounded();
+  });
   return rep_->repaired;
 }
 

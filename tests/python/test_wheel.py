@@ -81,7 +81,11 @@ def test_main_writes_the_files_that_read_back(wheel_example, tmp_path, capsys):
     wheel = wheel_example.build_wheel(8).to_mesh()
     for ext in ("stl", "obj", "ply"):
         back = gestalt.read_mesh(tmp_path / f"wheel.{ext}")
-        assert back.triangle_count == wheel.triangle_count
+        if ext == "stl":  # float32: what the snap to its grid collapsed is gone, the file stays a solid
+            assert back.triangle_count <= wheel.triangle_count
+            assert gestalt.validate(back).valid_solid
+        else:
+            assert back.triangle_count == wheel.triangle_count
         rel = 1e-6 if ext == "stl" else 1e-15  # binary STL stores float32
         assert gestalt.signed_volume(back) == pytest.approx(gestalt.signed_volume(wheel), rel=rel)
     for ext in ("obj", "ply"):  # exact positions (in canonical order, see same_solid)

@@ -224,8 +224,11 @@ TEST(FacetRetriangulation, SphereMinusCylindersDrawsTheSame) {
     Mat4 toY, toX;  // the axis z turned onto -y and onto x, exactly
     toY << 1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1;
     toX << 0, 0, 1, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 0, 1;
-    const Solid part = sphere - cylinder - cylinder.Transformed(Transform::FromMatrix(toY)) -
-                       cylinder.Transformed(Transform::FromMatrix(toX));
+    // On the exact engine: the test's own flips treat facets planar within 1e-9 as planar, and
+    // on the fast engine's doubles (points off their plane by ulps) a flip can fold a facet.
+    constexpr BooleanOptions kExact{BooleanEngine::kExact};
+    const Solid part = Difference(Difference(Difference(sphere, cylinder, kExact), cylinder.Transformed(Transform::FromMatrix(toY)), kExact),
+                                  cylinder.Transformed(Transform::FromMatrix(toX)), kExact);
     std::printf("fn %d\n", fn);
     ExpectSameDrawing(part.ToMesh(), 7u + fn);
   }

@@ -217,11 +217,20 @@ double CrossingParameter(const Operand& E, std::uint32_t e, const Operand& F, st
   return std::min(r, 1.0);
 }
 
-Vec3 CrossingPoint(const Operand& E, const Crossing& c) {
+// The crossing point of edge c.edge of E with face c.face of F, rounded; a coordinate in which
+// the face is constant (an axis-aligned face, the common case of CAD parts) is that constant
+// exactly, so the point stays exactly in the face's plane and no ulp-thin sliver appears
+// between it and the face's other points.
+Vec3 CrossingPoint(const Operand& E, const Operand& F, const Crossing& c) {
   const auto [lo, hi] = E.topo.verts[c.edge];
   const Vec3& a = E.m->positions[lo];
   const Vec3& b = E.m->positions[hi];
-  return c.t <= 0.5 ? Vec3(a + c.t * (b - a)) : Vec3(b + (1.0 - c.t) * (a - b));
+  Vec3 p = c.t <= 0.5 ? Vec3(a + c.t * (b - a)) : Vec3(b + (1.0 - c.t) * (a - b));
+  const Triangle& f = F.m->triangles[c.face];
+  const Vec3 &q0 = F.m->positions[f[0]], &q1 = F.m->positions[f[1]], &q2 = F.m->positions[f[2]];
+  for (int k = 0; k < 3; ++k)
+    if (q0[k] == q1[k] && q1[k] == q2[k]) p[k] = q0[k];
+  return p;
 }
 
 // The winding number of vertex v of `self` with respect to `other`: signed count of other's
@@ -570,9 +579,9 @@ std::optional<FastMesh> FastBoolean(BooleanOp op, const FastMesh& a, const FastM
   keepVertices(a, wa, outsideA, idA);
   keepVertices(b, wb, outsideB, idB);
   const std::uint32_t xaBase = static_cast<std::uint32_t>(m.positions.size());
-  for (const Crossing& c : xa) m.positions.push_back(CrossingPoint(A, c));
+  for (const Crossing& c : xa) m.positions.push_back(CrossingPoint(A, B, c));
   const std::uint32_t xbBase = static_cast<std::uint32_t>(m.positions.size());
-  for (const Crossing& c : xb) m.positions.push_back(CrossingPoint(B, c));
+  for (const Crossing& c : xb) m.positions.push_back(CrossingPoint(B, A, c));
   out.constructed.resize(m.positions.size(), 1);
 
   // 3. Edges of the result.

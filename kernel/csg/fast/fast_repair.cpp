@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <string>
 
-#include "kernel/core/error.h"
 #include "kernel/mesh/internal/rounding_repair.h"
 #include "kernel/csg/solid.h"
 #include "kernel/mesh/validate.h"
 
 namespace gestalt::internal {
+namespace {
+// Where the repair cycles (caps of ulp-sized input features that flip back and forth), the
+// exact engine is the way out: stop after this many rounds without fewer bad triangles.
+constexpr int kStalledRounds = 6;
+}  // namespace
 
 bool RepairFast(FastMesh& fast, std::string* why) {
   Mesh& m = fast.mesh;
@@ -21,7 +25,7 @@ bool RepairFast(FastMesh& fast, std::string* why) {
   std::vector<char> moved = fast.constructed;
   moved.resize(m.positions.size(), 0);
   const RoundingRepairReport repair =
-      RepairRounding(m, BadTriangles(m, TrianglesWithMovedCorner(m, moved)), kFastBooleanRelativeEpsilon * scale);
+      RepairRounding(m, BadTriangles(m, TrianglesWithMovedCorner(m, moved)), kFastBooleanRelativeEpsilon * scale, kStalledRounds);
   fast.planes.resize(m.triangles.size());
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const std::uint32_t from = m.faceIds[t];
@@ -40,13 +44,6 @@ bool RepairFast(FastMesh& fast, std::string* why) {
   if (r.ValidSolid()) return true;
   if (why) *why = "the repaired mesh is not a valid solid: " + r.defects.front().Describe(m);
   return false;
-}
-
-Mesh RepairedMesh(const FastMesh& fast) {
-  FastMesh copy = fast;
-  std::string why;
-  if (!RepairFast(copy, &why)) throw GeometryError("CSG (fast engine): " + why);
-  return std::move(copy.mesh);
 }
 
 }  // namespace gestalt::internal

@@ -14,8 +14,4 @@ namespace gestalt::internal {
 // `why` then says what.
 bool RepairFast(FastMesh& fast, std::string* why = nullptr);
 
-// The repaired mesh (ToMesh of a fast solid); GeometryError naming what is left when the
-// repair cannot finish.
-Mesh RepairedMesh(const FastMesh& fast);
-
 }  // namespace gestalt::internal

@@ -242,14 +242,16 @@ std::size_t FlipCaps(Mesh& m, const std::vector<std::uint32_t>& bad, double maxH
 
 }  // namespace
 
-RoundingRepairReport RepairRounding(Mesh& m, std::vector<std::uint32_t> bad, double epsilon) {
+RoundingRepairReport RepairRounding(Mesh& m, std::vector<std::uint32_t> bad, double epsilon, int maxStalledRounds) {
   RoundingRepairReport report;
   report.epsilon = epsilon;
   report.bad = std::move(bad);
   std::vector<std::uint32_t> candidates;
   std::vector<char> changed;
   bool collapsed = false;
-  while (!report.bad.empty() && report.rounds < kMaxRounds) {
+  std::size_t fewest = report.bad.size();
+  int stalled = 0;
+  while (!report.bad.empty() && report.rounds < kMaxRounds && stalled < maxStalledRounds) {
     // Marks what this round changes, and the bad triangles: the next test covers both.
     changed.assign(m.triangles.size(), 0);
     for (std::uint32_t t : report.bad) changed[t] = 1;
@@ -266,6 +268,12 @@ RoundingRepairReport RepairRounding(Mesh& m, std::vector<std::uint32_t> bad, dou
     for (std::uint32_t t = 0; t < m.triangles.size(); ++t)
       if (changed[t]) candidates.push_back(t);
     report.bad = BadTriangles(m, candidates);
+    if (report.bad.size() < fewest) {
+      fewest = report.bad.size();
+      stalled = 0;
+    } else {
+      ++stalled;
+    }
   }
   if (collapsed) report.newIndex = DropUnusedVertices(m);
   return report;

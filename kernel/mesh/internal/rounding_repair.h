@@ -41,6 +41,8 @@ std::vector<std::uint32_t> TrianglesWithMovedCorner(const Mesh& m, const std::ve
 // corner lies within `epsilon` of its longest edge) with the triangle across it. No vertex
 // moves. The result is closed and 2-manifold by construction; unused vertices are dropped
 // (normals follow their vertices, face ids their triangles).
-RoundingRepairReport RepairRounding(Mesh& m, std::vector<std::uint32_t> bad, double epsilon);
+// `maxStalledRounds`: stop early when that many rounds in a row have not lowered the smallest
+// number of bad triangles seen (the caller has a better way out than waiting for the limit).
+RoundingRepairReport RepairRounding(Mesh& m, std::vector<std::uint32_t> bad, double epsilon, int maxStalledRounds = 64);
 
 }  // namespace gestalt::internal
