@@ -1,5 +1,6 @@
 add_library(gestalt_io STATIC
   mesh_io.cpp
+  unit.cpp
   obj.cpp
   off.cpp
   ply.cpp

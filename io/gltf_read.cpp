@@ -7,10 +7,13 @@
 // ParseError naming the file and the JSON path (accessors[3], meshes[0].primitives[1]); JSON
 // syntax errors give line and column (.gltf) or the byte offset (.glb); GLB framing errors the
 // byte offset. KHR_draco_mesh_compression primitives are decoded (draco.cpp); sparse accessors,
-// quantized attributes and other required extensions are refused.
+// quantized attributes and other required extensions are refused. glTF's unit is the metre: a
+// root node's transform is divided by the metres in the unit asked for (the linear part and the
+// translation), so our own files' root scale (0.001 for millimetres) becomes exactly 1.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <optional>
 #include <string>
@@ -101,7 +104,8 @@ struct AccessorData {
 
 class GltfReader {
  public:
-  GltfReader(ByteStream& in, bool glb, const std::string& baseDir) : in_(in), baseDir_(baseDir) {
+  GltfReader(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit)
+      : in_(in), baseDir_(baseDir), metresPerUnit_(MetresPerUnit(unit)) {
     const std::string_view all = in.ReadRest();
     std::string_view text = all;
     std::uint64_t textOffset = 0;
@@ -137,7 +141,9 @@ class GltfReader {
     const Json& scenes = doc_.contains("scenes") ? Array(doc_, "scenes", "the document") : Json::array();
     if (scenes.empty()) {
       if (doc_.contains("meshes")) {
-        for (std::size_t i = 0; i < Array(doc_, "meshes", "the document").size(); ++i) out.Append(MeshAt(i));
+        for (std::size_t i = 0; i < Array(doc_, "meshes", "the document").size(); ++i) {
+          out.Append(MeshAt(i).Transformed(InUnit(Transform(), At("meshes", i))));
+        }
       }
       return out;
     }
@@ -398,6 +404,20 @@ class GltfReader {
     return m;
   }
 
+  // A root transform from metres to the unit asked for: its top three rows divided by the
+  // metres per unit (a division, so a scale equal to them gives exactly 1).
+  Transform InUnit(const Transform& t, const std::string& path) const {
+    if (metresPerUnit_ == 1.0) return t;
+    Mat4 m = t.Matrix();
+    m.topRows<3>() /= metresPerUnit_;
+    if (!m.allFinite()) {
+      char perMetre[32];
+      std::snprintf(perMetre, sizeof perMetre, "%.6g", 1.0 / metresPerUnit_);
+      Fail(path + "'s transform overflows in the unit asked for (" + perMetre + " per metre)");
+    }
+    return Transform::FromMatrix(m);
+  }
+
   Transform Local(const Json& node, const std::string& path) const {
     auto numbers = [&](const char* key, std::size_t n) {
       const Json& a = Array(node, key, path);
@@ -446,7 +466,7 @@ class GltfReader {
     seen[i] = true;
     const Json& node = Top("nodes")[i];
     if (!node.is_object()) Fail(path + " is not an object");
-    const Transform world = parent * Local(node, path);
+    const Transform world = depth == 0 ? InUnit(Local(node, path), path) : parent * Local(node, path);
     if (node.contains("mesh")) {
       const Mesh m = MeshAt(Index(node, "mesh", path, "meshes"));
       out.Append(world.IsIdentity() ? m : m.Transformed(world));
@@ -461,6 +481,7 @@ class GltfReader {
 
   ByteStream& in_;
   std::string baseDir_;
+  double metresPerUnit_;
   Json doc_;
   std::optional<std::string_view> bin_;
   std::vector<std::optional<std::string_view>> buffers_;
@@ -469,8 +490,8 @@ class GltfReader {
 
 }  // namespace
 
-Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir) {
-  Mesh m = GltfReader(in, glb, baseDir).Read();
+Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit) {
+  Mesh m = GltfReader(in, glb, baseDir, unit).Read();
   CheckPlacedPositions(m, in.Name());
   return m;
 }

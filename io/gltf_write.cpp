@@ -1,4 +1,6 @@
-// glTF 2.0 writer: one scene, one node, one mesh with one TRIANGLES primitive. One buffer holds
+// glTF 2.0 writer: one scene, one node, one mesh with one TRIANGLES primitive. The node scales
+// the mesh's numbers to glTF's metres (0.001 for millimetres; none for metres), so positions are
+// the model's numbers rounded to float32 and the reader's conversion back is exact. One buffer holds
 // float32 positions (with the min/max glTF requires), uint32 indices and float32 normals when
 // the mesh has them; .gltf embeds it as a base64 data URI (one self-contained file), .glb as
 // the BIN chunk. Unused vertices are kept; faceIds are not stored. A mesh without triangles
@@ -42,14 +44,17 @@ std::size_t AddAccessor(Json& doc, std::size_t offset, std::size_t end, int targ
 }
 
 // The document and its binary buffer.
-Json Document(const Mesh& mesh, std::string& bin) {
+Json Document(const Mesh& mesh, LengthUnit unit, std::string& bin) {
   Json doc = {{"asset", {{"version", "2.0"}, {"generator", "gestalt"}}}, {"scene", 0}};
   if (mesh.triangles.empty()) {
     doc["scenes"] = Json::array({Json::object()});
     return doc;
   }
   doc["scenes"] = Json::array({{{"nodes", {0}}}});
-  doc["nodes"] = Json::array({{{"mesh", 0}}});
+  Json node = {{"mesh", 0}};
+  const double metres = MetresPerUnit(unit);
+  if (metres != 1.0) node["scale"] = {metres, metres, metres};
+  doc["nodes"] = Json::array({node});
   doc["bufferViews"] = Json::array();
   doc["accessors"] = Json::array();
   std::array<float, 3> lo, hi;
@@ -91,9 +96,9 @@ void AppendChunk(std::uint32_t type, std::string data, char pad, ByteSink& out) 
 
 }  // namespace
 
-void WriteGltf(const Mesh& mesh, bool glb, ByteSink& out) {
+void WriteGltf(const Mesh& mesh, bool glb, LengthUnit unit, ByteSink& out) {
   std::string bin;
-  Json doc = Document(mesh, bin);
+  Json doc = Document(mesh, unit, bin);
   if (!glb) {
     if (doc.contains("buffers")) doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + Base64Encode(bin);
     out.Append(doc.dump());

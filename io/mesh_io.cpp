@@ -22,16 +22,16 @@ namespace {
 Mesh WeldCopies(const Mesh& mesh) { return Weld(mesh, 0.0, /*dropCollapsed=*/false).mesh; }
 
 // `baseDir`: the directory of the file read (glTF external buffers); empty for memory.
-Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDir) {
+Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDir, LengthUnit unit) {
   if (in.Size() == 0) in.FailAt(0, "empty file");
   switch (format) {
     case MeshFormat::kStl: return internal::ReadStl(in);
     case MeshFormat::kObj: return internal::ReadObj(in);
     case MeshFormat::kPly: return internal::ReadPly(in);
     case MeshFormat::kOff: return internal::ReadOff(in);
-    case MeshFormat::k3mf: return internal::Read3mf(in);
-    case MeshFormat::kGltf: return WeldCopies(internal::ReadGltf(in, false, baseDir));
-    case MeshFormat::kGlb: return WeldCopies(internal::ReadGltf(in, true, baseDir));
+    case MeshFormat::k3mf: return internal::Read3mf(in, unit);
+    case MeshFormat::kGltf: return WeldCopies(internal::ReadGltf(in, false, baseDir, unit));
+    case MeshFormat::kGlb: return WeldCopies(internal::ReadGltf(in, true, baseDir, unit));
     case MeshFormat::kDraco: return WeldCopies(internal::ReadDraco(in));
   }
   throw InvalidInput("ReadMesh: unknown MeshFormat value " + std::to_string(static_cast<int>(format)));
@@ -87,9 +87,9 @@ void Write(const Mesh& input, MeshFormat format, const MeshWriteOptions& options
     case MeshFormat::kObj: internal::WriteObj(mesh, out); break;
     case MeshFormat::kPly: internal::WritePly(mesh, options.binary, out); break;
     case MeshFormat::kOff: internal::WriteOff(mesh, out); break;
-    case MeshFormat::k3mf: internal::Write3mf(mesh, out); break;
-    case MeshFormat::kGltf: internal::WriteGltf(mesh, false, out); break;
-    case MeshFormat::kGlb: internal::WriteGltf(mesh, true, out); break;
+    case MeshFormat::k3mf: internal::Write3mf(mesh, options.unit, out); break;
+    case MeshFormat::kGltf: internal::WriteGltf(mesh, false, options.unit, out); break;
+    case MeshFormat::kGlb: internal::WriteGltf(mesh, true, options.unit, out); break;
     case MeshFormat::kDraco: internal::WriteDraco(mesh, options.dracoPositionBits, options.dracoNormalBits, box, out); break;
   }
   out.Finish();
@@ -143,16 +143,17 @@ MeshFormat MeshFormatFromPath(const std::string& path) {
                      "' (expected .stl, .obj, .ply, .off, .3mf, .gltf, .glb or .drc)");
 }
 
-Mesh ReadMesh(const std::string& path) {
+Mesh ReadMesh(const std::string& path, const MeshReadOptions& options) {
   const MeshFormat format = MeshFormatFromPath(path);
   internal::ByteStream in(path);
   const std::size_t slash = path.find_last_of('/');
-  return Read(in, format, slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1));
+  return Read(in, format, slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1), options.unit);
 }
 
-Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name) {
+Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name,
+                        const MeshReadOptions& options) {
   internal::ByteStream in(bytes, name);
-  return Read(in, format, "");
+  return Read(in, format, "", options.unit);
 }
 
 MeshWriteReport WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options) {

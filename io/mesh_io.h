@@ -22,11 +22,20 @@
 // values the file holds and repaired there (SnapToGrid, kernel/mesh/snap.h), so the file reads
 // back as a valid solid; parts thinner than the format's spacing vanish. Other meshes (open,
 // non-manifold, self-intersecting) are written as they are.
+//
+// Units (io/unit.h): a mesh's numbers are in one length unit, millimetres by default. 3MF
+// records it (the model's unit attribute); glTF is in metres by definition, and is written with
+// the model's numbers as positions under a root node scaled to metres (0.001 for millimetres),
+// so a viewer shows the true size and our reader returns the same numbers. Readers convert a
+// file's unit to MeshReadOptions::unit; within one unit the round trip is exact (the ratio is
+// exactly 1). STL, OBJ, PLY, OFF and Draco record no unit: their numbers are read and written
+// as they are, in whatever unit the model is in (millimetres by convention for STL).
 #pragma once
 
 #include <string>
 #include <string_view>
 
+#include "io/unit.h"
 #include "kernel/mesh/mesh.h"
 #include "kernel/mesh/snap.h"
 
@@ -41,6 +50,11 @@ struct MeshWriteOptions {
   // of its float32 value.
   int dracoPositionBits = 14;
   int dracoNormalBits = 10;  // Draco: quantization bits for normals, 1..30 (0: none)
+  LengthUnit unit = LengthUnit::kMillimetre;  // of the mesh's numbers: recorded by 3MF and glTF
+};
+
+struct MeshReadOptions {
+  LengthUnit unit = LengthUnit::kMillimetre;  // the numbers returned: 3MF and glTF files convert to it
 };
 
 // The format for a path's extension; throws InvalidInput for an unknown extension.
@@ -51,8 +65,9 @@ MeshFormat MeshFormatFromPath(const std::string& path);
 // each part placed by its transform. STL has no shared vertices, and glTF and Draco copy
 // vertices at creases: exactly equal positions are welded on read, so a closed STL, glTF or
 // Draco file reads as a closed mesh. `name` is used in error messages.
-Mesh ReadMesh(const std::string& path);
-Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name);
+Mesh ReadMesh(const std::string& path, const MeshReadOptions& options = {});
+Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name,
+                        const MeshReadOptions& options = {});
 
 // What a write did to the mesh: `snapped` when it was a valid solid snapped to a float32 or
 // quantization grid (then `snap` says how far vertices moved and what the repair changed).

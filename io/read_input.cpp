@@ -42,7 +42,7 @@ Mesh ReadAnyMesh(const std::string& path, const InputOptions& options) {
     throw InvalidInput("unknown input file extension in '" + path + "' (expected a mesh .stl, .obj, .ply, .off, "
                        ".3mf, .gltf, .glb or .drc, an OpenSCAD .csg or .scad, or Bézier patches .bpt)");
   }
-  return ReadMesh(path);
+  return ReadMesh(path, {.unit = options.unit});
 }
 
 }  // namespace gestalt

@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "io/unit.h"
 #include "kernel/mesh/mesh.h"
 
 namespace gestalt {
@@ -13,6 +14,7 @@ struct InputOptions {
   double tolerance = 0.0;  // .csg: > 0 uses gestalt's tessellation (CsgReadOptions); .bpt: chordal (default 1e-3)
   std::map<std::string, std::string> defines;  // .scad: OpenSCAD's -D name=value
   bool fast = false;       // .csg: booleans on the fast engine (CsgReadOptions::engine)
+  LengthUnit unit = LengthUnit::kMillimetre;  // 3MF, glTF: the unit their lengths convert to (mesh_io.h)
 };
 
 // True when the path names a .csg file (case-insensitive extension).

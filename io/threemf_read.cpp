@@ -1,8 +1,8 @@
 // 3MF reader (3MF core specification 1.x): a ZIP archive whose model part (named by
 // _rels/.rels, else 3D/3dmodel.model) is XML. Every build item is read, its object placed by
 // the item's transform and, for an object of components, each component's; all of them are
-// merged into one Mesh in millimetres (the model's unit attribute converts; millimeter is the
-// default). Objects of type "support" and "other" in the build are left out. Metadata,
+// merged into one Mesh in the unit asked for (the model's unit attribute converts; millimeter
+// is the default; the same unit is not scaled). Objects of type "support" and "other" in the build are left out. Metadata,
 // materials and other extensions' elements are ignored; a model that requires the slice,
 // beam-lattice or volumetric extension (they change the geometry) and components or items in
 // other model parts (production extension p:path) are refused. Errors are ParseErrors: at the
@@ -42,16 +42,14 @@ std::string ModelPart(const ZipReader& zip, const ByteStream& in) {
   return std::string(kDefaultModelPart);
 }
 
-double UnitInMillimetres(const XmlScanner& x) {
+LengthUnit FileUnit(const XmlScanner& x) {
   const std::optional<std::string> unit = x.AttributeText("unit");
-  if (!unit || *unit == "millimeter") return 1.0;
-  static const std::map<std::string, double> kUnits = {
-      {"micron", 1e-3}, {"centimeter", 10.0}, {"inch", 25.4}, {"foot", 304.8}, {"meter", 1000.0}};
-  const auto it = kUnits.find(*unit);
-  if (it == kUnits.end()) {
-    x.FailAttribute("unit", "unit=\"" + *unit + "\" is not a 3MF unit (micron, millimeter, centimeter, inch, foot, meter)");
+  if (!unit) return LengthUnit::kMillimetre;
+  for (LengthUnit u : {LengthUnit::kMicron, LengthUnit::kMillimetre, LengthUnit::kCentimetre, LengthUnit::kMetre,
+                       LengthUnit::kInch, LengthUnit::kFoot}) {
+    if (*unit == ThreeMfUnitName(u)) return u;
   }
-  return it->second;
+  x.FailAttribute("unit", "unit=\"" + *unit + "\" is not a 3MF unit (micron, millimeter, centimeter, inch, foot, meter)");
 }
 
 // The `transform` attribute "m00 m01 m02 m10 m11 m12 m20 m21 m22 m30 m31 m32" (row vectors:
@@ -85,11 +83,11 @@ Transform ReadTransform(const XmlScanner& x) {
 
 class ModelReader {
  public:
-  ModelReader(std::string_view text, std::string name) : x_(text, std::move(name)) {}
+  ModelReader(std::string_view text, std::string name, LengthUnit unit) : x_(text, std::move(name)), unit_(unit) {}
 
   Mesh Read() {
     if (x_.Next() != Event::kStart || x_.Name() != "model") x_.Fail("the root element is <" + std::string(x_.Name()) + ">, expected <model>");
-    const double unit = UnitInMillimetres(x_);
+    const double unit = UnitRatio(FileUnit(x_), unit_);
     CheckRequiredExtensions();
     Mesh out;
     while (NextChild()) {
@@ -227,20 +225,21 @@ class ModelReader {
   static constexpr std::uint64_t kMaxParts = 10'000'000;
 
   XmlScanner x_;
+  LengthUnit unit_;
   std::map<std::uint32_t, Object> objects_;
   std::uint64_t parts_ = 0;
 };
 
 }  // namespace
 
-Mesh Read3mf(ByteStream& in) {
+Mesh Read3mf(ByteStream& in, LengthUnit unit) {
   const std::string_view bytes = in.ReadRest();
   const ZipReader zip(bytes, in);
   const std::string part = ModelPart(zip, in);
   const int entry = zip.Find(part);
   if (entry < 0) in.FailAt(0, "the 3MF archive has no model part '" + part + "'");
   const std::string text = zip.Extract(entry);
-  Mesh m = ModelReader(text, in.Name() + "/" + part).Read();
+  Mesh m = ModelReader(text, in.Name() + "/" + part, unit).Read();
   CheckPlacedPositions(m, in.Name());
   return m;
 }

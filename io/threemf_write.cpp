@@ -1,5 +1,5 @@
 // 3MF writer: the three parts a 3MF consumer needs ([Content_Types].xml, _rels/.rels and
-// 3D/3dmodel.model), deflated into a ZIP archive. One object of type "model" in millimetres,
+// 3D/3dmodel.model), deflated into a ZIP archive. One object of type "model" in the mesh's unit,
 // one build item; coordinates as the shortest decimals that read back to the same doubles, so
 // the round trip is exact. A mesh without triangles is written as a model without objects (a
 // 3MF mesh object needs triangles). Normals and faceIds are not stored.
@@ -24,10 +24,10 @@ constexpr std::string_view kRelationships =
     "<Relationship Target=\"/3D/3dmodel.model\" Id=\"rel0\" "
     "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/></Relationships>\n";
 
-std::string ModelXml(const Mesh& mesh) {
+std::string ModelXml(const Mesh& mesh, LengthUnit unit) {
   std::string xml =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<model unit=\"millimeter\" xml:lang=\"en-US\" xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
+      "<model unit=\"" + std::string(ThreeMfUnitName(unit)) + "\" xml:lang=\"en-US\" xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
       " <resources>\n";
   if (!mesh.triangles.empty()) {
     xml.reserve(xml.size() + mesh.positions.size() * (3 * kMaxDoubleChars + 32) + mesh.triangles.size() * (3 * 10 + 32));
@@ -68,11 +68,11 @@ std::string ModelXml(const Mesh& mesh) {
 
 }  // namespace
 
-void Write3mf(const Mesh& mesh, ByteSink& out) {
+void Write3mf(const Mesh& mesh, LengthUnit unit, ByteSink& out) {
   ZipWriter zip;
   zip.Add("[Content_Types].xml", kContentTypes);
   zip.Add("_rels/.rels", kRelationships);
-  zip.Add("3D/3dmodel.model", ModelXml(mesh));
+  zip.Add("3D/3dmodel.model", ModelXml(mesh, unit));
   zip.Finish(out);
 }
 

@@ -41,57 +41,68 @@ const char* FormatName(MeshFormat f) {
   return "?";
 }
 
-MeshWriteOptions WriteOptions(bool binary, int dracoPositionBits, int dracoNormalBits) {
+MeshWriteOptions WriteOptions(bool binary, int dracoPositionBits, int dracoNormalBits, const std::string& unit) {
   MeshWriteOptions o;
   o.binary = binary;
   o.dracoPositionBits = dracoPositionBits;
   o.dracoNormalBits = dracoNormalBits;
+  o.unit = LengthUnitFromName(unit);
   return o;
 }
 
 constexpr const char* kWriteOptionsDoc =
     "binary applies to STL and PLY (OBJ and OFF are text). draco_position_bits (1..30, or 0 for\n"
     "float32 kept exactly) and draco_normal_bits quantize Draco files: each coordinate lands within\n"
-    "half a step, (largest bounding-box side) / (2^bits - 1) / 2, of its float32 value.";
+    "half a step, (largest bounding-box side) / (2^bits - 1) / 2, of its float32 value. unit ('um',\n"
+    "'mm', 'cm', 'm', 'in', 'ft') is that of the mesh's numbers: 3MF records it, glTF (metres by\n"
+    "definition) gets a root node scale (0.001 for 'mm'); STL, OBJ, PLY, OFF and Draco record none.";
+
+constexpr const char* kReadUnitDoc =
+    " unit ('um', 'mm', 'cm', 'm', 'in', 'ft') is that of the numbers returned: 3MF and glTF\n"
+    "lengths convert to it (exactly, for a file written in that unit); other formats record none.";
 
 }  // namespace
 
 void BindIo(py::module_& m) {
   m.def("read_mesh",
-        [](const std::filesystem::path& path) {
+        [](const std::filesystem::path& path, const std::string& unit) {
+          const MeshReadOptions o{.unit = LengthUnitFromName(unit)};
           py::gil_scoped_release release;
-          return ReadMesh(path.string());
+          return ReadMesh(path.string(), o);
         },
-        py::arg("path"),
-        "Reads a mesh file (str or os.PathLike); the format follows from the extension (.stl, .obj,\n"
-        ".ply, .off, .3mf, .gltf, .glb, .drc). Several objects in one file are merged into one mesh. STL vertices\n"
-        "with equal positions are welded. A broken file raises ParseError\n"
-        "naming the file and the line or byte offset.");
+        py::arg("path"), py::arg("unit") = "mm",
+        (std::string("Reads a mesh file (str or os.PathLike); the format follows from the extension (.stl, .obj,\n"
+                     ".ply, .off, .3mf, .gltf, .glb, .drc). Several objects in one file are merged into one mesh. STL vertices\n"
+                     "with equal positions are welded. A broken file raises ParseError\n"
+                     "naming the file and the line or byte offset.") + kReadUnitDoc).c_str());
   m.def("write_mesh",
-        [](const Mesh& mesh, const std::filesystem::path& path, bool binary, int positionBits, int normalBits) {
+        [](const Mesh& mesh, const std::filesystem::path& path, bool binary, int positionBits, int normalBits,
+           const std::string& unit) {
           Checked(mesh, "write_mesh");
-          const MeshWriteOptions o = WriteOptions(binary, positionBits, normalBits);
+          const MeshWriteOptions o = WriteOptions(binary, positionBits, normalBits, unit);
           py::gil_scoped_release release;
           WriteMesh(mesh, path.string(), o);
         },
         py::arg("mesh"), py::arg("path"), py::arg("binary") = true, py::arg("draco_position_bits") = 14,
-        py::arg("draco_normal_bits") = 10,
+        py::arg("draco_normal_bits") = 10, py::arg("unit") = "mm",
         (std::string("Writes a mesh; the format follows from the extension. Text formats write the\n"
                      "shortest decimals that read back exactly. ") + kWriteOptionsDoc).c_str());
   m.def("read_mesh_from_bytes",
-        [](const py::bytes& data, const std::string& format, const std::string& name) {
+        [](const py::bytes& data, const std::string& format, const std::string& name, const std::string& unit) {
           const std::string_view bytes = data;
           const MeshFormat f = ParseFormat(format);
+          const MeshReadOptions o{.unit = LengthUnitFromName(unit)};
           py::gil_scoped_release release;
-          return ReadMeshFromMemory(bytes, f, name);
+          return ReadMeshFromMemory(bytes, f, name, o);
         },
-        py::arg("data"), py::arg("format"), py::arg("name") = "<bytes>",
-        "Reads a mesh from bytes in `format` ('stl', 'obj', 'ply', 'off', '3mf', 'gltf',\n"
-        "'glb' or 'drc'); `name` is used in errors.");
+        py::arg("data"), py::arg("format"), py::arg("name") = "<bytes>", py::arg("unit") = "mm",
+        (std::string("Reads a mesh from bytes in `format` ('stl', 'obj', 'ply', 'off', '3mf', 'gltf',\n"
+                     "'glb' or 'drc'); `name` is used in errors.") + kReadUnitDoc).c_str());
   m.def("write_mesh_to_bytes",
-        [](const Mesh& mesh, const std::string& format, bool binary, int positionBits, int normalBits) {
+        [](const Mesh& mesh, const std::string& format, bool binary, int positionBits, int normalBits,
+           const std::string& unit) {
           Checked(mesh, "write_mesh_to_bytes");
-          const MeshWriteOptions o = WriteOptions(binary, positionBits, normalBits);
+          const MeshWriteOptions o = WriteOptions(binary, positionBits, normalBits, unit);
           std::string out;
           {
             const MeshFormat f = ParseFormat(format);
@@ -101,7 +112,8 @@ void BindIo(py::module_& m) {
           return py::bytes(out);
         },
         py::arg("mesh"), py::arg("format"), py::arg("binary") = true, py::arg("draco_position_bits") = 14,
-        py::arg("draco_normal_bits") = 10, "The bytes of the file write_mesh would write in `format`.");
+        py::arg("draco_normal_bits") = 10, py::arg("unit") = "mm",
+        "The bytes of the file write_mesh would write in `format`.");
   m.def("mesh_format_from_path",
         [](const std::filesystem::path& path) { return FormatName(MeshFormatFromPath(path.string())); },
         py::arg("path"),

@@ -47,11 +47,20 @@ int ParseBits(const std::string& flag, const std::string& text) {
   return static_cast<int>(v);
 }
 
+LengthUnit ParseUnit(const std::string& text) {
+  try {
+    return LengthUnitFromName(text);
+  } catch (const InvalidInput&) {
+    throw UsageError("--unit needs um, mm, cm, m, in or ft, got '" + text + "'");
+  }
+}
+
 }  // namespace
 
 InputOptions InputFrom(const Parsed& p) {
   InputOptions input;
   input.fast = p.Has("--fast");
+  if (p.Has("--unit")) input.unit = ParseUnit(p.Value("--unit"));
   for (const auto& [flag, value] : p.flags) {
     if (flag != "-D") continue;
     const std::size_t eq = value.find('=');
@@ -115,15 +124,16 @@ bool WantsHelp(const Args& args, const char* text) {
 }
 
 int Info(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt info FILE [--json] [--fast]\n"
+  if (WantsHelp(args, "usage: gestalt info FILE [--json] [--fast] [--unit U]\n"
                       "Prints vertex and triangle counts, bounding box, area, volume, whether the mesh is closed\n"
                       "and 2-manifold (if not, why: open edges and the loops they form, edges used three or more\n"
                       "times, vertices where sheets touch), and its genus. --json prints one JSON object with the\n"
                       "keys vertices, triangles, bbox, area, volume, closed, manifold, genus (null unless a closed\n"
                       "2-manifold), components, euler, open_edges, boundary_loops, non_manifold_edges,\n"
-                      "non_manifold_vertices.\n"))
+                      "non_manifold_vertices. Lengths are in millimetres, or in U (um mm cm m in ft): 3MF and glTF\n"
+                      "files record their unit and convert; STL, OBJ, PLY, OFF and Draco record none.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--json", "--fast"}, {"-D"});
+  const Parsed p = Parse(args, {"--json", "--fast"}, {"-D", "--unit"});
   ExpectPositional(p, 1, "one mesh file");
   const MeshInfo info = ComputeInfo(ReadAnyMesh(p.positional[0], InputFrom(p)));
   if (p.Has("--json")) {
@@ -135,22 +145,25 @@ int Info(const Args& args) {
 }
 
 int Convert(const Args& args) {
-  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T] [--draco-bits B] [--fast]\n"
+  if (WantsHelp(args, "usage: gestalt convert IN OUT [--ascii] [--tolerance T] [--draco-bits B] [--fast] [--unit U]\n"
                       "Reads IN and writes OUT; formats from the extensions (.stl .obj .ply .off .3mf .gltf .glb .drc;\n"
                       "IN may also be an OpenSCAD .csg file, evaluated with OpenSCAD's $fn/$fa/$fs tessellation, or\n"
                       "with gestalt's own within chordal tolerance T when --tolerance is given, or a .scad model, exported\n"
                       "to .csg by the installed openscad (cached; -D name=value passed to it, repeatable)); the\n"
                       "booleans run on the exact engine (CGAL), or on the fast one (doubles, kernel/csg/fast) with --fast.\n"
                       "STL and PLY are written binary unless --ascii is given. Draco quantizes positions to B bits\n"
-                      "(default 14; 0 keeps float32 exactly): within half of (largest bounding-box side) / (2^B - 1).\n"))
+                      "(default 14; 0 keeps float32 exactly): within half of (largest bounding-box side) / (2^B - 1).\n"
+                      "Units: the model's numbers are millimetres, or U (um mm cm m in ft). 3MF records the unit and\n"
+                      "glTF (metres by definition) a root scale (0.001 for mm), so viewers show the true size; read,\n"
+                      "both convert to U. STL, OBJ, PLY, OFF and Draco record no unit: numbers are kept as they are.\n"))
     return 0;
-  const Parsed p = Parse(args, {"--ascii", "--fast"}, {"--tolerance", "--draco-bits", "-D"});
+  const Parsed p = Parse(args, {"--ascii", "--fast"}, {"--tolerance", "--draco-bits", "-D", "--unit"});
   ExpectPositional(p, 2, "an input and an output file");
   MeshFormatFromPath(p.positional[1]);  // refuse an unknown output format before reading
   InputOptions input = InputFrom(p);
   if (p.Has("--tolerance")) input.tolerance = ParsePositive("--tolerance", p.Value("--tolerance"));
   const Mesh mesh = ReadAnyMesh(p.positional[0], input);
-  MeshWriteOptions output{.binary = !p.Has("--ascii")};
+  MeshWriteOptions output{.binary = !p.Has("--ascii"), .unit = input.unit};
   if (p.Has("--draco-bits")) output.dracoPositionBits = ParseBits("--draco-bits", p.Value("--draco-bits"));
   const MeshWriteReport written = WriteMesh(mesh, p.positional[1], output);
   const SnapReport& s = written.snap;

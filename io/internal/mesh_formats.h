@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/internal/byte_stream.h"
+#include "io/unit.h"
 #include "kernel/mesh/mesh.h"
 
 namespace gestalt::internal {
@@ -17,9 +18,11 @@ Mesh ReadStl(ByteStream& in);
 Mesh ReadObj(ByteStream& in);
 Mesh ReadPly(ByteStream& in);
 Mesh ReadOff(ByteStream& in);
-Mesh Read3mf(ByteStream& in);
+// `unit`: the unit the numbers are returned in (the file's unit converts to it).
+Mesh Read3mf(ByteStream& in, LengthUnit unit);
 // `baseDir`: where a .gltf's external buffers are looked up; empty: they are refused.
-Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir);
+// `unit`: the unit the numbers are returned in (glTF's metres convert to it).
+Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit);
 Mesh ReadDraco(ByteStream& in);
 // Decodes a Draco triangle mesh; `positionId` / `normalId` pick attributes by unique id (glTF's
 // KHR_draco_mesh_compression), -1 by type (the normal is then optional). ParseErrors name `file`.
@@ -42,8 +45,9 @@ void WriteStl(const Mesh& mesh, bool binary, ByteSink& out);
 void WriteObj(const Mesh& mesh, ByteSink& out);
 void WritePly(const Mesh& mesh, bool binary, ByteSink& out);
 void WriteOff(const Mesh& mesh, ByteSink& out);
-void Write3mf(const Mesh& mesh, ByteSink& out);
-void WriteGltf(const Mesh& mesh, bool glb, ByteSink& out);
+// `unit`: the unit of the mesh's numbers (3MF's unit attribute, glTF's root node scale).
+void Write3mf(const Mesh& mesh, LengthUnit unit, ByteSink& out);
+void WriteGltf(const Mesh& mesh, bool glb, LengthUnit unit, ByteSink& out);
 // Throws InvalidInput for quantization bits out of range (checked before a file is touched).
 void CheckDracoOptions(int positionBits, int normalBits);
 // Draco's position quantization box: the corner `origin` (rounded down) and the side `range`

@@ -193,13 +193,24 @@ TEST(Draco, InteropWithDracoPrograms) {
   for (std::size_t i = 0; i < encoded.positions.size(); ++i) {
     EXPECT_LT((encoded.positions[i] - m.positions[match[i]]).lpNorm<Eigen::Infinity>(), 2.6 / (1 << 14));
   }
-  // draco_encoder also reads our .glb (lossless: -qp 0).
-  WriteMesh(m, (dir / "ours.glb").string());
-  ASSERT_EQ(std::system(("draco_encoder -qp 0 -i " + (dir / "ours.glb").string() + " -o " +
+  // draco_encoder also reads our .glb (lossless: -qp 0), in metres: a file written in metres
+  // keeps its numbers; one in millimetres (the default) is placed by its root scale, 0.001.
+  WriteMesh(m, (dir / "ours_m.glb").string(), {.unit = LengthUnit::kMetre});
+  ASSERT_EQ(std::system(("draco_encoder -qp 0 -i " + (dir / "ours_m.glb").string() + " -o " +
                          (dir / "fromglb.drc").string() + " >/dev/null").c_str()),
             0);
   ExpectFloat32Exact(m, ReadMesh((dir / "fromglb.drc").string()));
-  // draco_transcoder writes a Draco-compressed .glb (KHR_draco_mesh_compression), which we decode.
+  WriteMesh(m, (dir / "ours.glb").string());
+  ASSERT_EQ(std::system(("draco_encoder -qp 0 -i " + (dir / "ours.glb").string() + " -o " +
+                         (dir / "fromglb_mm.drc").string() + " >/dev/null").c_str()),
+            0);
+  const Mesh metres = ReadMesh((dir / "fromglb_mm.drc").string());
+  const std::vector<std::uint32_t> byScale = MatchVertices(m, metres.Transformed(Transform::Scale(1000.0)));
+  for (std::size_t i = 0; i < metres.positions.size(); ++i) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(metres.positions[i][c], 0.001 * F(m.positions[byScale[i]][c]), 1e-9) << i;
+  }
+  // draco_transcoder writes a Draco-compressed .glb (KHR_draco_mesh_compression), which we
+  // decode; it keeps our root scale, so the millimetres come back exactly.
   ASSERT_EQ(std::system(("draco_transcoder -qp 0 -i " + (dir / "ours.glb").string() + " -o " +
                          (dir / "draco.glb").string() + " >/dev/null").c_str()),
             0);

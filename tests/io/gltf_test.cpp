@@ -56,10 +56,13 @@ Json OneTriangle(const std::string& bin) {
 
 const std::string kTriangleBin = Floats({0, 0, 0, 1, 0, 0, 0, 1, 0});
 
-Mesh ReadGltf(const Json& doc) { return ReadMeshFromMemory(doc.dump(), MeshFormat::kGltf, "t.gltf"); }
+// Hand-written documents are in glTF's metres; read in metres, their numbers are kept.
+constexpr MeshReadOptions kMetres{.unit = LengthUnit::kMetre};
 
-void ExpectGltfError(const Json& doc, const std::string& text) {
-  const ParseError e = testing::ReadError(doc.dump(), MeshFormat::kGltf, "t.gltf");
+Mesh ReadGltf(const Json& doc) { return ReadMeshFromMemory(doc.dump(), MeshFormat::kGltf, "t.gltf", kMetres); }
+
+void ExpectGltfError(const Json& doc, const std::string& text, const MeshReadOptions& options = kMetres) {
+  const ParseError e = testing::ReadError(doc.dump(), MeshFormat::kGltf, "t.gltf", options);
   EXPECT_EQ(e.where().file, "t.gltf");
   EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << "expected '" << text << "' in: " << e.what();
 }
@@ -216,7 +219,7 @@ TEST(Gltf, ExternalBufferBesideTheFile) {
   Json doc = OneTriangle(kTriangleBin);
   doc["buffers"][0]["uri"] = "my%20data.bin";
   std::ofstream(dir / "t.gltf") << doc.dump();
-  EXPECT_EQ(ReadMesh((dir / "t.gltf").string()).positions[2], Vec3(0, 1, 0));
+  EXPECT_EQ(ReadMesh((dir / "t.gltf").string(), kMetres).positions[2], Vec3(0, 1, 0));
   ExpectGltfError(doc, "buffers[0] is the external file 'my%20data.bin', which cannot be found when reading from memory");
   doc["buffers"][0]["uri"] = "missing.bin";
   std::ofstream(dir / "t.gltf") << doc.dump();
@@ -270,6 +273,8 @@ TEST(Gltf, BadDocumentsNameWhatIsWrong) {
   ExpectGltfError(with("/nodes/0/matrix"_json_pointer, {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}), "nodes[0].matrix is not affine");
   ExpectGltfError(with("/nodes/0/matrix"_json_pointer, {1e308, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1e308, 0, 0, 1}),
                   "the file's transforms place vertex 1 at a non-finite position");
+  ExpectGltfError(with("/nodes/0/matrix"_json_pointer, {1e308, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}),
+                  "nodes[0]'s transform overflows in the unit asked for (1000 per metre)", {});
   ExpectGltfError(Json::parse("{}"), "the document has no 'asset'");
   const std::string overflow = testing::ReadError(R"({"asset": {"version": "2.0"}, "x": 1e999})", MeshFormat::kGltf, "t.gltf").what();
   EXPECT_NE(overflow.find("t.gltf: bad JSON: "), std::string::npos) << overflow;

@@ -97,9 +97,10 @@ template <typename Round>
 }
 
 // The ParseError that reading `bytes` gives (a test failure when it reads fine).
-inline ParseError ReadError(std::string_view bytes, MeshFormat format, const std::string& name) {
+inline ParseError ReadError(std::string_view bytes, MeshFormat format, const std::string& name,
+                            const MeshReadOptions& options = {}) {
   try {
-    ReadMeshFromMemory(bytes, format, name);
+    ReadMeshFromMemory(bytes, format, name, options);
   } catch (const ParseError& e) {
     return e;
   }

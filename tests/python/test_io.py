@@ -1,5 +1,6 @@
 """Mesh files: round trips through every format, and broken files as gestalt.ParseError."""
 import errno
+import json
 import pathlib
 
 import numpy as np
@@ -175,3 +176,23 @@ def test_missing_files_are_oserrors(tmp_path):
         gestalt.read_mesh(tmp_path / "folder.stl")
     with pytest.raises(FileNotFoundError, match="the folder '.*nodir' does not exist"):
         gestalt.write_mesh(gestalt.box(1.0), tmp_path / "nodir" / "box.stl")
+
+
+def test_units_3mf_records_glb_scales_stl_keeps_numbers(tmp_path):
+    # Given a unit cube in inches: 3MF says inch and reads as 25.4 mm; read in inches, exactly back.
+    cube = gestalt.box(1.0)
+    inch = tmp_path / "cube.3mf"
+    gestalt.write_mesh(cube, inch, unit="in")
+    assert gestalt.read_mesh(inch).bounds().max == pytest.approx([25.4, 25.4, 25.4], rel=0, abs=0)
+    np.testing.assert_array_equal(gestalt.read_mesh(inch, unit="in").positions, cube.positions)
+    # glTF is metres: a millimetre file (the default) has a root scale of 0.001, read back exactly.
+    doc = json.loads(gestalt.write_mesh_to_bytes(cube, "gltf").decode())
+    assert doc["nodes"][0]["scale"] == [0.001, 0.001, 0.001]
+    assert gestalt.read_mesh_from_bytes(gestalt.write_mesh_to_bytes(cube, "gltf"), "gltf", unit="m").bounds().max \
+        == pytest.approx([0.001] * 3, rel=1e-15)
+    np.testing.assert_array_equal(gestalt.read_mesh_from_bytes(gestalt.write_mesh_to_bytes(cube, "glb"), "glb").positions,
+                                  cube.positions)
+    # STL records no unit: the same bytes whatever the unit.
+    assert gestalt.write_mesh_to_bytes(cube, "stl", unit="in") == gestalt.write_mesh_to_bytes(cube, "stl")
+    with pytest.raises(ValueError, match=r"unknown length unit 'furlong' \(expected um, mm, cm, m, in or ft\)"):
+        gestalt.write_mesh(cube, tmp_path / "x.3mf", unit="furlong")
