@@ -30,6 +30,12 @@ set(_package_dir ${CMAKE_CURRENT_BINARY_DIR}/gestalt)
 set_target_properties(gestalt_python PROPERTIES OUTPUT_NAME __init__ LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
 target_link_libraries(gestalt_python PRIVATE gestalt_kernel gestalt_io gestalt_render)
 
+# The package's pure-Python modules, copied beside the extension (CMake copies again when they change).
+set(GESTALT_PYTHON_MODULES batch.py)
+foreach(_module IN LISTS GESTALT_PYTHON_MODULES)
+  configure_file(gestalt/${_module} ${_package_dir}/${_module} COPYONLY)
+endforeach()
+
 # The typing stub after each link, read from the signatures in the module's docstrings by its
 # own interpreter (python/make_stubs.py; tests/CMakeLists.txt checks it with mypy).
 add_custom_command(TARGET gestalt_python POST_BUILD
@@ -58,6 +64,7 @@ if(GESTALT_INSTALL)
       set(GESTALT_PYTHON_SITE \"${_venv_site}\")
     endif()" COMPONENT python)
   install(TARGETS gestalt_python LIBRARY DESTINATION "\${GESTALT_PYTHON_SITE}/gestalt" COMPONENT python)
-  install(FILES ${_package_dir}/__init__.pyi ${_package_dir}/py.typed
+  list(TRANSFORM GESTALT_PYTHON_MODULES PREPEND ${_package_dir}/ OUTPUT_VARIABLE _modules)
+  install(FILES ${_package_dir}/__init__.pyi ${_package_dir}/py.typed ${_modules}
           DESTINATION "\${GESTALT_PYTHON_SITE}/gestalt" COMPONENT python)
 endif()

@@ -52,11 +52,13 @@ void DefTransforms(py::class_<T> cls, Apply apply) {
 }
 
 // + - & on a class whose values are solids: the union, difference and intersection as a Solid.
-// Added beside the class's own operators (Solid's (Solid, Solid) ones stay first).
+// Added beside the class's own operators (Solid's (Solid, Solid) ones stay first). The boolean
+// runs without the GIL (arguments are converted before), so threads (Dask workers) run in parallel.
 void DefBooleans(py::object cls) {
   const auto def = [&cls](const char* name, Solid (*op)(const Solid&, const Solid&, const BooleanOptions&), const char* doc) {
     cls.attr(name) = py::cpp_function([op](const SolidArg& a, const SolidArg& b) { return op(a, b, {}); },
                                       py::name(name), py::is_method(cls), py::is_operator(),
+                                      py::call_guard<py::gil_scoped_release>(),
                                       py::sibling(py::getattr(cls, name, py::none())), doc);
   };
   def("__add__", &Union, "The union (a Solid) with any solid result.");

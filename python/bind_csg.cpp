@@ -63,9 +63,9 @@ void BindCsg(py::module_& m) {
       .def_property_readonly("volume", &Solid::Volume, "Enclosed volume (of the rounded mesh).")
       .def_property_readonly("bounds", &Solid::Bounds, "Bounding box (a BBox).")
       .def("transformed", &Solid::Transformed, py::arg("transform"), "The solid mapped exactly by a Transform.")
-      .def("__add__", [](const Solid& a, const Solid& b) { return Union(a, b); })
-      .def("__sub__", [](const Solid& a, const Solid& b) { return Difference(a, b); })
-      .def("__and__", [](const Solid& a, const Solid& b) { return Intersection(a, b); })
+      .def("__add__", [](const Solid& a, const Solid& b) { return Union(a, b); }, py::call_guard<py::gil_scoped_release>())
+      .def("__sub__", [](const Solid& a, const Solid& b) { return Difference(a, b); }, py::call_guard<py::gil_scoped_release>())
+      .def("__and__", [](const Solid& a, const Solid& b) { return Intersection(a, b); }, py::call_guard<py::gil_scoped_release>())
       .def("union", [](const Solid& a, const Solid& b, const std::string& engine) { return Union(a, b, {EngineArg(engine)}); },
            py::arg("other"), py::arg("engine") = "exact", "The union; engine 'exact' (default, CGAL) or 'fast' (doubles).")
       .def("difference", [](const Solid& a, const Solid& b, const std::string& engine) { return Difference(a, b, {EngineArg(engine)}); },

@@ -63,6 +63,7 @@ gestalt_gtest(test_io
   io/draco_test.cpp
   io/gltf_test.cpp
   io/threemf_test.cpp
+  io/unit_test.cpp
 )
 
 # ---- Python: the module's pytest suite and the Python wheel example ------------------------
@@ -96,6 +97,10 @@ if(GESTALT_BUILD_PYTHON)
     message(WARNING "python_tests not registered: neither ${Python_EXECUTABLE} nor /usr/bin/python3 "
                     "(Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}) has numpy and pytest")
   endif()
+  # 200 brackets on a local Dask cluster (gestalt.batch; Debian's python3-distributed, else skipped).
+  add_test(NAME batch_dask
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/package/batch_dask.py ${CMAKE_BINARY_DIR}/package/batch_dask)
+  set_tests_properties(batch_dask PROPERTIES ENVIRONMENT "${_gestalt_python_env}" SKIP_RETURN_CODE 77 TIMEOUT 600)
   # The module installed into fresh venvs and imported from outside the trees (with and without
   # numpy), its stub checked by mypy there; and mypy on the examples against the built stub.
   if(GESTALT_INSTALL)
