@@ -67,10 +67,10 @@ void ExpectGltfError(const Json& doc, const std::string& text, const MeshReadOpt
   EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << "expected '" << text << "' in: " << e.what();
 }
 
-// The vertices as the file holds them (before ReadMesh welds the copies).
-Mesh FileVertices(const std::string& bytes, MeshFormat f) {
+// The vertices as the file holds them (before ReadMesh welds the copies), in `unit`.
+Mesh FileVertices(const std::string& bytes, MeshFormat f, LengthUnit unit = LengthUnit::kMillimetre) {
   internal::ByteStream in(bytes, "t");
-  return f == MeshFormat::kDraco ? internal::ReadDraco(in) : internal::ReadGltf(in, f == MeshFormat::kGlb, "");
+  return f == MeshFormat::kDraco ? internal::ReadDraco(in) : internal::ReadGltf(in, f == MeshFormat::kGlb, "", unit);
 }
 
 TEST(Gltf, CapsOfARevolvedCylinderAreWrittenWithTheCapNormal) {
@@ -190,7 +190,7 @@ TEST(Gltf, NodesTransformsAndSeveralMeshesAreMerged) {
   // ReadMesh welds equal positions: node 0's (10, 0, 0) is shared by its triangle and node
   // 1's strip and fan, which share their four positions.
   EXPECT_EQ(ReadGltf(doc).VertexCount(), 3u + 3 + 3);
-  const Mesh m = FileVertices(doc.dump(), MeshFormat::kGltf);  // the primitives as merged, before welding
+  const Mesh m = FileVertices(doc.dump(), MeshFormat::kGltf, kMetres.unit);  // the primitives as merged, before welding
   ASSERT_EQ(m.VertexCount(), 3u + 4 + 4 + 3);
   ASSERT_EQ(m.TriangleCount(), 1u + 2 + 2 + 1);
   EXPECT_EQ(m.positions[1], Vec3(11, 0, 0));                     // node 0
@@ -206,7 +206,7 @@ TEST(Gltf, NodesTransformsAndSeveralMeshesAreMerged) {
   // Without scenes every mesh is read once, untransformed; with normals everywhere they stay.
   doc.erase("scenes");
   doc["meshes"].erase(0);
-  const Mesh bare = FileVertices(doc.dump(), MeshFormat::kGltf);
+  const Mesh bare = FileVertices(doc.dump(), MeshFormat::kGltf, kMetres.unit);
   EXPECT_EQ(bare.VertexCount(), 8u);
   ASSERT_EQ(bare.normals.size(), 8u);
   EXPECT_EQ(bare.normals[5], Vec3(0, 0, 1));
