@@ -24,6 +24,7 @@ pybind11_add_module(gestalt_python
   bind_pickle.cpp
   bind_display.cpp
   bind_repr.cpp
+  bind_progress.cpp
 )
 set(GESTALT_PYTHON_PATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)  # what PYTHONPATH names
 set(_package_dir ${CMAKE_CURRENT_BINARY_DIR}/gestalt)

@@ -97,6 +97,8 @@ void BindErrors(py::module_& m) {
   });
 }
 
+py::handle ErrorType() { return gErrorType; }
+
 double RadiusOrDiameter(std::optional<double> r, std::optional<double> d, const std::string& what,
                         std::optional<double> fallback) {
   if (r && d) throw InvalidInput(what + ": give the radius or the diameter, not both");
@@ -129,6 +131,8 @@ void BindCompose(py::module_& m);  // python/bind_compose.cpp (after all classes
 void BindPickle(py::module_& m);   // python/bind_pickle.cpp (likewise)
 void BindDisplay(py::module_& m);  // python/bind_display.cpp (likewise)
 void BindRepr(py::module_& m);     // python/bind_repr.cpp (likewise)
+void BindProgress(py::module_& m, py::handle errorType);  // python/bind_progress.cpp
+py::handle ErrorType();
 }  // namespace gestalt::python
 
 PYBIND11_MODULE(gestalt, m) {
@@ -141,6 +145,7 @@ PYBIND11_MODULE(gestalt, m) {
       "GeometryError, with the C++ message.";
   m.attr("__version__") = "0.1.0";
   BindErrors(m);
+  BindProgress(m, ErrorType());
   BindCore(m);
   BindMesh(m);
   BindPrimitives(m);

@@ -49,6 +49,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "kernel/core/progress.h"
 #include "render/internal/cell_raster.h"
 #include "render/internal/interval_set.h"
 #include "render/internal/mesh_view.h"
@@ -377,12 +378,25 @@ std::vector<ScreenSegment> HiddenLineSegments(const std::vector<const Mesh*>& ob
   std::vector<Scratch> scratch(threads);
   const bool serial = threads == 1;
   std::vector<std::vector<ScreenSegment>> pieces(serial ? 0 : (work.size() + kChunk - 1) / kChunk);
+  // Cancellation (kernel/core/progress.h): the caller's thread (worker 0) polls its listener,
+  // every worker skips its chunks once cancelled (no exception crosses a std::thread), and the
+  // checkpoint after the loop throws Cancelled.
+  ProgressStage stage("hidden lines", work.size());
   internal::ParallelChunks(work.size(), kChunk, threads, [&](unsigned t, std::size_t c, std::size_t begin, std::size_t end) {
+    stage.Add(end - begin);
+    if (t == 0) {
+      try {
+        Checkpoint();
+      } catch (const Cancelled&) {
+      }
+    }
+    if (CancelRequested()) return;
     Scratch& s = scratch[t];
     if (s.stamp.empty()) s.stamp.assign(occ.size(), 0xffffffffu);
     for (std::size_t wi = begin; wi < end; ++wi)
       testEdge(static_cast<std::uint32_t>(wi), s.stamp, s.hidden, serial ? out : pieces[c]);
   });
+  Checkpoint();
   std::size_t total = out.size();
   for (const auto& p : pieces) total += p.size();
   out.reserve(total);

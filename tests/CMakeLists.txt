@@ -12,6 +12,7 @@ endfunction()
 gestalt_gtest(test_core
   core/transform_test.cpp
   core/exact_predicates_test.cpp
+  core/progress_test.cpp
 )
 target_link_libraries(test_core PRIVATE Gmp::gmpxx)  # the rational reference of exact_predicates_test
 gestalt_gtest(test_mesh

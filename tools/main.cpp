@@ -1,10 +1,19 @@
 // gestalt: the command-line face of the kernel.
+//
+// Long operations report progress as one line on stderr when it is a terminal (--quiet, on any
+// command, turns it off) and stop at Ctrl-C: the first SIGINT cancels (kernel/core/progress.h:
+// the running operation unwinds within a checkpoint, writers leave no partial file) and the
+// command exits 130; a second one kills at once.
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "tools/commands.h"
 
 namespace {
@@ -29,7 +38,9 @@ constexpr const char* kUsage =
     "Inputs (IN, FILE, A, B): meshes .stl .obj .ply .off .3mf .gltf .glb .drc, OpenSCAD CSG trees .csg,\n"
     "OpenSCAD programs .scad (run through openscad to a .csg) and Bezier patch sets .bpt.\n"
     "Outputs (OUT): the mesh formats; render writes .svg and .png.\n"
-    "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n";
+    "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n"
+    "Long operations show their progress on stderr when it is a terminal (--quiet: not); Ctrl-C\n"
+    "cancels them (exit code 130, no output file written).\n";
 
 constexpr const char* kCommands[] = {"info",    "convert", "check",     "compare", "render",  "simplify",
                                      "terrain", "lsystem", "particles", "offset",  "voxelize"};
@@ -48,6 +59,40 @@ std::string Message(const std::string& command, const char* what) {
   return m;
 }
 
+extern "C" void OnInterrupt(int) {
+  if (gestalt::CancelRequested()) {  // the second Ctrl-C
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
+  gestalt::RequestCancel();
+}
+
+// "\rgestalt convert: csg 42%" on stderr, the line cleared when the command ends.
+class ProgressLine {
+ public:
+  ProgressLine(const std::string& command, bool show)
+      : command_(command),
+        scope_({.report = show ? std::function<void(std::string_view, double)>(
+                                     [this](std::string_view stage, double f) { Show(stage, f); })
+                               : nullptr,
+                  .cancel = nullptr}) {}
+  ~ProgressLine() {
+    if (shown_) std::fputs("\r\x1b[K", stderr);
+  }
+
+ private:
+  void Show(std::string_view stage, double fraction) {
+    std::fprintf(stderr, "\rgestalt %s: %.*s %d%%\x1b[K", command_.c_str(), static_cast<int>(stage.size()), stage.data(),
+                 static_cast<int>(fraction * 100.0));
+    std::fflush(stderr);
+    shown_ = true;
+  }
+
+  std::string command_;
+  bool shown_ = false;
+  gestalt::ProgressScope scope_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,8 +102,15 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
-  const Args args(argv + 2, argv + argc);
+  Args args;
+  bool quiet = false;
+  for (int i = 2; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--quiet")) quiet = true;
+    else args.emplace_back(argv[i]);
+  }
+  std::signal(SIGINT, OnInterrupt);
   try {
+    const ProgressLine progress(command, !quiet && isatty(STDERR_FILENO));
     if (command == "info") return Info(args);
     if (command == "convert") return Convert(args);
     if (command == "check") return Check(args);
@@ -71,6 +123,9 @@ int main(int argc, char** argv) {
     if (command == "offset") return Offset(args);
     if (command == "voxelize") return Voxelize(args);
     throw UsageError("unknown command '" + command + "'");
+  } catch (const gestalt::Cancelled&) {
+    std::fprintf(stderr, "gestalt %s: cancelled\n", command.c_str());
+    return 130;
   } catch (const UsageError& e) {
     if (IsCommand(command)) {
       std::fprintf(stderr, "gestalt %s: %s (see gestalt %s --help)\n", command.c_str(), e.what(), command.c_str());

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "kernel/csg/internal/exact_arrays.h"
 #include "kernel/csg/internal/exact_boolean.h"
 #include "kernel/csg/internal/exact_mesh.h"
@@ -50,6 +51,12 @@ FaceIdMap SplitMarks(ExactSurface& m) { return m.add_property_map<ExactSurface::
 struct IdVisitor : PMP::Corefinement::Default_visitor<ExactSurface> {
   std::shared_ptr<IdState> state;
   std::shared_ptr<std::uint32_t> nextPlane;
+  // Cancellation (kernel/core/progress.h) at each step CGAL reports.
+  void progress_filtering_intersections(double) const { Checkpoint(); }
+  void edge_face_intersections_step() const { Checkpoint(); }
+  void intersection_of_coplanar_faces_step() const { Checkpoint(); }
+  void triangulating_faces_step() const { Checkpoint(); }
+  void build_output_step() const { Checkpoint(); }
   void before_subface_creations(FaceDescriptor f, ExactSurface& tm) {
     state->pending = state->Of(tm)[f];
     std::uint32_t& p = state->PlanesOf(tm)[f];

@@ -20,6 +20,8 @@
 #include <cfloat>
 #include <cstring>
 
+#include "kernel/core/progress.h"
+
 namespace gestalt {
 
 struct CsgTree::Node {
@@ -65,8 +67,9 @@ BBox Intersect(const BBox& a, const BBox& b) {
 // Serializes the user's progress callback across threads.
 class ProgressCounter {
  public:
-  ProgressCounter(const CsgProgress& callback, std::size_t total) : callback_(callback), total_(total) {}
+  ProgressCounter(const CsgProgress& callback, std::size_t total) : callback_(callback), total_(total), stage_("csg", total) {}
   void Step(std::size_t n = 1) {
+    stage_.Advance(n);  // checkpoints (kernel/core/progress.h)
     if (!callback_ || n == 0) return;
     std::lock_guard<std::mutex> lock(mutex_);
     done_ += n;
@@ -78,6 +81,7 @@ class ProgressCounter {
   std::size_t total_;
   std::size_t done_ = 0;
   std::mutex mutex_;
+  ProgressStage stage_;
 };
 
 std::uint32_t Spread(std::uint32_t x) {  // 10 bits -> every third bit

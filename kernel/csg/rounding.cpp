@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "kernel/core/tolerance.h"
 #include "kernel/csg/internal/canonical_order.h"
 #include "kernel/csg/internal/exact_arrays.h"
@@ -49,6 +50,7 @@ Mesh RoundToMesh(const ExactSurface& surface) {
   std::vector<char> moved;  // per vertex: rounding changed it
   moved.reserve(surface.number_of_vertices());
   for (ExactSurface::Vertex_index v : surface.vertices()) {
+    if ((v.idx() & 0x3ff) == 0) Checkpoint();  // kernel/core/progress.h: exact values are evaluated here
     const ExactPoint& p = surface.point(v);
     index[v.idx()] = static_cast<std::uint32_t>(m.positions.size());
     bool changed = false;

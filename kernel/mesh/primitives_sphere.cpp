@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -35,6 +36,7 @@
 #include <utility>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "kernel/mesh/internal/geodesic.h"
 #include "kernel/mesh/internal/primitive_util.h"
 #include "kernel/mesh/primitives.h"
@@ -131,6 +133,7 @@ Mesh GeodesicSphere(GeodesicBase base, int n, double r, double warp) {
     grid.assign(std::size_t(n + 1) * (n + 1), 0);
     auto at = [&](int i, int j) -> std::uint32_t& { return grid[std::size_t(i) * (n + 1) + j]; };
     for (int i = 0; i <= n; ++i) {
+      Checkpoint();  // kernel/core/progress.h: a fine sphere takes seconds
       for (int j = 0; i + j <= n; ++j) {
         const int k = n - i - j;
         std::uint32_t v;
@@ -176,7 +179,9 @@ double InscribedTriangleSag(const Vec3& a, const Vec3& b, const Vec3& c, double 
 
 SphereSag MaxInscribedSag(const Mesh& mesh, double r) {
   SphereSag s;
+  std::size_t count = 0;
   for (const Triangle& t : mesh.triangles) {
+    if ((++count & 0xfff) == 0) Checkpoint();
     const Vec3 &a = mesh.positions[t[0]], &b = mesh.positions[t[1]], &c = mesh.positions[t[2]];
     s.sag = std::max(s.sag, InscribedTriangleSag(a, b, c, r));
     const double area2 = (b - a).cross(c - a).squaredNorm();
@@ -223,6 +228,7 @@ Tessellated Sphere(double r, const Tolerance& tol) {
   using internal::GeodesicBase;
   const double limit = double(kMaxPrimitiveTriangles);
   std::optional<SphereCandidate> best;
+  double smallestEstimate = 0.0;  // triangles, for the refusal's message
   // The icosahedron first: it is the most efficient at fine tolerances, and its count then
   // lets the others be skipped without building them.
   for (GeodesicBase base : {GeodesicBase::kIcosahedron, GeodesicBase::kOctahedron, GeodesicBase::kTetrahedron}) {
@@ -233,6 +239,7 @@ Tessellated Sphere(double r, const Tolerance& tol) {
     Meets(internal::GeodesicSphere(base, 8, 1.0, kWarp), 1.0, Tolerance::Chordal(1.0), &sag);
     double estimate = std::max(1.0, std::floor(std::sqrt(sag * 64.0 * r / tol.chordal)));
     if (tol.angle > 0.0) estimate = std::max(estimate, std::ceil(0.5 * internal::Base(base).edgeAngle / tol.angle));
+    if (smallestEstimate == 0.0 || faces * estimate * estimate < smallestEstimate) smallestEstimate = faces * estimate * estimate;
     if (faces * estimate * estimate > bestCount) {
       continue;
     }
@@ -261,8 +268,10 @@ Tessellated Sphere(double r, const Tolerance& tol) {
   }
   if (!best) {
     // (Frequencies stay below 1900 here, so a great circle stays far below eps::kMaxSegments.)
-    throw InvalidInput("Sphere: the tolerance asks for more than kMaxPrimitiveTriangles (" +
-                       std::to_string(kMaxPrimitiveTriangles) + ") triangles");
+    char estimate[32];
+    std::snprintf(estimate, sizeof estimate, "%.3g", smallestEstimate);
+    throw InvalidInput("Sphere: the tolerance asks for about " + std::string(estimate) +
+                       " triangles, more than kMaxPrimitiveTriangles (" + std::to_string(kMaxPrimitiveTriangles) + ")");
   }
   Tessellated out;
   out.mesh = std::move(best->mesh);

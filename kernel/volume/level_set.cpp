@@ -18,6 +18,7 @@
 #include <string>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "kernel/csg/solid.h"
 #include "kernel/mesh/measures.h"
 
@@ -82,6 +83,20 @@ void CheckOptions(const LevelSetOptions& options, const char* where) {
   }
 }
 
+// OpenVDB's interrupter over our checkpoints (kernel/core/progress.h): it answers "stop" once
+// cancellation was requested instead of throwing through OpenVDB's threads; the caller's next
+// Checkpoint() then throws Cancelled.
+struct CancelInterrupter : openvdb::util::NullInterrupter {
+  bool wasInterrupted(int /*percent*/ = -1) override {
+    try {
+      Checkpoint();
+    } catch (const Cancelled&) {
+      return true;
+    }
+    return false;
+  }
+};
+
 // The field of a mesh known to be a closed solid.
 FloatGrid::Ptr SignedDistanceGrid(const Mesh& mesh, const LevelSetOptions& options, const char* where) {
   const double h = options.voxelSize;
@@ -97,7 +112,10 @@ FloatGrid::Ptr SignedDistanceGrid(const Mesh& mesh, const LevelSetOptions& optio
   triangles.reserve(mesh.triangles.size());
   for (const Triangle& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
   const auto transform = openvdb::math::Transform::createLinearTransform(h);
-  return openvdb::tools::meshToLevelSet<FloatGrid>(*transform, points, triangles, float(options.halfWidth));
+  CancelInterrupter interrupter;
+  FloatGrid::Ptr grid = openvdb::tools::meshToLevelSet<FloatGrid>(interrupter, *transform, points, triangles, float(options.halfWidth));
+  Checkpoint();  // throws when the conversion was interrupted
+  return grid;
 }
 
 }  // namespace
@@ -162,8 +180,10 @@ LevelSet LevelSet::Offset(double distance) const {
     CheckBudget(static_cast<double>(ActiveVoxelCount()) * grow * grow, "LevelSet::Offset");
   }
   FloatGrid::Ptr grid = grid_->grid->deepCopy();
-  openvdb::tools::LevelSetFilter<FloatGrid> filter(*grid);
+  CancelInterrupter interrupter;
+  openvdb::tools::LevelSetFilter<FloatGrid, FloatGrid, CancelInterrupter> filter(*grid, &interrupter);
   filter.offset(static_cast<float>(-distance));  // OpenVDB adds the value to the field: minus dilates
+  Checkpoint();
   return FromGrid(Wrap(grid));
 }
 
@@ -174,7 +194,9 @@ LevelSetMesh LevelSet::ToMesh(double adaptivity) const {
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> triangles;
   std::vector<openvdb::Vec4I> quads;
+  Checkpoint();
   openvdb::tools::volumeToMesh(*grid_->grid, points, triangles, quads, 0.0, adaptivity);
+  Checkpoint();
   Mesh& m = out.mesh;
   m.positions.reserve(points.size());
   for (const auto& p : points) m.positions.emplace_back(p.x(), p.y(), p.z());

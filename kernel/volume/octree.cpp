@@ -14,6 +14,7 @@
 #include <string>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "kernel/csg/solid.h"
 #include "kernel/volume/internal/solid_classifier.h"
 
@@ -61,6 +62,7 @@ class Builder {
 
   // Node `index` is met by `crossing`: partial, and split unless at maxDepth.
   void Subdivide(std::size_t index, const Lattice& corner, int depth, const std::vector<std::uint32_t>& crossing) {
+    Checkpoint();  // kernel/core/progress.h
     nodes_[index].state = OctreeState::kPartial;
     if (depth == tree_.MaxDepth()) return;
     const std::uint32_t first = static_cast<std::uint32_t>(nodes_.size());

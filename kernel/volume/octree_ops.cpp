@@ -8,6 +8,7 @@
 #include <string>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "kernel/volume/octree.h"
 
 namespace gestalt {
@@ -77,6 +78,7 @@ class Combiner {
     }
     // Both partial.
     if (aLeaf || bLeaf) return Leaf(to, OctreeState::kPartial);
+    if ((++visited_ & 0xfff) == 0) Checkpoint();  // kernel/core/progress.h
     const std::uint32_t first = Allocate();
     for (std::uint32_t c = 0; c < 8; ++c) Combine(na.children + c, nb.children + c, first + c);
     out_[to] = {OctreeState::kPartial, first};
@@ -94,6 +96,7 @@ class Combiner {
   std::span<const OctreeNode> a_, b_;
   Op op_;
   std::vector<OctreeNode> out_;
+  std::size_t visited_ = 0;
 };
 
 Octree Run(const Octree& a, const Octree& b, Op op, const char* name) {

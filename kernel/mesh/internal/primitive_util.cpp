@@ -6,6 +6,7 @@
 #include <string>
 
 #include "kernel/core/error.h"
+#include "kernel/core/progress.h"
 #include "kernel/mesh/primitives.h"
 
 namespace gestalt::internal {
@@ -128,7 +129,9 @@ void ForEachNeighbourPair(const Mesh& mesh, const std::vector<std::uint64_t>& fe
     }
   }
   std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.edge < y.edge; });
+  Checkpoint();  // kernel/core/progress.h
   for (std::size_t k = 0; k + 1 < sides.size(); ++k) {
+    if ((k & 0xffff) == 0) Checkpoint();
     if (sides[k].edge != sides[k + 1].edge) continue;
     const std::uint32_t f = sides[k].face, g = sides[k + 1].face;
     if (!mesh.faceIds.empty() && mesh.faceIds[f] != mesh.faceIds[g]) continue;

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "kernel/core/exact_predicates.h"
+#include "kernel/core/progress.h"
 #include "kernel/mesh/validate.h"
 
 namespace gestalt::internal {
@@ -97,7 +98,9 @@ struct PairCollector {
   const Mesh& mesh;
   std::size_t maxPairs;
   SelfIntersections result;
+  std::size_t calls = 0;
   void operator()(const Box& x, const Box& y) {
+    if ((++calls & 0x3ff) == 0) Checkpoint();  // kernel/core/progress.h: a fine mesh takes seconds
     auto fa = static_cast<std::uint32_t>(x.handle()), fb = static_cast<std::uint32_t>(y.handle());
     if (fa > fb) std::swap(fa, fb);
     if (!Intersect(mesh, fa, fb)) return;
