@@ -45,6 +45,14 @@ add_custom_command(TARGET gestalt_python POST_BUILD
   COMMENT "Typing stub python/gestalt/__init__.pyi and py.typed"
   VERBATIM)
 
+# The API reference from the docstrings (pydoc): <build>/docs/api/gestalt.html and gestalt.batch.html.
+add_custom_target(api_reference
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
+          ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docs/api_reference.py ${CMAKE_BINARY_DIR}/docs/api
+  DEPENDS gestalt_python
+  COMMENT "API reference from the docstrings: docs/api/gestalt.html"
+  VERBATIM)
+
 # cmake --install: into <prefix>/<GESTALT_PYTHON_INSTALL_DIR>/gestalt, except that a prefix
 # which is a virtual environment (it has pyvenv.cfg) gets its own lib/pythonX.Y/site-packages.
 # The default, lib/python3.11/dist-packages for Debian's python3, is on its sys.path under both

@@ -99,6 +99,12 @@ py::dict CompareDict(const MeshComparison& c) {
       py::arg("max_refinements") = HausdorffOptions{}.maxRefinements,                                 \
       py::arg("distance_relative_error") = HausdorffOptions{}.distanceRelativeError
 
+// compare's defaults are the command's (tools/commands.cpp): the bound is at most 1% of the
+// distance, or 1e-9 of the diagonal, whichever is reached first.
+#define GESTALT_COMPARE_ARGS                                                                          \
+  py::kw_only(), py::arg("relative_error") = 1e-9, py::arg("absolute_error") = 0.0,                   \
+      py::arg("max_refinements") = HausdorffOptions{}.maxRefinements, py::arg("distance_relative_error") = 0.01
+
 constexpr const char* kHausdorffOptionsDoc =
     "Accuracy: upper - lower <= max(absolute_error, relative_error * bbox diagonal of both,\n"
     "2 * distance_relative_error * lower), so bound <= distance_relative_error * value with the last;\n"
@@ -241,22 +247,23 @@ void BindInfo(py::module_& m) {
         [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
           return CompareDict(compare(a, b, rel, abs, maxRefinements, distRel));
         },
-        py::arg("a"), py::arg("b"), GESTALT_HAUSDORFF_ARGS,
+        py::arg("a"), py::arg("b"), GESTALT_COMPARE_ARGS,
         (std::string("The comparison of `gestalt compare --json` as a dict: volume_a, volume_b,\n"
                      "rel_volume_diff, area_a, area_b, rel_area_diff, hausdorff (symmetric), hausdorff_bound,\n"
-                     "hausdorff_rel (hausdorff / diagonal), diagonal (of both bboxes together).\n") +
+                     "hausdorff_rel (hausdorff / diagonal), diagonal (of both bboxes together). By default,\n"
+                     "as the command, hausdorff_bound <= 1% of hausdorff or 1e-9 of the diagonal.\n") +
          kHausdorffOptionsDoc)
             .c_str());
   m.def("compare_json",
         [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
           return ToJson(compare(a, b, rel, abs, maxRefinements, distRel));
         },
-        py::arg("a"), py::arg("b"), GESTALT_HAUSDORFF_ARGS, "The JSON text of `gestalt compare --json`.");
+        py::arg("a"), py::arg("b"), GESTALT_COMPARE_ARGS, "The JSON text of `gestalt compare --json`.");
   m.def("compare_text",
         [compare](const Mesh& a, const Mesh& b, double rel, double abs, std::size_t maxRefinements, double distRel) {
           return ToText(compare(a, b, rel, abs, maxRefinements, distRel));
         },
-        py::arg("a"), py::arg("b"), GESTALT_HAUSDORFF_ARGS, "The text of `gestalt compare`.");
+        py::arg("a"), py::arg("b"), GESTALT_COMPARE_ARGS, "The text of `gestalt compare`.");
 }
 
 }  // namespace

@@ -62,6 +62,8 @@ class Progress {
     return *this;
   }
 
+  const py::object& Target() const { return target_; }
+
   void Exit() {
     scope_.reset();
     if (bar_ && last_ >= 0) Update(100);
@@ -139,7 +141,8 @@ void BindProgress(py::module_& m, py::handle errorType) {
                        "updates and the stage as its description. Ctrl-C cancels with or without it.")
       .def(py::init<py::object, double>(), py::arg("callback"), py::arg("interval") = 0.1)
       .def("__enter__", &Progress::Enter, py::return_value_policy::reference_internal)
-      .def("__exit__", [](Progress& p, py::args) { p.Exit(); return false; });
+      .def("__exit__", [](Progress& p, py::args) { p.Exit(); return false; })
+      .def("__repr__", [](const Progress& p) { return "gestalt.progress(" + py::repr(p.Target()).cast<std::string>() + ")"; });
 }
 
 }  // namespace gestalt::python

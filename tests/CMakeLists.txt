@@ -98,6 +98,15 @@ if(GESTALT_BUILD_PYTHON)
     message(WARNING "python_tests not registered: neither ${Python_EXECUTABLE} nor /usr/bin/python3 "
                     "(Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}) has numpy and pytest")
   endif()
+  # docs/TUTORIAL.md's code blocks, in order, in an empty folder (tests/docs/run_tutorial.py),
+  # and the API reference from the docstrings (pydoc; every public name documented).
+  add_test(NAME docs_tutorial
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_tutorial.py ${PROJECT_SOURCE_DIR}/docs/TUTORIAL.md
+            ${CMAKE_BINARY_DIR}/docs/tutorial $<TARGET_FILE_DIR:gestalt>)
+  set_tests_properties(docs_tutorial PROPERTIES ENVIRONMENT "${_gestalt_python_env}" TIMEOUT 600)
+  add_test(NAME api_reference
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/api_reference.py ${CMAKE_BINARY_DIR}/docs/api)
+  set_tests_properties(api_reference PROPERTIES ENVIRONMENT "${_gestalt_python_env}")
   # 200 brackets on a local Dask cluster (gestalt.batch; Debian's python3-distributed, else skipped).
   add_test(NAME batch_dask
     COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/package/batch_dask.py ${CMAKE_BINARY_DIR}/package/batch_dask)

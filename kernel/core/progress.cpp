@@ -41,13 +41,13 @@ void Checkpoint() {
     ProgressScope* s;
     ~Unbusy() { s->busy_ = false; }
   } unbusy{s};
-  if (s->listener_.cancel && s->listener_.cancel()) {
-    RequestCancel();
-    throw Cancelled();
-  }
   if (s->listener_.report && tStage != nullptr && now >= s->nextReport_) {
     s->nextReport_ = now + Seconds(s->listener_.reportSeconds);
     s->listener_.report(tStage->Name(), tStage->Fraction());
+  }
+  if (s->listener_.cancel && s->listener_.cancel()) {
+    RequestCancel();
+    throw Cancelled();
   }
 }
 

@@ -64,7 +64,7 @@ void ClearCancel() noexcept;
 bool CancelRequested() noexcept;
 
 // Throws Cancelled when cancellation was requested; on a listening thread, asks the listener
-// (at most every kProgressPollSeconds) and reports progress to it.
+// (at most every kProgressPollSeconds) after reporting progress to it.
 void Checkpoint();
 
 // A named stage of `total` steps, innermost on the thread that made it while it lives. Advance

@@ -59,7 +59,7 @@ CsgTree SphereRow(double tolerance) {
 }
 
 TEST(Progress, CsgEvaluationReportsItsStageAndStopsWhenTheListenerSaysSo) {
-  // Given a listener that records reports and answers "stop" after 0.3 s,
+  // Given a listener that records reports and answers "stop" after 0.3 s and a report,
   // when a 64-sphere union is evaluated, then reports are "csg" with rising fractions in [0, 1]
   // and Cancelled arrives within 0.5 s of the answer.
   const CsgTree row = SphereRow(1e-3);
@@ -71,7 +71,7 @@ TEST(Progress, CsgEvaluationReportsItsStageAndStopsWhenTheListenerSaysSo) {
                          fractions.push_back(f);
                        },
                        .cancel = [&] {
-                         if (Since(start) < 0.3) return false;
+                         if (Since(start) < 0.3 || fractions.empty()) return false;
                          answered = Clock::now();
                          return true;
                        },

@@ -35,6 +35,7 @@ print("with numpy: imported from", where.parent, "volume", part.volume)
 '''
 
 CHECK_WITHOUT_NUMPY = r'''
+import pathlib
 import gestalt
 try:
     import numpy
@@ -50,7 +51,11 @@ try:
 except ImportError as e:
     assert "numpy" in str(e), str(e)
     error = type(e).__name__
-print("without numpy: import and numpy-free calls work; arrays raise", error)
+import gestalt.batch
+assert pathlib.Path(gestalt.batch.__file__).parent == pathlib.Path(gestalt.__file__).parent, gestalt.batch.__file__
+made = gestalt.batch.run(lambda side: gestalt.box(side), [{"side": 2.0}], "batch_out", workers=0, progress=False)
+assert made.ok == 1 and made.records[0]["volume"] == 8.0, made.records
+print("without numpy: import and numpy-free calls work; arrays raise", error, "; gestalt.batch installed and runs")
 '''
 
 TYPED_SCRIPT = '''

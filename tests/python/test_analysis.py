@@ -106,3 +106,15 @@ def test_compare_has_the_keys_and_values_of_compare_json():
     assert d["hausdorff"] == pytest.approx(0.1 * 3**0.5, abs=d["hausdorff_bound"] + 1e-12)
     assert d["hausdorff_rel"] == pytest.approx(d["hausdorff"] / d["diagonal"])
     assert "hausdorff" in gestalt.compare_text(a, b)
+
+
+def test_compare_defaults_are_the_commands_bound_within_one_percent():
+    # Given two tessellations of one sphere, compare's bound is <= 1% of the distance (or 1e-9 of
+    # the diagonal), as `gestalt compare` prints; the old default (1e-4 of the diagonal) was 19%.
+    a = gestalt.sphere(3.0, 0.01).mesh
+    b = gestalt.openscad_sphere(3.0, fn=64)
+    d = gestalt.compare(a, b)
+    assert d["hausdorff_bound"] <= max(0.01 * d["hausdorff"], 1e-9 * d["diagonal"]) * (1 + 1e-12)
+    assert d["hausdorff"] > 0.001
+    coarse = gestalt.compare(a, b, relative_error=1e-4, distance_relative_error=0.0)
+    assert coarse["hausdorff_bound"] > d["hausdorff_bound"]
