@@ -1,5 +1,7 @@
 #include "io/bpt_reader.h"
 
+#include <algorithm>
+#include <cstdint>
 
 #include "io/internal/text_scanner.h"
 #include "io/internal/whole_file.h"
@@ -54,8 +56,10 @@ std::vector<BezierSurface> ReadBpt(const std::string& path) {
   return ReadBptFromMemory(text, path);
 }
 
-Mesh ReadBptAsMesh(const std::string& path, const Tolerance& tol) {
-  return TessellatePatches(ReadBpt(path), tol).tessellated.mesh;
+Mesh ReadBptAsMesh(const std::string& path, const Tolerance& tol, const Limits& limits) {
+  PatchMeshOptions options;
+  options.maxTriangles = static_cast<std::size_t>(std::min<std::uint64_t>(limits.triangles, SIZE_MAX));
+  return TessellatePatches(ReadBpt(path), tol, options).tessellated.mesh;
 }
 
 }  // namespace gestalt

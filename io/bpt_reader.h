@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kernel/core/limits.h"
 #include "kernel/core/tolerance.h"
 #include "kernel/mesh/mesh.h"
 #include "kernel/surface/bezier_surface.h"
@@ -20,7 +21,7 @@ std::vector<BezierSurface> ReadBpt(const std::string& path);
 std::vector<BezierSurface> ReadBptFromMemory(std::string_view text, const std::string& name);
 
 // The patches of a .bpt file tessellated crack-free to `tol` (kernel/surface/patch_mesh.h), with
-// per-vertex normals and one faceId per patch.
-Mesh ReadBptAsMesh(const std::string& path, const Tolerance& tol);
+// per-vertex normals and one faceId per patch; more than `limits.triangles` is refused.
+Mesh ReadBptAsMesh(const std::string& path, const Tolerance& tol, const Limits& limits = {});
 
 }  // namespace gestalt

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <numbers>
 #include <set>
 
 #include "io/internal/csg_builder.h"
 #include "io/internal/csg_polyhedron.h"
 #include "io/internal/whole_file.h"
 #include "kernel/core/error.h"
+#include "kernel/core/limits.h"
 #include "kernel/mesh/openscad_primitives.h"
 #include "kernel/mesh/primitives.h"
 
@@ -248,6 +250,19 @@ Geometry Builder::NotFinite(const CsgNode& n) {
   return {};
 }
 
+void Builder::Budget(const CsgNode& n, double triangles) {
+  const Limits& l = options_.limits;
+  if (!(triangles <= double(l.primitiveTriangles))) {
+    Fail(n.place, n.name + "() would make ~" + Grouped(std::uint64_t(std::min(triangles, 1e19))) + " triangles" +
+                      LimitHint(l.primitiveTriangles, "triangles per primitive", "--max-primitive-triangles", "primitive_triangles"));
+  }
+  leafTriangles_ += triangles;
+  if (!(leafTriangles_ <= double(l.triangles))) {
+    Fail(n.place, n.name + "() brings the design's primitives to ~" + Grouped(std::uint64_t(std::min(leafTriangles_, 1e19))) +
+                      " triangles" + LimitHint(l.triangles, "triangles", "--max-triangles", "triangles"));
+  }
+}
+
 Geometry Builder::Cube(const CsgNode& n) {
   Arguments a = Args(n, {"size", "center"}, {"size", "center"});
   std::vector<double> s{1, 1, 1};
@@ -272,7 +287,15 @@ Geometry Builder::Sphere(const CsgNode& n) {
   if (a.Has("d")) r = a.Number("d", 2.0) / 2.0;
   if (!std::isfinite(r)) return NotFinite(n);
   if (!(r > 0.0)) return {};
-  if (Tolerant()) return Geometry::Of(LeafOf(gestalt::Sphere(r, Tolerance::Chordal(std::min(options_.tolerance, r / 2))).mesh));
+  if (Tolerant()) {
+    // A geodesic sphere within chordal error t has triangles of circumradius ~sqrt(2 r t):
+    // about 4.8 r / t of them.
+    const double t = std::min(options_.tolerance, r / 2);
+    Budget(n, 4.8 * r / t);
+    return Geometry::Of(LeafOf(gestalt::Sphere(r, Tolerance::Chordal(t)).mesh));
+  }
+  const double fragments = OpenScadFragmentCount(r, a.Fragments()), rings = std::floor((fragments + 1) / 2);
+  Budget(n, 2 * fragments * (rings - 1) + 2 * (fragments - 2));  // OpenScadSphere's bands and caps
   return Geometry::Of(LeafOf(OpenScadSphere(r, a.Fragments())));
 }
 
@@ -290,9 +313,12 @@ Geometry Builder::Cylinder(const CsgNode& n) {
   if (Tolerant()) {
     const double rmax = std::max(r1, r2);
     const Tolerance tol = Tolerance::Chordal(std::min(options_.tolerance, rmax / 2));
+    Budget(n, 4 * std::numbers::pi / std::acos(1 - tol.chordal / rmax));  // 4 triangles per side segment
     if (r1 == r2) return Geometry::Of(LeafOf(gestalt::Cylinder(r1, h, tol, center).mesh));
     return Geometry::Of(LeafOf(Cone(r1, r2, h, tol, center).mesh));
   }
+  const double fragments = OpenScadFragmentCount(std::max(r1, r2), a.Fragments());
+  Budget(n, r1 > 0 && r2 > 0 ? 4 * fragments - 4 : 2 * fragments - 2);  // OpenScadCylinder's side and caps
   return Geometry::Of(LeafOf(OpenScadCylinder(h, r1, r2, center, a.Fragments())));
 }
 
@@ -434,7 +460,7 @@ CsgDesign ReadCsgDesignFromMemory(std::string_view text, const std::string& name
   if (options.tolerance < 0.0 || !std::isfinite(options.tolerance)) {
     throw InvalidInput("ReadCsg: the tolerance must be positive and finite (or 0 for OpenSCAD's tessellation)");
   }
-  std::vector<internal::CsgNode> nodes = internal::ParseCsg(text, name);
+  std::vector<internal::CsgNode> nodes = internal::ParseCsg(text, name, options.limits.depth);
   if (options.nonFiniteAsUndef) UndefineNonFinite(nodes, name, options);
   return internal::Builder(name, baseDirectory, options).Build(nodes);
 }

@@ -32,7 +32,9 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "kernel/core/limits.h"
 #include "kernel/csg/csg_tree.h"
 #include "kernel/mesh/mesh.h"
 #include "kernel/shape2d/shape2d.h"
@@ -50,6 +52,13 @@ struct CsgReadOptions {
   // Receives each warning ("file:line:column: warning: ..."); null: printed to stderr.
   std::function<void(const std::string&)> warn = {};
   BooleanEngine engine = BooleanEngine::kExact;  // which engine evaluates the booleans
+  // Nesting depth, triangles of each primitive ($fn sphere, extrusion slices) and of all
+  // leaves together, estimated before each is made (docs/LIMITS.md); past them a ParseError
+  // at the node with the estimate.
+  Limits limits = {};
+  // import() reads files inside the .csg's folder and these (an OpenSCAD export names files
+  // by absolute path; ReadScadDesign adds the .scad's folder); others are refused.
+  std::vector<std::string> importFolders = {};
 };
 
 // What a .csg file describes. OpenSCAD renders one dimension, the first top-level object's:

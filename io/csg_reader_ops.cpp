@@ -7,6 +7,7 @@
 
 #include "io/amf.h"
 #include "io/dxf.h"
+#include "io/internal/confined_path.h"
 #include "io/internal/csg_builder.h"
 #include "io/mesh_io.h"
 #include "io/surface.h"
@@ -26,7 +27,10 @@ Geometry Builder::LinearExtrude2(const CsgNode& n) {
   o.height = a.Number("height", 100.0);
   o.center = a.Bool("center", false);
   o.twist = a.Number("twist", 0.0);
-  o.slices = a.Has("slices") ? int(std::clamp(a.Number("slices", 1.0), 0.0, 1e6)) : 0;
+  // Clamped before the conversion (a double beyond int's range, or NaN, would be undefined
+  // behaviour); Budget below refuses what the clamp still lets through.
+  const double slices = a.Has("slices") ? a.Number("slices", 1.0) : 0.0;
+  o.slices = std::isnan(slices) ? 0 : int(std::clamp(slices, 0.0, 1e6));
   if (const CsgValue* s = a.Find("scale")) {
     const std::vector<double> sc = a.Numbers(*s, "scale", 2, true);
     o.scale = Vec2(std::max(sc[0], 0.0), std::max(sc[1], 0.0));
@@ -37,6 +41,9 @@ Geometry Builder::LinearExtrude2(const CsgNode& n) {
   const Shape2d shape = a.Has("file") ? DxfFile(n, a, o.scale.x()) : Children2d(n);
   if (!std::isfinite(o.height) || !std::isfinite(o.twist) || !o.scale.allFinite()) return NotFinite(n);
   if (shape.Empty() || !(o.height > 0.0)) return {};
+  // Each slice makes two triangles per contour corner; the caps about one per corner each.
+  const double corners = double(shape.VertexCount());
+  Budget(n, 2 * corners * (o.slices > 0 ? o.slices : LinearExtrudeSlices(shape, o)) + 2 * corners);
   return Extruded(n, [&] { return LinearExtrude(shape, o); });
 }
 
@@ -68,6 +75,8 @@ Geometry Builder::RotateExtrude2(const CsgNode& n) {
   if (!std::isfinite(o.angle)) return NotFinite(n);
   if (shape.Empty() || o.angle == 0.0) return {};
   o.angle = std::clamp(o.angle, -360.0, 360.0);
+  const double corners = double(shape.VertexCount());
+  Budget(n, 2 * corners * RotateExtrudeFragments(shape, o) + 2 * corners);  // bands, and the end caps of a partial turn
   return Extruded(n, [&] { return RotateExtrude(shape, o); });
 }
 
@@ -152,7 +161,8 @@ std::string Builder::PathOf(const std::string& name) const {
 }
 
 // The file = argument as a path against the .csg's folder; empty (with OpenSCAD's warning)
-// when it is missing or cannot be opened.
+// when it is missing or cannot be opened. Untrusted references stay inside the .csg's folder
+// and CsgReadOptions::importFolders: one that leaves them is refused (io/internal/confined_path.h).
 std::string Builder::FileOf(const CsgNode& n, const Arguments& a) const {
   const std::string name = a.String("file");
   if (name.empty()) {
@@ -165,7 +175,11 @@ std::string Builder::FileOf(const CsgNode& n, const Arguments& a) const {
     Warn(n.place, n.name + "(): cannot open '" + path + "': nothing made (as OpenSCAD)");
     return {};
   }
-  return path;
+  try {
+    return ConfinedPath(base_, name, options_.importFolders);
+  } catch (const Error& e) {
+    Fail(n.place, n.name + "(): " + e.what());
+  }
 }
 
 // The DXF drawing of file = ..., layer = ..., origin = ... at `scale` (OpenSCAD's DxfData).
@@ -217,8 +231,9 @@ Geometry Builder::Import(const CsgNode& n) {
     Warn(n.place, "import(): unsupported file format '" + ext + "' (OpenSCAD 2021.01 imports STL, OFF, AMF, 3MF, DXF and SVG): nothing made (as OpenSCAD)");
     return {};
   }
-  Mesh mesh = ReadMesh(path);
+  Mesh mesh = ReadMesh(path, {.limits = options_.limits});
   if (mesh.Empty()) return {};
+  Budget(n, double(mesh.TriangleCount()));
   return Geometry::Of(LeafOf(mesh));
 }
 
@@ -301,7 +316,17 @@ Geometry Builder::Surface(const CsgNode& n) {
     Warn(n.place, "surface() without a file: nothing made (as OpenSCAD)");
     return {};
   }
-  const HeightMap map = ReadHeightMap(PathOf(name), a.Bool("invert", false), [&](const std::string& m) { Warn(n.place, m); });
+  std::string path = PathOf(name);  // a missing file: ReadHeightMap says so, as before
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    try {  // untrusted references stay inside the .csg's folder (and importFolders)
+      path = ConfinedPath(base_, name, options_.importFolders);
+    } catch (const Error& e) {
+      Fail(n.place, std::string("surface(): ") + e.what());
+    }
+  }
+  const HeightMap map = ReadHeightMap(path, a.Bool("invert", false), [&](const std::string& m) { Warn(n.place, m); });
+  Budget(n, 2.0 * map.rows * map.columns);  // two triangles per cell (PNG: width x height from its header)
   const Mesh mesh = SurfaceMesh(map, a.Bool("center", false));
   if (mesh.Empty()) return {};
   return Geometry::Of(LeafOf(mesh));

@@ -1,5 +1,6 @@
 #include "io/dxf.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <array>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "kernel/core/error.h"
+#include "kernel/core/tolerance.h"
 
 namespace gestalt {
 namespace {
@@ -91,7 +93,7 @@ class Reader {
       if (code == 42) e.scaleY = Number(value, line);
       if (code == 50) e.angle0 = e.rotation = Number(value, line);
       if (code == 51) e.angle1 = Number(value, line);
-      if (code == 70) e.flags = int(Number(value, line));
+      if (code == 70) e.flags = int(std::clamp(Number(value, line), -1e9, 1e9));  // a bit field; int() of 1e20 is undefined
     }
     Finish(e);
     return Loops();
@@ -139,8 +141,14 @@ class Reader {
     }
   }
   void Arc(const Vec2& c, double r, double start, double stop, bool inBlock) {
-    while (start > stop) stop += 360.0;
-    const int n = int(std::ceil(OpenScadFragmentCount(r * (inBlock ? 1.0 : o_.scale), o_.fragments) * (stop - start) / 360));
+    // OpenSCAD adds 360 to the stop angle until it passes the start: the same span in O(1)
+    // (a loop never ends at 1e300, where adding 360 changes nothing).
+    if (start > stop) stop = start + (360.0 - std::fmod(start - stop, 360.0));
+    const double count = std::ceil(OpenScadFragmentCount(r * (inBlock ? 1.0 : o_.scale), o_.fragments) * (stop - start) / 360);
+    if (!(count <= double(eps::kMaxSegments))) {
+      throw InvalidInput("an ARC from " + std::to_string(start) + " to " + std::to_string(stop) + " degrees needs more than eps::kMaxSegments segments");
+    }
+    const int n = int(count);
     for (int i = 0; i < n; ++i) {
       const double a1 = (start + (stop - start) * i / n) * kPi / 180.0, a2 = (start + (stop - start) * (i + 1) / n) * kPi / 180.0;
       Add(c + r * Vec2(std::cos(a1), std::sin(a1)), c + r * Vec2(std::cos(a2), std::sin(a2)), inBlock);

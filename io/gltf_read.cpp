@@ -21,10 +21,12 @@
 #include <vector>
 
 #include "io/internal/base64.h"
+#include "io/internal/confined_path.h"
 #include "io/internal/endian.h"
 #include "io/internal/glb.h"
 #include "io/internal/mesh_formats.h"
 #include "kernel/core/error.h"
+#include "kernel/core/limits.h"
 
 namespace gestalt::internal {
 namespace {
@@ -33,9 +35,6 @@ using Json = nlohmann::json;
 
 // A JSON value for a message: primitives as written, containers by kind (never a deep dump).
 std::string Show(const Json& v) { return v.is_primitive() ? v.dump() : v.is_array() ? "an array" : "an object"; }
-
-// Deeper node hierarchies are refused (the walk recurses).
-constexpr int kMaxNodeDepth = 1000;
 
 std::string At(const std::string& array, std::size_t i) { return array + "[" + std::to_string(i) + "]"; }
 
@@ -104,8 +103,8 @@ struct AccessorData {
 
 class GltfReader {
  public:
-  GltfReader(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit)
-      : in_(in), baseDir_(baseDir), metresPerUnit_(MetresPerUnit(unit)) {
+  GltfReader(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit, const Limits& limits)
+      : in_(in), baseDir_(baseDir), metresPerUnit_(MetresPerUnit(unit)), limits_(limits) {
     const std::string_view all = in.ReadRest();
     std::string_view text = all;
     std::uint64_t textOffset = 0;
@@ -142,7 +141,7 @@ class GltfReader {
     if (scenes.empty()) {
       if (doc_.contains("meshes")) {
         for (std::size_t i = 0; i < Array(doc_, "meshes", "the document").size(); ++i) {
-          out.Append(MeshAt(i).Transformed(InUnit(Transform(), At("meshes", i))));
+          Place(i, InUnit(Transform(), At("meshes", i)), At("meshes", i), out);
         }
       }
       return out;
@@ -154,7 +153,7 @@ class GltfReader {
     std::vector<bool> seen(Top("nodes").size(), false);
     const Json& roots = Array(s, "nodes", At("scenes", scene));
     for (std::size_t k = 0; k < roots.size(); ++k) {
-      AddNode(IndexValue(roots[k], At(At("scenes", scene) + ".nodes", k), "nodes"), Transform(), seen, out);
+      AddTree(IndexValue(roots[k], At(At("scenes", scene) + ".nodes", k), "nodes"), seen, out);
     }
     return out;
   }
@@ -233,9 +232,9 @@ class GltfReader {
         data = owned_.emplace_back(std::move(*bytes));
       } else {
         if (baseDir_.empty()) Fail(path + " is the external file '" + uri + "', which cannot be found when reading from memory");
-        try {
-          ByteStream file(baseDir_ + PercentDecoded(uri));
-          data = owned_.emplace_back(file.ReadRest());
+        if (declared > limits_.bytes) Fail(path + " declares " + Grouped(declared) + " bytes" + LimitHint(limits_.bytes, "bytes", "--max-bytes", "bytes"));
+        try {  // only inside the .gltf's folder, and only the declared bytes
+          data = owned_.emplace_back(ReadPrefix(ConfinedPath(baseDir_, PercentDecoded(uri)), declared));
         } catch (const Error& e) {
           Fail(path + ": " + e.what());
         }
@@ -249,7 +248,8 @@ class GltfReader {
   }
 
   // The accessor's bytes, with every offset and length checked against its view and buffer.
-  AccessorData Accessor(std::size_t i, const std::string& use) {
+  // `maxCount`: the most elements the limits allow (vertices, or three indices per triangle).
+  AccessorData Accessor(std::size_t i, const std::string& use, std::uint64_t maxCount) {
     const std::string path = At("accessors", i) + " (" + use + ")";
     const Json& acc = Top("accessors")[i];
     if (!acc.is_object()) Fail(path + " is not an object");
@@ -260,6 +260,11 @@ class GltfReader {
     const Json& type = Member(acc, "type", path);
     a.type = type.is_string() ? type.get<std::string>() : Show(type);
     if (a.count == 0) Fail(path + " has count 0");
+    // Vertices and indices become at least one Mesh element each: bounded before anything is
+    // allocated (an accessor without a buffer view is all zeros and backed by no bytes at all).
+    if (a.count > maxCount) {
+      Fail(path + " has count " + Grouped(a.count) + LimitHint(limits_.triangles, "triangles", "--max-triangles", "triangles"));
+    }
     const std::uint64_t componentBytes = a.componentType == 5120 || a.componentType == kGltfUnsignedByte ? 1
                                          : a.componentType == 5122 || a.componentType == kGltfUnsignedShort ? 2
                                          : a.componentType == kGltfUnsignedInt || a.componentType == kGltfFloat ? 4 : 0;
@@ -315,7 +320,7 @@ class GltfReader {
   }
 
   std::vector<Vec3> ReadVec3(std::size_t i, const std::string& use) {
-    const AccessorData a = Accessor(i, use);
+    const AccessorData a = Accessor(i, use, limits_.triangles);
     const std::string path = At("accessors", i) + " (" + use + ")";
     if (a.type != "VEC3" || a.componentType != kGltfFloat) {
       Fail(path + " has type " + a.type + " of componentType " + std::to_string(a.componentType) + ", expected VEC3 of FLOAT (5126)");
@@ -334,7 +339,7 @@ class GltfReader {
   }
 
   std::vector<std::uint32_t> ReadIndices(std::size_t i, const std::string& use) {
-    const AccessorData a = Accessor(i, use);
+    const AccessorData a = Accessor(i, use, 3 * limits_.triangles);
     if (a.type != "SCALAR" || (a.componentType != kGltfUnsignedByte && a.componentType != kGltfUnsignedShort &&
                                a.componentType != kGltfUnsignedInt)) {
       Fail(At("accessors", i) + " (" + use + ") has type " + a.type + " of componentType " + std::to_string(a.componentType) +
@@ -396,12 +401,33 @@ class GltfReader {
     return m;
   }
 
-  Mesh MeshAt(std::size_t i) {
+  // Mesh `i`, read once however many nodes place it.
+  const Mesh& MeshAt(std::size_t i) {
+    if (meshes_.size() <= i) meshes_.resize(Top("meshes").size());
+    if (meshes_[i]) return *meshes_[i];
     const std::string path = At("meshes", i);
     Mesh m;
     const Json& prims = Array(Top("meshes")[i], "primitives", path);
-    for (std::size_t p = 0; p < prims.size(); ++p) m.Append(Primitive(prims[p], At(path + ".primitives", p)));
-    return m;
+    for (std::size_t p = 0; p < prims.size(); ++p) {
+      m.Append(Primitive(prims[p], At(path + ".primitives", p)));
+      if (m.TriangleCount() > limits_.triangles) {
+        Fail(path + " has " + Grouped(m.TriangleCount()) + " triangles" + LimitHint(limits_.triangles, "triangles", "--max-triangles", "triangles"));
+      }
+    }
+    return *(meshes_[i] = std::move(m));
+  }
+
+  // Mesh `i` placed by `world` into `out`, the placement and the triangles counted first.
+  void Place(std::size_t i, const Transform& world, const std::string& path, Mesh& out) {
+    const Mesh& m = MeshAt(i);
+    if (++placements_ > limits_.placements) {
+      Fail(path + " is placement " + Grouped(placements_) + LimitHint(limits_.placements, "placements", "--max-placements", "placements"));
+    }
+    if (out.TriangleCount() + m.TriangleCount() > limits_.triangles) {
+      Fail(path + " brings the scene to " + Grouped(out.TriangleCount() + m.TriangleCount()) + " triangles" +
+           LimitHint(limits_.triangles, "triangles", "--max-triangles", "triangles"));
+    }
+    out.Append(world.IsIdentity() ? m : m.Transformed(world));
   }
 
   // A root transform from metres to the unit asked for: its top three rows divided by the
@@ -459,22 +485,32 @@ class GltfReader {
     }
   }
 
-  void AddNode(std::size_t i, const Transform& parent, std::vector<bool>& seen, Mesh& out, int depth = 0) {
-    const std::string path = At("nodes", i);
-    if (depth > kMaxNodeDepth) Fail(path + " is deeper than " + std::to_string(kMaxNodeDepth) + " levels of nodes");
-    if (seen[i]) Fail(path + " is reached twice from the scene (a node has at most one parent)");
-    seen[i] = true;
-    const Json& node = Top("nodes")[i];
-    if (!node.is_object()) Fail(path + " is not an object");
-    const Transform world = depth == 0 ? InUnit(Local(node, path), path) : parent * Local(node, path);
-    if (node.contains("mesh")) {
-      const Mesh m = MeshAt(Index(node, "mesh", path, "meshes"));
-      out.Append(world.IsIdentity() ? m : m.Transformed(world));
-    }
-    if (node.contains("children")) {
-      const Json& children = Array(node, "children", path);
-      for (std::size_t k = 0; k < children.size(); ++k) {
-        AddNode(IndexValue(children[k], At(path + ".children", k), "nodes"), world, seen, out, depth + 1);
+  // The tree below node `root`, depth first in document order; iterative, with its depth bounded.
+  void AddTree(std::size_t root, std::vector<bool>& seen, Mesh& out) {
+    struct Pending {
+      std::size_t node;
+      Transform parent;
+      std::uint32_t depth;
+    };
+    std::vector<Pending> stack = {{root, Transform(), 0}};
+    while (!stack.empty()) {
+      const Pending p = stack.back();
+      stack.pop_back();
+      const std::string path = At("nodes", p.node);
+      if (p.depth >= limits_.depth) {
+        Fail(path + " is " + std::to_string(p.depth + 1) + " levels of nodes deep" + LimitHint(limits_.depth, "levels", "--max-depth", "depth"));
+      }
+      if (seen[p.node]) Fail(path + " is reached twice from the scene (a node has at most one parent)");
+      seen[p.node] = true;
+      const Json& node = Top("nodes")[p.node];
+      if (!node.is_object()) Fail(path + " is not an object");
+      const Transform world = p.depth == 0 ? InUnit(Local(node, path), path) : p.parent * Local(node, path);
+      if (node.contains("mesh")) Place(Index(node, "mesh", path, "meshes"), world, path, out);
+      if (node.contains("children")) {
+        const Json& children = Array(node, "children", path);
+        for (std::size_t k = children.size(); k-- > 0;) {
+          stack.push_back({IndexValue(children[k], At(path + ".children", k), "nodes"), world, p.depth + 1});
+        }
       }
     }
   }
@@ -482,6 +518,9 @@ class GltfReader {
   ByteStream& in_;
   std::string baseDir_;
   double metresPerUnit_;
+  const Limits& limits_;
+  std::vector<std::optional<Mesh>> meshes_;
+  std::uint64_t placements_ = 0;
   Json doc_;
   std::optional<std::string_view> bin_;
   std::vector<std::optional<std::string_view>> buffers_;
@@ -490,8 +529,8 @@ class GltfReader {
 
 }  // namespace
 
-Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit) {
-  Mesh m = GltfReader(in, glb, baseDir, unit).Read();
+Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit, const Limits& limits) {
+  Mesh m = GltfReader(in, glb, baseDir, unit, limits).Read();
   CheckPlacedPositions(m, in.Name());
   return m;
 }

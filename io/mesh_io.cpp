@@ -22,16 +22,16 @@ namespace {
 Mesh WeldCopies(const Mesh& mesh) { return Weld(mesh, 0.0, /*dropCollapsed=*/false).mesh; }
 
 // `baseDir`: the directory of the file read (glTF external buffers); empty for memory.
-Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDir, LengthUnit unit) {
+Mesh Read(internal::ByteStream& in, MeshFormat format, const std::string& baseDir, const MeshReadOptions& options) {
   if (in.Size() == 0) in.FailAt(0, "empty file");
   switch (format) {
     case MeshFormat::kStl: return internal::ReadStl(in);
     case MeshFormat::kObj: return internal::ReadObj(in);
     case MeshFormat::kPly: return internal::ReadPly(in);
     case MeshFormat::kOff: return internal::ReadOff(in);
-    case MeshFormat::k3mf: return internal::Read3mf(in, unit);
-    case MeshFormat::kGltf: return WeldCopies(internal::ReadGltf(in, false, baseDir, unit));
-    case MeshFormat::kGlb: return WeldCopies(internal::ReadGltf(in, true, baseDir, unit));
+    case MeshFormat::k3mf: return internal::Read3mf(in, options.unit, options.limits);
+    case MeshFormat::kGltf: return WeldCopies(internal::ReadGltf(in, false, baseDir, options.unit, options.limits));
+    case MeshFormat::kGlb: return WeldCopies(internal::ReadGltf(in, true, baseDir, options.unit, options.limits));
     case MeshFormat::kDraco: return WeldCopies(internal::ReadDraco(in));
   }
   throw InvalidInput("ReadMesh: unknown MeshFormat value " + std::to_string(static_cast<int>(format)));
@@ -147,13 +147,13 @@ Mesh ReadMesh(const std::string& path, const MeshReadOptions& options) {
   const MeshFormat format = MeshFormatFromPath(path);
   internal::ByteStream in(path);
   const std::size_t slash = path.find_last_of('/');
-  return Read(in, format, slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1), options.unit);
+  return Read(in, format, slash == std::string::npos ? std::string("./") : path.substr(0, slash + 1), options);
 }
 
 Mesh ReadMeshFromMemory(std::string_view bytes, MeshFormat format, const std::string& name,
                         const MeshReadOptions& options) {
   internal::ByteStream in(bytes, name);
-  return Read(in, format, "", options.unit);
+  return Read(in, format, "", options);
 }
 
 MeshWriteReport WriteMesh(const Mesh& mesh, const std::string& path, const MeshWriteOptions& options) {

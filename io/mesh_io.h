@@ -36,6 +36,7 @@
 #include <string_view>
 
 #include "io/unit.h"
+#include "kernel/core/limits.h"
 #include "kernel/mesh/mesh.h"
 #include "kernel/mesh/snap.h"
 
@@ -55,6 +56,9 @@ struct MeshWriteOptions {
 
 struct MeshReadOptions {
   LengthUnit unit = LengthUnit::kMillimetre;  // the numbers returned: 3MF and glTF files convert to it
+  // What a file may expand to (placements, accessor counts, inflated parts: kernel/core/limits.h,
+  // docs/LIMITS.md); past them a ParseError with the estimate.
+  Limits limits = {};
 };
 
 // The format for a path's extension; throws InvalidInput for an unknown extension.

@@ -29,12 +29,14 @@ Mesh ReadAnyMesh(const std::string& path, const InputOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw FileError("read", path, EISDIR);
   const BooleanEngine engine = options.fast ? BooleanEngine::kFast : BooleanEngine::kExact;
-  if (IsCsgPath(path)) return ReadCsgMesh(path, {.tolerance = options.tolerance, .engine = engine});
-  if (IsScadPath(path))
-    return ReadScadSolid(path, {.defines = options.defines}, {.tolerance = options.tolerance, .engine = engine}).ToMesh();
+  if (IsCsgPath(path)) return ReadCsgMesh(path, {.tolerance = options.tolerance, .engine = engine, .limits = options.limits});
+  if (IsScadPath(path)) {
+    return ReadScadSolid(path, {.defines = options.defines}, {.tolerance = options.tolerance, .engine = engine, .limits = options.limits})
+        .ToMesh();
+  }
   // .bpt Bézier patches: tessellated crack-free to the chordal tolerance (1e-3 by default).
   if (LowerExtension(path) == ".bpt") {
-    return ReadBptAsMesh(path, Tolerance::Chordal(options.tolerance > 0.0 ? options.tolerance : 1e-3));
+    return ReadBptAsMesh(path, Tolerance::Chordal(options.tolerance > 0.0 ? options.tolerance : 1e-3), options.limits);
   }
   try {
     MeshFormatFromPath(path);
@@ -42,7 +44,7 @@ Mesh ReadAnyMesh(const std::string& path, const InputOptions& options) {
     throw InvalidInput("unknown input file extension in '" + path + "' (expected a mesh .stl, .obj, .ply, .off, "
                        ".3mf, .gltf, .glb or .drc, an OpenSCAD .csg or .scad, or Bézier patches .bpt)");
   }
-  return ReadMesh(path, {.unit = options.unit});
+  return ReadMesh(path, {.unit = options.unit, .limits = options.limits});
 }
 
 }  // namespace gestalt

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/unit.h"
+#include "kernel/core/limits.h"
 #include "kernel/mesh/mesh.h"
 
 namespace gestalt {
@@ -15,6 +16,7 @@ struct InputOptions {
   std::map<std::string, std::string> defines;  // .scad: OpenSCAD's -D name=value
   bool fast = false;       // .csg: booleans on the fast engine (CsgReadOptions::engine)
   LengthUnit unit = LengthUnit::kMillimetre;  // 3MF, glTF: the unit their lengths convert to (mesh_io.h)
+  Limits limits = {};      // what any input may expand to (kernel/core/limits.h)
 };
 
 // True when the path names a .csg file (case-insensitive extension).

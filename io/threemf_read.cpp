@@ -17,6 +17,7 @@
 #include "io/internal/xml_scanner.h"
 #include "io/internal/zip.h"
 #include "kernel/core/error.h"
+#include "kernel/core/limits.h"
 
 namespace gestalt::internal {
 namespace {
@@ -27,10 +28,10 @@ constexpr std::string_view kModelRelationship = "http://schemas.microsoft.com/3d
 constexpr std::string_view kDefaultModelPart = "3D/3dmodel.model";
 
 // The model part: the target of the 3D model relationship in _rels/.rels, else the default name.
-std::string ModelPart(const ZipReader& zip, const ByteStream& in) {
+std::string ModelPart(const ZipReader& zip, const ByteStream& in, const Limits& limits) {
   const int rels = zip.Find("_rels/.rels");
   if (rels < 0) return std::string(kDefaultModelPart);
-  const std::string text = zip.Extract(rels);
+  const std::string text = zip.Extract(rels, limits.bytes);
   XmlScanner x(text, in.Name() + "/_rels/.rels");
   for (Event e = x.Next(); e != Event::kDone; e = x.Next()) {
     if (e == Event::kStart && x.LocalName() == "Relationship" && x.AttributeText("Type") == kModelRelationship) {
@@ -83,7 +84,8 @@ Transform ReadTransform(const XmlScanner& x) {
 
 class ModelReader {
  public:
-  ModelReader(std::string_view text, std::string name, LengthUnit unit) : x_(text, std::move(name)), unit_(unit) {}
+  ModelReader(std::string_view text, std::string name, LengthUnit unit, const Limits& limits)
+      : x_(text, std::move(name)), unit_(unit), limits_(limits) {}
 
   Mesh Read() {
     if (x_.Next() != Event::kStart || x_.Name() != "model") x_.Fail("the root element is <" + std::string(x_.Name()) + ">, expected <model>");
@@ -108,8 +110,10 @@ class ModelReader {
     Mesh mesh;
     std::vector<std::pair<std::uint32_t, Transform>> components;
     std::string type;
-    std::uint64_t vertices = 0;  // with its components', saturating
-    std::uint64_t parts = 1;     // meshes placed when it is added, saturating
+    std::uint64_t vertices = 0;   // with its components', saturating
+    std::uint64_t triangles = 0;  // with its components', saturating
+    std::uint64_t parts = 1;      // meshes placed when it is added, saturating
+    std::uint32_t depth = 1;      // of its component tree
   };
 
   // The next child of the current element (true), or its end (false).
@@ -161,7 +165,13 @@ class ModelReader {
           const std::uint32_t ref = x_.Unsigned("objectid");
           const Object& child = Lookup(ref, "objectid");
           o.vertices = std::min<std::uint64_t>(o.vertices + child.vertices, UINT64_MAX / 2);
+          o.triangles = std::min<std::uint64_t>(o.triangles + child.triangles, UINT64_MAX / 2);
           o.parts = std::min<std::uint64_t>(o.parts + child.parts, UINT64_MAX / 2);
+          o.depth = std::max(o.depth, child.depth + 1);
+          if (o.depth > limits_.depth) {
+            x_.FailAttribute("objectid", "components nest " + std::to_string(o.depth) + " objects deep" +
+                                             LimitHint(limits_.depth, "levels", "--max-depth", "depth"));
+          }
           o.components.emplace_back(ref, ReadTransform(x_));
           x_.SkipElement();
         }
@@ -170,6 +180,7 @@ class ModelReader {
       }
     }
     o.vertices += o.mesh.positions.size();
+    o.triangles += o.mesh.triangles.size();
     objects_.emplace(id, std::move(o));
   }
 
@@ -209,37 +220,53 @@ class ModelReader {
     if (o.vertices + out.positions.size() > kMaxVertices) {
       x_.Fail("the build expands to more than 2^32-1 vertices, more than a Mesh indexes");
     }
-    parts_ += o.parts;
-    if (parts_ > kMaxParts) x_.Fail("the build places more than " + std::to_string(kMaxParts) + " objects and components");
+    parts_ = std::min<std::uint64_t>(parts_ + o.parts, UINT64_MAX / 2);
+    triangles_ = std::min<std::uint64_t>(triangles_ + o.triangles, UINT64_MAX / 2);
+    if (parts_ > limits_.placements) {
+      x_.Fail("the build places " + Grouped(parts_) + " objects and components so far" +
+              LimitHint(limits_.placements, "placements", "--max-placements", "placements"));
+    }
+    if (triangles_ > limits_.triangles) {
+      x_.Fail("the build expands to " + Grouped(triangles_) + " triangles so far" +
+              LimitHint(limits_.triangles, "triangles", "--max-triangles", "triangles"));
+    }
     const Transform t = ReadTransform(x_);
     if (o.type != "support" && o.type != "other") Add(o, t, out);
     x_.SkipElement();
   }
 
-  void Add(const Object& o, const Transform& t, Mesh& out) const {
-    if (!o.mesh.triangles.empty() || !o.mesh.positions.empty()) out.Append(t.IsIdentity() ? o.mesh : o.mesh.Transformed(t));
-    for (const auto& [id, local] : o.components) Add(objects_.at(id), t * local, out);
+  // The object's mesh and its components' (depth first, in document order), placed by `t`;
+  // iterative, so a long chain of components cannot overflow the stack.
+  void Add(const Object& root, const Transform& t, Mesh& out) const {
+    std::vector<std::pair<const Object*, Transform>> stack = {{&root, t}};
+    while (!stack.empty()) {
+      const auto [o, placed] = stack.back();
+      stack.pop_back();
+      if (!o->mesh.triangles.empty() || !o->mesh.positions.empty()) {
+        out.Append(placed.IsIdentity() ? o->mesh : o->mesh.Transformed(placed));
+      }
+      for (auto c = o->components.rbegin(); c != o->components.rend(); ++c) stack.emplace_back(&objects_.at(c->first), placed * c->second);
+    }
   }
-
-  // Components nested to place more objects than this are refused (each placement is a copy).
-  static constexpr std::uint64_t kMaxParts = 10'000'000;
 
   XmlScanner x_;
   LengthUnit unit_;
+  const Limits& limits_;
   std::map<std::uint32_t, Object> objects_;
   std::uint64_t parts_ = 0;
+  std::uint64_t triangles_ = 0;
 };
 
 }  // namespace
 
-Mesh Read3mf(ByteStream& in, LengthUnit unit) {
+Mesh Read3mf(ByteStream& in, LengthUnit unit, const Limits& limits) {
   const std::string_view bytes = in.ReadRest();
   const ZipReader zip(bytes, in);
-  const std::string part = ModelPart(zip, in);
+  const std::string part = ModelPart(zip, in, limits);
   const int entry = zip.Find(part);
   if (entry < 0) in.FailAt(0, "the 3MF archive has no model part '" + part + "'");
-  const std::string text = zip.Extract(entry);
-  Mesh m = ModelReader(text, in.Name() + "/" + part, unit).Read();
+  const std::string text = zip.Extract(entry, limits.bytes);
+  Mesh m = ModelReader(text, in.Name() + "/" + part, unit, limits).Read();
   CheckPlacedPositions(m, in.Name());
   return m;
 }

@@ -5,6 +5,7 @@ add_library(gestalt_kernel STATIC
   core/error.cpp
   core/exact_predicates.cpp
   core/progress.cpp
+  core/limits.cpp
   core/tolerance.cpp
   core/transform.cpp
   core/transform_stack.cpp

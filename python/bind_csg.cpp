@@ -16,6 +16,7 @@
 #include "kernel/shape2d/extrude.h"
 #include "kernel/shape2d/shape2d.h"
 #include "python/common.h"
+#include "python/limits_arg.h"
 
 namespace gestalt::python {
 namespace {
@@ -165,18 +166,21 @@ void BindCsg(py::module_& m) {
         return RotateExtrude(s, {.angle = angle, .fragments = Fragments(fn, fa, fs)});
       }, py::arg("shape"), py::arg("angle") = 360.0, py::arg("fn") = 0.0, py::arg("fa") = 12.0, py::arg("fs") = 2.0,
       "OpenSCAD 2021.01's rotate_extrude (x >= 0 or x <= 0 only); a Solid.");
-  m.def("read_csg", [](const std::filesystem::path& path, std::optional<double> tolerance, const std::string& engine) {
-        return ReadCsgSolid(path.string(), {.tolerance = tolerance.value_or(0.0), .engine = EngineArg(engine)});
-      }, py::arg("path"), py::arg("tolerance") = py::none(), py::arg("engine") = "exact",
-      "Reads an OpenSCAD .csg file into a Solid: OpenSCAD's tessellation, or ours within `tolerance`;\n"
-      "booleans on the exact engine, or engine='fast'.\n"
-      "A 2D design raises InvalidInput; a bad file ParseError with file, line and column.");
-  m.def("read_scad", [](const std::filesystem::path& path, const std::map<std::string, std::string>& defines, std::optional<double> tolerance) {
-        return ReadScadSolid(path.string(), {.defines = defines}, {.tolerance = tolerance.value_or(0.0)});
-      }, py::arg("path"), py::arg("defines") = std::map<std::string, std::string>{}, py::arg("tolerance") = py::none(),
-      "Reads an OpenSCAD .scad model into a Solid: the installed openscad exports its .csg (cached by\n"
-      "content and defines; `defines` are its -D name=value, values in OpenSCAD syntax, e.g. {'n': '3'}),\n"
-      "then read as read_csg does. OpenSCAD's errors raise Error with its message and line.");
+  m.def("read_csg", [](const std::filesystem::path& path, std::optional<double> tolerance, const std::string& engine,
+                       const std::optional<py::dict>& limits) {
+        return ReadCsgSolid(path.string(), {.tolerance = tolerance.value_or(0.0), .engine = EngineArg(engine), .limits = LimitsArg(limits)});
+      }, py::arg("path"), py::arg("tolerance") = py::none(), py::arg("engine") = "exact", py::kw_only(), py::arg("limits") = py::none(),
+      (std::string("Reads an OpenSCAD .csg file into a Solid: OpenSCAD's tessellation, or ours within `tolerance`;\n"
+                   "booleans on the exact engine, or engine='fast'.\n"
+                   "A 2D design raises InvalidInput; a bad file ParseError with file, line and column.") + kLimitsDoc).c_str());
+  m.def("read_scad", [](const std::filesystem::path& path, const std::map<std::string, std::string>& defines, std::optional<double> tolerance,
+                        const std::optional<py::dict>& limits) {
+        return ReadScadSolid(path.string(), {.defines = defines}, {.tolerance = tolerance.value_or(0.0), .limits = LimitsArg(limits)});
+      }, py::arg("path"), py::arg("defines") = std::map<std::string, std::string>{}, py::arg("tolerance") = py::none(), py::kw_only(),
+      py::arg("limits") = py::none(),
+      (std::string("Reads an OpenSCAD .scad model into a Solid: the installed openscad exports its .csg (cached by\n"
+                   "content and defines; `defines` are its -D name=value, values in OpenSCAD syntax, e.g. {'n': '3'}),\n"
+                   "then read as read_csg does. OpenSCAD's errors raise Error with its message and line.") + kLimitsDoc).c_str());
 }
 
 }  // namespace gestalt::python

@@ -9,6 +9,7 @@
 #include "io/mesh_io.h"
 #include "kernel/core/error.h"
 #include "python/common.h"
+#include "python/limits_arg.h"
 
 namespace gestalt::python {
 namespace {
@@ -65,16 +66,16 @@ constexpr const char* kReadUnitDoc =
 
 void BindIo(py::module_& m) {
   m.def("read_mesh",
-        [](const std::filesystem::path& path, const std::string& unit) {
-          const MeshReadOptions o{.unit = LengthUnitFromName(unit)};
+        [](const std::filesystem::path& path, const std::string& unit, const std::optional<py::dict>& limits) {
+          const MeshReadOptions o{.unit = LengthUnitFromName(unit), .limits = LimitsArg(limits)};
           py::gil_scoped_release release;
           return ReadMesh(path.string(), o);
         },
-        py::arg("path"), py::arg("unit") = "mm",
+        py::arg("path"), py::arg("unit") = "mm", py::kw_only(), py::arg("limits") = py::none(),
         (std::string("Reads a mesh file (str or os.PathLike); the format follows from the extension (.stl, .obj,\n"
                      ".ply, .off, .3mf, .gltf, .glb, .drc). Several objects in one file are merged into one mesh. STL vertices\n"
                      "with equal positions are welded. A broken file raises ParseError\n"
-                     "naming the file and the line or byte offset.") + kReadUnitDoc).c_str());
+                     "naming the file and the line or byte offset.") + kReadUnitDoc + kLimitsDoc).c_str());
   m.def("write_mesh",
         [](const Mesh& mesh, const std::filesystem::path& path, bool binary, int positionBits, int normalBits,
            const std::string& unit) {
@@ -88,16 +89,18 @@ void BindIo(py::module_& m) {
         (std::string("Writes a mesh; the format follows from the extension. Text formats write the\n"
                      "shortest decimals that read back exactly. ") + kWriteOptionsDoc).c_str());
   m.def("read_mesh_from_bytes",
-        [](const py::bytes& data, const std::string& format, const std::string& name, const std::string& unit) {
+        [](const py::bytes& data, const std::string& format, const std::string& name, const std::string& unit,
+           const std::optional<py::dict>& limits) {
           const std::string_view bytes = data;
           const MeshFormat f = ParseFormat(format);
-          const MeshReadOptions o{.unit = LengthUnitFromName(unit)};
+          const MeshReadOptions o{.unit = LengthUnitFromName(unit), .limits = LimitsArg(limits)};
           py::gil_scoped_release release;
           return ReadMeshFromMemory(bytes, f, name, o);
         },
-        py::arg("data"), py::arg("format"), py::arg("name") = "<bytes>", py::arg("unit") = "mm",
+        py::arg("data"), py::arg("format"), py::arg("name") = "<bytes>", py::arg("unit") = "mm", py::kw_only(),
+        py::arg("limits") = py::none(),
         (std::string("Reads a mesh from bytes in `format` ('stl', 'obj', 'ply', 'off', '3mf', 'gltf',\n"
-                     "'glb' or 'drc'); `name` is used in errors.") + kReadUnitDoc).c_str());
+                     "'glb' or 'drc'); `name` is used in errors.") + kReadUnitDoc + kLimitsDoc).c_str());
   m.def("write_mesh_to_bytes",
         [](const Mesh& mesh, const std::string& format, bool binary, int positionBits, int normalBits,
            const std::string& unit) {

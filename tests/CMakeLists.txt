@@ -39,6 +39,9 @@ gestalt_gtest(test_hard_curve
 # The command and the main job, end to end (Debian's python3 runs pytest).
 add_test(NAME cli_tests COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE:gestalt>")
+# Issue 16's hostile inputs (tests/hostile/make_hostile.py): each refused or read within 5 s and 1 GB.
+add_test(NAME hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.sh $<TARGET_FILE:gestalt> ${CMAKE_BINARY_DIR}/hostile)
+set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 300)
 # The C++ package from outside (tests/package): an installed tree, and add_subdirectory.
 foreach(mode IN ITEMS installed subdirectory)
   add_test(NAME package_consumer_${mode}
@@ -49,6 +52,7 @@ foreach(mode IN ITEMS installed subdirectory)
 endforeach()
 add_test(NAME example_wheel COMMAND example_wheel --spokes 16 --out ${CMAKE_BINARY_DIR}/out)
 gestalt_gtest(test_hausdorff mesh/hausdorff_test.cpp)
+gestalt_gtest(test_limits io/limits_test.cpp)
 gestalt_gtest(test_procedural procedural/terrain_test.cpp procedural/lsystem_test.cpp procedural/turtle_test.cpp
   procedural/particles_test.cpp procedural/parametric_lsystem_test.cpp)
 gestalt_gtest(test_volume volume/octree_test.cpp volume/voxel_mesh_test.cpp volume/level_set_test.cpp

@@ -1,9 +1,11 @@
 #include "tools/commands.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "io/mesh_io.h"
@@ -57,10 +59,36 @@ LengthUnit ParseUnit(const std::string& text) {
 
 }  // namespace
 
+// The resource limits of every reading command (docs/LIMITS.md), accepted by Parse everywhere.
+constexpr const char* kLimitFlags[] = {"--max-triangles", "--max-primitive-triangles", "--max-placements", "--max-bytes", "--max-depth"};
+
+Limits LimitsFrom(const Parsed& p) {
+  Limits l;
+  auto count = [&](const char* flag, auto& into) {
+    if (!p.Has(flag)) return;
+    const std::string text = p.Value(flag);
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    const bool fits = sizeof(into) >= 8 || v <= UINT32_MAX;
+    if (text.empty() || text[0] == '-' || end == text.c_str() || *end != '\0' || errno == ERANGE || v == 0 || !fits) {
+      throw UsageError(std::string(flag) + " needs a whole number >= 1, got '" + text + "'");
+    }
+    into = static_cast<std::remove_reference_t<decltype(into)>>(v);
+  };
+  count("--max-triangles", l.triangles);
+  count("--max-primitive-triangles", l.primitiveTriangles);
+  count("--max-placements", l.placements);
+  count("--max-bytes", l.bytes);
+  count("--max-depth", l.depth);
+  return l;
+}
+
 InputOptions InputFrom(const Parsed& p) {
   InputOptions input;
   input.fast = p.Has("--fast");
   if (p.Has("--unit")) input.unit = ParseUnit(p.Value("--unit"));
+  input.limits = LimitsFrom(p);
   for (const auto& [flag, value] : p.flags) {
     if (flag != "-D") continue;
     const std::size_t eq = value.find('=');
@@ -103,6 +131,7 @@ Parsed Parse(const Args& args, const std::vector<std::string>& switches, const s
         continue;
       }
       for (const auto& v : valued) found |= a == v;
+      for (const char* v : kLimitFlags) found |= a == v;
       if (!found) throw UsageError("unknown option '" + a + "'");
       if (i + 1 >= args.size()) throw UsageError("option '" + a + "' needs a value");
       p.flags.emplace_back(a, args[++i]);

@@ -31,8 +31,11 @@ struct Parsed {
 Parsed Parse(const Args& args, const std::vector<std::string>& switches, const std::vector<std::string>& valued);
 // Prints `text` and returns true when args ask for --help.
 bool WantsHelp(const Args& args, const char* text);
-// The reading options of an input file: -D name=value (for .scad models), repeatable.
+// The reading options of an input file: -D name=value (for .scad models), repeatable, and
+// the limits (--max-triangles N, --max-primitive-triangles N, --max-placements N, --max-bytes N,
+// --max-depth N: kernel/core/limits.h), which every command accepts.
 InputOptions InputFrom(const Parsed& p);
+Limits LimitsFrom(const Parsed& p);
 
 int Info(const Args& args);
 int Convert(const Args& args);

@@ -43,7 +43,7 @@ int Offset(const Args& args) {
   const Parsed p = Parse(args, {}, {"--distance", "--voxel", "--adaptivity"});
   const InOut files = Files(p);
   if (!p.Has("--distance")) throw UsageError("expected --distance D");
-  const Mesh mesh = ReadMesh(files.in);
+  const Mesh mesh = ReadMesh(files.in, {.limits = LimitsFrom(p)});
   const double voxel = p.Number("--voxel", mesh.Bounds().Diagonal() / 200.0);
   const LevelSet field = LevelSet::FromMesh(mesh, {.voxelSize = voxel});
   const LevelSetMesh result = field.Offset(p.Number("--distance", 0.0)).ToMesh(p.Number("--adaptivity", 0.0));
@@ -59,7 +59,7 @@ int Voxelize(const Args& args) {
   const InOut files = Files(p);
   const double depth = p.Number("--depth", 6);
   if (depth != std::floor(depth)) throw UsageError("--depth needs a whole number");
-  const Mesh mesh = ReadMesh(files.in);
+  const Mesh mesh = ReadMesh(files.in, {.limits = LimitsFrom(p)});
   const Octree tree = Octree::FromMesh(mesh, Cube::Around(mesh.Bounds()), static_cast<int>(depth));
   WriteMesh(FullRegionMesh(tree), files.out);
   const VolumeBounds b = tree.Volume();

@@ -72,6 +72,9 @@ class Builder {
   Geometry Multmatrix(const CsgNode& n);
   CsgTree LeafOf(const Mesh& mesh) { return CsgTree::Leaf(Solid(mesh)); }
   Geometry NotFinite(const CsgNode& n);
+  // Counts the `triangles` a primitive will make (estimated before it is made) against the
+  // limits for one primitive and for all leaves together; a ParseError at `n` past either.
+  void Budget(const CsgNode& n, double triangles);
   Geometry Cube(const CsgNode& n);
   Geometry Sphere(const CsgNode& n);
   Geometry Cylinder(const CsgNode& n);
@@ -100,6 +103,7 @@ class Builder {
   std::string base_;
   CsgReadOptions options_;
   internal::CsgWarn warn_;
+  double leafTriangles_ = 0.0;
 };
 
 }  // namespace gestalt::internal

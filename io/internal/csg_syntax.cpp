@@ -8,13 +8,14 @@
 
 #include "io/internal/text_scanner.h"
 #include "kernel/core/error.h"
+#include "kernel/core/limits.h"
 
 namespace gestalt::internal {
 namespace {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+  Parser(std::string_view text, const std::string& name, std::uint32_t maxDepth) : text_(text), name_(name), maxDepth_(maxDepth) {}
 
   std::vector<CsgNode> File() {
     std::vector<CsgNode> nodes;
@@ -97,7 +98,7 @@ class Parser {
   }
 
   CsgNode Statement(int depth) {
-    if (depth > kMaxCsgDepth) Fail(Here(), "nesting deeper than " + std::to_string(kMaxCsgDepth) + " levels");
+    if (std::uint32_t(depth) >= maxDepth_) Fail(Here(), "nesting " + std::to_string(depth + 1) + " levels deep" + LimitHint(maxDepth_, "levels", "--max-depth", "depth"));
     CsgNode node;
     Skip();
     node.place = Here();
@@ -151,7 +152,7 @@ class Parser {
   }
 
   CsgValue Value(int depth) {
-    if (depth > kMaxCsgDepth) Fail(Here(), "nesting deeper than " + std::to_string(kMaxCsgDepth) + " levels");
+    if (std::uint32_t(depth) >= maxDepth_) Fail(Here(), "nesting " + std::to_string(depth + 1) + " levels deep" + LimitHint(maxDepth_, "levels", "--max-depth", "depth"));
     Skip();
     CsgValue v;
     v.place = Here();
@@ -214,6 +215,7 @@ class Parser {
 
   std::string_view text_;
   const std::string& name_;
+  std::uint32_t maxDepth_;
   std::size_t pos_ = 0;
   std::uint64_t line_ = 1;
   std::size_t lineStart_ = 0;
@@ -232,6 +234,8 @@ const char* ToString(CsgValue::Kind kind) {
   return "?";
 }
 
-std::vector<CsgNode> ParseCsg(std::string_view text, const std::string& name) { return Parser(text, name).File(); }
+std::vector<CsgNode> ParseCsg(std::string_view text, const std::string& name, std::uint32_t maxDepth) {
+  return Parser(text, name, maxDepth).File();
+}
 
 }  // namespace gestalt::internal

@@ -43,8 +43,9 @@ struct CsgNode {
 };
 
 // Parses a whole file into its top-level nodes; throws ParseError at file:line:column naming
-// what was expected. Nesting deeper than kMaxCsgDepth is refused (no stack overflow).
-inline constexpr int kMaxCsgDepth = 10000;
-std::vector<CsgNode> ParseCsg(std::string_view text, const std::string& name);
+// what was expected. Blocks or vectors nested `maxDepth` deep or deeper are refused (Limits::depth):
+// the parser, the builder and the CSG tree's evaluation recurse, each level costing at most
+// ~2 kB of stack, so the default 1000 levels need ~2 MB of the 8 MB main stack.
+std::vector<CsgNode> ParseCsg(std::string_view text, const std::string& name, std::uint32_t maxDepth);
 
 }  // namespace gestalt::internal

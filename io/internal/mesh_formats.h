@@ -8,6 +8,7 @@
 
 #include "io/internal/byte_stream.h"
 #include "io/unit.h"
+#include "kernel/core/limits.h"
 #include "kernel/mesh/mesh.h"
 
 namespace gestalt::internal {
@@ -18,11 +19,12 @@ Mesh ReadStl(ByteStream& in);
 Mesh ReadObj(ByteStream& in);
 Mesh ReadPly(ByteStream& in);
 Mesh ReadOff(ByteStream& in);
-// `unit`: the unit the numbers are returned in (the file's unit converts to it).
-Mesh Read3mf(ByteStream& in, LengthUnit unit);
-// `baseDir`: where a .gltf's external buffers are looked up; empty: they are refused.
-// `unit`: the unit the numbers are returned in (glTF's metres convert to it).
-Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit);
+// `unit`: the unit the numbers are returned in (the file's unit converts to it). 3MF and glTF
+// expand placements and accessors: they estimate what they make against `limits`.
+Mesh Read3mf(ByteStream& in, LengthUnit unit, const Limits& limits);
+// `baseDir`: where a .gltf's external buffers are looked up (they must lie inside it); empty:
+// they are refused. `unit`: the unit the numbers are returned in (glTF's metres convert to it).
+Mesh ReadGltf(ByteStream& in, bool glb, const std::string& baseDir, LengthUnit unit, const Limits& limits);
 Mesh ReadDraco(ByteStream& in);
 // Decodes a Draco triangle mesh; `positionId` / `normalId` pick attributes by unique id (glTF's
 // KHR_draco_mesh_compression), -1 by type (the normal is then optional). ParseErrors name `file`.

@@ -7,6 +7,7 @@
 
 #include "io/internal/endian.h"
 #include "kernel/core/error.h"
+#include "kernel/core/limits.h"
 
 namespace gestalt::internal {
 namespace {
@@ -123,9 +124,13 @@ int ZipReader::Find(std::string_view name) const {
   return -1;
 }
 
-std::string ZipReader::Extract(int i) const {
+std::string ZipReader::Extract(int i, std::uint64_t maxBytes) const {
   const Entry& e = entries_[static_cast<std::size_t>(i)];
   const std::string what = "ZIP entry '" + e.name + "'";
+  if (e.size > maxBytes) {
+    in_.FailAt(e.directoryOffset, what + " inflates to " + Grouped(e.size) + " bytes from " + Grouped(e.compressedSize) +
+                                      LimitHint(maxBytes, "bytes", "--max-bytes", "bytes"));
+  }
   const std::uint64_t size = bytes_.size();
   if (e.flags & 1) in_.FailAt(e.directoryOffset, what + " is encrypted");
   if (e.method != kStored && e.method != kDeflated) {

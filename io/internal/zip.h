@@ -23,8 +23,9 @@ class ZipReader {
   std::size_t Count() const { return entries_.size(); }
   // The entry named `name` (compared ASCII case-insensitively, without a leading '/'), or -1.
   int Find(std::string_view name) const;
-  // The uncompressed bytes of entry `i`; a ParseError when they cannot be extracted.
-  std::string Extract(int i) const;
+  // The uncompressed bytes of entry `i`; a ParseError when they cannot be extracted or when
+  // the entry declares more than `maxBytes` (checked before anything is inflated).
+  std::string Extract(int i, std::uint64_t maxBytes) const;
 
  private:
   struct Entry {

@@ -1,5 +1,6 @@
 #include "kernel/mesh/mesh.h"
 
+#include <algorithm>
 #include <string>
 
 #include "kernel/core/error.h"
@@ -72,7 +73,10 @@ void Mesh::Append(const Mesh& other) {
   } else {
     normals.clear();
   }
-  triangles.reserve(triangles.size() + other.triangles.size());
+  // Geometric growth: an exact reserve here would copy the whole mesh on every append, so n
+  // appends of small parts (3MF placements, glTF nodes) would cost n^2.
+  const std::size_t needed = triangles.size() + other.triangles.size();
+  if (needed > triangles.capacity()) triangles.reserve(std::max(needed, 2 * triangles.capacity()));
   for (const Triangle& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   if (keepIds) {
     faceIds.insert(faceIds.end(), other.faceIds.begin(), other.faceIds.end());

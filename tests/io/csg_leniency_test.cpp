@@ -209,7 +209,7 @@ TEST(CsgLeniencyTest, DxfImport) {
   text += Dxf({{0, "CIRCLE"}, {8, "a"}, {10, "5"}, {20, "5"}, {40, "2"}});
   text += Dxf({{0, "INSERT"}, {8, "b"}, {2, "tri"}, {10, "20"}, {20, "0"}, {0, "INSERT"}, {8, "b"}, {2, "tri"}, {10, "30"},
                {20, "0"}, {50, "90"}, {0, "ENDSEC"}, {0, "EOF"}});
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / "gestalt_leniency.dxf";
+  const std::filesystem::path p = "gestalt_leniency.dxf";  // beside the .csg ("."): imports stay in its folder
   std::ofstream(p) << text;
   const std::string import = "linear_extrude(height = 1) { import(file = \"" + p.string() + "\", layer = \"";
   // the open square is closed; the circle (7 fragments of r = 2 at $fs = 2, $fa = 12) is a hole

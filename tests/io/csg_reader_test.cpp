@@ -155,6 +155,13 @@ TEST(CsgReaderTest, ErrorsHaveLineAndColumn) {
   ExpectParseError("union() {\n cube(size = 1);\n", 3, 1, "expected '}' closing union()");
   ExpectParseError("sphere(r = foo);", 1, 12, "found 'foo'");
   ExpectParseError("sphere(r = 1e999);", 1, 12, "expected a number");
+  {  // a file outside the .csg's folder ("." here) is refused: untrusted references stay inside it
+    std::ofstream(std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.stl") << "solid x
+endsolid x
+";
+    ExpectParseError("import(file = \"" + (std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.stl").string() + "\");", 1, 1,
+                     "outside the folder");
+  }
   ExpectParseError("rotate_extrude() { square(size = [2, 2], center = true); }", 1, 1, "crosses the axis");
   ExpectParseError("cube(center = \"yes\");", 1, 15, "expected true or false, found a string");
   ExpectParseError("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2]]);", 1, 1,

@@ -70,7 +70,7 @@ void ExpectGltfError(const Json& doc, const std::string& text, const MeshReadOpt
 // The vertices as the file holds them (before ReadMesh welds the copies), in `unit`.
 Mesh FileVertices(const std::string& bytes, MeshFormat f, LengthUnit unit = LengthUnit::kMillimetre) {
   internal::ByteStream in(bytes, "t");
-  return f == MeshFormat::kDraco ? internal::ReadDraco(in) : internal::ReadGltf(in, f == MeshFormat::kGlb, "", unit);
+  return f == MeshFormat::kDraco ? internal::ReadDraco(in) : internal::ReadGltf(in, f == MeshFormat::kGlb, "", unit, Limits{});
 }
 
 TEST(Gltf, CapsOfARevolvedCylinderAreWrittenWithTheCapNormal) {
@@ -299,7 +299,7 @@ TEST(Gltf, BadDocumentsNameWhatIsWrong) {
   deep["nodes"] = Json::array();
   for (int i = 0; i < 1500; ++i) deep["nodes"].push_back({{"children", {i + 1}}});
   deep["nodes"].push_back({{"mesh", 0}});
-  ExpectGltfError(deep, "deeper than 1000 levels");
+  ExpectGltfError(deep, "1001 levels of nodes deep (limit 1,000 levels: --max-depth N");
 }
 
 TEST(Glb, TruncatedOrMalformedContainers) {

@@ -196,3 +196,22 @@ def test_units_3mf_records_glb_scales_stl_keeps_numbers(tmp_path):
     assert gestalt.write_mesh_to_bytes(cube, "stl", unit="in") == gestalt.write_mesh_to_bytes(cube, "stl")
     with pytest.raises(ValueError, match=r"unknown length unit 'furlong' \(expected um, mm, cm, m, in or ft\)"):
         gestalt.write_mesh(cube, tmp_path / "x.3mf", unit="furlong")
+
+
+def test_limits_bound_what_a_file_may_expand_to(tmp_path):
+    """limits= (docs/LIMITS.md): a $fn sphere at exactly its triangle count reads, one below is
+    refused with the estimate; unknown keys and bad values are InvalidInput."""
+    path = tmp_path / "s.csg"
+    path.write_text("sphere($fn = 64, r = 1);\n")
+    count = 2 * 64 * 31 + 2 * 62  # OpenSCAD's bands and two caps
+    assert gestalt.read_csg(path, limits={"primitive_triangles": count}).to_mesh().triangle_count == count
+    with pytest.raises(gestalt.ParseError, match=r"s.csg:1:1: sphere\(\) would make ~4,092 triangles \(limit 4,091"):
+        gestalt.read_csg(path, limits={"primitive_triangles": count - 1})
+    gltf = ('{"asset":{"version":"2.0"},"accessors":[{"componentType":5126,"count":31,"type":"VEC3"}],'
+            '"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}]}').encode()
+    assert gestalt.read_mesh_from_bytes(gltf.replace(b"31", b"30"), "gltf", limits={"triangles": 30}).triangle_count == 10
+    with pytest.raises(gestalt.ParseError, match="has count 31 .limit 30 triangles"):
+        gestalt.read_mesh_from_bytes(gltf, "gltf", limits={"triangles": 30})
+    for bad in ({"triangle": 5}, {"depth": 0}, {"bytes": 1.5}):
+        with pytest.raises(gestalt.InvalidInput):
+            gestalt.read_mesh_from_bytes(gltf, "gltf", limits=bad)
