@@ -34,6 +34,7 @@ add_library(gestalt_io STATIC
   file_error.cpp
   internal/whole_file.cpp
   internal/confined_path.cpp
+  internal/polygons.cpp
 )
 add_library(gestalt::io ALIAS gestalt_io)
 set_target_properties(gestalt_io PROPERTIES EXPORT_NAME io)

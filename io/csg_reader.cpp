@@ -227,7 +227,9 @@ Geometry Builder::Multmatrix(const CsgNode& n) {
     return {};
   }
   if (g.dim == Geometry::Dim::k3d) {
-    if (m.topLeftCorner<3, 3>().determinant() == 0.0) {
+    const Mat3 linear = m.topLeftCorner<3, 3>();
+    const double big = linear.cwiseAbs().maxCoeff();  // judged at unit size: a 1e-300 scale is not 0
+    if (big == 0.0 || (linear / big).determinant() == 0.0) {
       Warn(n.place, "scaling a 3D object with 0: object removed (as OpenSCAD)");
       return {};
     }
@@ -238,7 +240,8 @@ Geometry Builder::Multmatrix(const CsgNode& n) {
   Affine2d t;
   t.linear << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
   t.translation = Vec2(m(0, 3), m(1, 3));
-  if (t.linear.determinant() == 0.0) {
+  const double big2 = t.linear.cwiseAbs().maxCoeff();
+  if (big2 == 0.0 || (t.linear / big2).determinant() == 0.0) {
     Warn(n.place, "scaling a 2D object with 0: object removed (as OpenSCAD)");
     return {};
   }

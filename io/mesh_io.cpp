@@ -163,7 +163,7 @@ MeshWriteReport WriteMesh(const Mesh& mesh, const std::string& path, const MeshW
   SnapResult snapped;
   const internal::DracoBox box = format == MeshFormat::kDraco ? internal::DracoPositionBox(mesh) : internal::DracoBox{};
   const Mesh& written = Prepare(mesh, format, options, box, snapped, report);
-  internal::ByteSink out(path);
+  internal::ByteSink out(path, options.force);
   Write(written, format, options, box, out);
   return report;
 }

@@ -46,6 +46,9 @@ enum class MeshFormat { kStl, kObj, kPly, kOff, k3mf, kGltf, kGlb, kDraco };
 
 struct MeshWriteOptions {
   bool binary = true;  // STL and PLY: binary (default) or ASCII; OBJ and OFF are always text
+  // Replace a target without write permission bits (refused otherwise). Any target keeps its
+  // mode, owner and hard links (internal::ByteSink).
+  bool force = false;
   // Draco: quantization bits for positions, 1..30, or 0 for none (float32 kept exactly). With
   // b bits each coordinate is within half a step, (largest bounding-box side) / (2^b - 1) / 2,
   // of its float32 value.

@@ -62,6 +62,7 @@ void ReadVertex(TextScanner& s, Mesh& mesh) {
 
 void ReadFace(TextScanner& s, Mesh& mesh, std::vector<std::uint32_t>& corners, PolygonCollector& polygons) {
   corners.clear();
+  const char* face = s.Position();
   const auto count = static_cast<std::int64_t>(mesh.positions.size());
   while (!s.AtLineEnd('#')) {
     const char* at = s.Position();
@@ -86,7 +87,7 @@ void ReadFace(TextScanner& s, Mesh& mesh, std::vector<std::uint32_t>& corners, P
     corners.push_back(static_cast<std::uint32_t>(index));
   }
   if (corners.size() < 3) s.Fail("a face needs at least 3 vertices, found " + std::to_string(corners.size()));
-  polygons.Add(corners.data(), corners.size());
+  polygons.Add(corners.data(), corners.size(), reinterpret_cast<std::uintptr_t>(face));
   s.SkipLine();
 }
 
@@ -123,6 +124,7 @@ Mesh ReadObj(ByteStream& in) {
       s.FailAt(at, "expected an OBJ statement such as 'v' or 'f', found " + s.Describe(at));
     }
   }
+  polygons.Finish([&](std::uint64_t where, const std::string& m) { s.FailAt(reinterpret_cast<const char*>(where), m); });
   return mesh;
 }
 

@@ -103,7 +103,7 @@ void ReadFaceLine(TextScanner& s, std::uint64_t face, std::int64_t vertexCount, 
     if (c == 4) s.Fail("unexpected " + s.Describe(s.Position()) + " after face " + std::to_string(face) + " (at most 4 colour components)");
     s.Number("a face colour component");
   }
-  polygons.Add(corners.data(), corners.size());
+  polygons.Add(corners.data(), corners.size(), reinterpret_cast<std::uintptr_t>(at));
   s.SkipLine();
 }
 
@@ -154,6 +154,7 @@ Mesh ReadOff(ByteStream& in) {
     s.Fail("unexpected " + s.Describe(s.Position()) + " after the " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
            " faces" + claim);
   }
+  polygons.Finish([&](std::uint64_t where, const std::string& m) { s.FailAt(reinterpret_cast<const char*>(where), m); });
   return mesh;
 }
 

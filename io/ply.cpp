@@ -51,6 +51,11 @@ class BinaryBodyReader {
   BinaryBodyReader(ByteStream& in, const PlyHeader& h, Mesh& mesh)
       : in_(in), big_(h.format == PlyFormat::kBinaryBigEndian), vertexCount_(h.vertexCount), mesh_(mesh), polygons_(mesh) {}
 
+  // After every element: polygons triangulated now that all positions are known.
+  void Finish() {
+    polygons_.Finish([&](std::uint64_t where, const std::string& m) { in_.FailAt(where, m); });
+  }
+
   void Read(const PlyElement& e) {
     if (e.isVertex && e.fixedBytes > 0) return ReadFixedVertices(e);
     if (!e.isVertex && !e.isFace && e.fixedBytes > 0) return in_.Skip(e.count * e.fixedBytes, "the elements the header declares");
@@ -133,7 +138,7 @@ class BinaryBodyReader {
       corners_[k] = static_cast<std::uint32_t>(v);
     }
     in_.Advance(static_cast<std::size_t>(bytes));
-    polygons_.Add(corners_.data(), corners_.size());
+    polygons_.Add(corners_.data(), corners_.size(), countAt);
   }
 
   ByteStream& in_;
@@ -187,6 +192,11 @@ class AsciiBodyReader {
     }
   }
 
+  // After every element: polygons triangulated now that all positions are known.
+  void Finish() {
+    polygons_.Finish([&](std::uint64_t where, const std::string& m) { s_.FailAt(reinterpret_cast<const char*>(where), m); });
+  }
+
  private:
   void ReadCorners(std::int64_t n, std::uint64_t face, const char* at) {
     if (n < 3) s_.FailAt(at, "face " + std::to_string(face) + " has " + std::to_string(n) + " corners, at least 3 are needed");
@@ -200,7 +210,7 @@ class AsciiBodyReader {
       }
       corners_.push_back(static_cast<std::uint32_t>(v));
     }
-    polygons_.Add(corners_.data(), corners_.size());
+    polygons_.Add(corners_.data(), corners_.size(), reinterpret_cast<std::uintptr_t>(at));
   }
 
   TextScanner& s_;
@@ -221,6 +231,7 @@ Mesh ReadPly(ByteStream& in) {
   if (h.format != PlyFormat::kAscii) {
     BinaryBodyReader reader(in, h, mesh);
     for (const PlyElement& e : h.elements) reader.Read(e);
+    reader.Finish();
     if (in.Remaining() > 0) {
       in.FailAt(in.Offset(), std::to_string(in.Remaining()) + " bytes after the last element the header declares");
     }
@@ -230,6 +241,7 @@ Mesh ReadPly(ByteStream& in) {
   TextScanner s(in.ReadRest(), in.Name(), h.lines + 1);
   AsciiBodyReader reader(s, h, mesh, left);
   for (const PlyElement& e : h.elements) reader.Read(e);
+  reader.Finish();
   s.SkipWhitespace();
   if (!s.AtEnd()) s.Fail("unexpected " + s.Describe(s.Position()) + " after the last element the header declares");
   return mesh;

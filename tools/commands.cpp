@@ -124,7 +124,7 @@ Parsed Parse(const Args& args, const std::vector<std::string>& switches, const s
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.size() > 1 && a[0] == '-' && a != "-") {
-      bool found = false;
+      bool found = a == "--force";  // every command that writes: replace a read-only target
       for (const auto& s : switches) found |= a == s;
       if (found) {
         p.flags.emplace_back(a, "");
@@ -192,7 +192,7 @@ int Convert(const Args& args) {
   InputOptions input = InputFrom(p);
   if (p.Has("--tolerance")) input.tolerance = ParsePositive("--tolerance", p.Value("--tolerance"));
   const Mesh mesh = ReadAnyMesh(p.positional[0], input);
-  MeshWriteOptions output{.binary = !p.Has("--ascii"), .unit = input.unit};
+  MeshWriteOptions output{.binary = !p.Has("--ascii"), .force = p.Has("--force"), .unit = input.unit};
   if (p.Has("--draco-bits")) output.dracoPositionBits = ParseBits("--draco-bits", p.Value("--draco-bits"));
   const MeshWriteReport written = WriteMesh(mesh, p.positional[1], output);
   const SnapReport& s = written.snap;

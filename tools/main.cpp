@@ -40,6 +40,7 @@ constexpr const char* kUsage =
     "Outputs (OUT): the mesh formats; render writes .svg and .png.\n"
     "Limits (every command; docs/LIMITS.md): --max-triangles N, --max-primitive-triangles N, --max-placements N,\n"
     "--max-bytes N, --max-depth N bound what an input may expand to; past them it is refused with the estimate.\n"
+    "Outputs keep the replaced file's mode, owner and hard links; a read-only one is refused unless --force.\n"
     "`gestalt <command> --help` describes a command. Errors: one line on stderr, exit code 2.\n"
     "Long operations show their progress on stderr when it is a terminal (--quiet: not); Ctrl-C\n"
     "cancels them (exit code 130, no output file written).\n";

@@ -68,7 +68,7 @@ int Terrain(const Args& args) {
   meshOptions.solid = p.Has("--solid");
   const TerrainTessellated t =
       terrain.Tessellate({{0.0, 0.0}, {size, size}}, Tolerance::Chordal(p.Number("--tolerance", size / 200)), meshOptions);
-  WriteMesh(t.mesh, out);
+  WriteMesh(t.mesh, out, {.force = p.Has("--force")});
   std::printf("terrain: level %d, triangles %zu, bound %.6g\n", t.level, t.mesh.TriangleCount(), t.chordalError);
   return 0;
 }
@@ -132,7 +132,7 @@ int LSystemCommand(const Args& args) {
     path = InterpretTurtle(word, t);
   }
   const Tessellated tubes = TurtleTubes(path, Tolerance::Chordal(p.Number("--tolerance", 1e-3)));
-  WriteMesh(tubes.mesh, out);
+  WriteMesh(tubes.mesh, out, {.force = p.Has("--force")});
   if (!print) {
     std::printf("lsystem: %zu symbols, segments %zu, triangles %zu, roundness bound %.6g\n",
                 parametric ? modules.size() : word.size(),

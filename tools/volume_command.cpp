@@ -47,7 +47,7 @@ int Offset(const Args& args) {
   const double voxel = p.Number("--voxel", mesh.Bounds().Diagonal() / 200.0);
   const LevelSet field = LevelSet::FromMesh(mesh, {.voxelSize = voxel});
   const LevelSetMesh result = field.Offset(p.Number("--distance", 0.0)).ToMesh(p.Number("--adaptivity", 0.0));
-  WriteMesh(result.mesh, files.out);
+  WriteMesh(result.mesh, files.out, {.force = p.Has("--force")});
   std::printf("offset: triangles %zu, voxel %.6g, deviation from the field %.6g\n", result.mesh.TriangleCount(),
               result.voxelSize, result.levelSetDeviation);
   return 0;
@@ -61,7 +61,7 @@ int Voxelize(const Args& args) {
   if (depth != std::floor(depth)) throw UsageError("--depth needs a whole number");
   const Mesh mesh = ReadMesh(files.in, {.limits = LimitsFrom(p)});
   const Octree tree = Octree::FromMesh(mesh, Cube::Around(mesh.Bounds()), static_cast<int>(depth));
-  WriteMesh(FullRegionMesh(tree), files.out);
+  WriteMesh(FullRegionMesh(tree), files.out, {.force = p.Has("--force")});
   const VolumeBounds b = tree.Volume();
   std::printf("voxelize: nodes %zu, full %zu, partial %zu, volume in [%.9g, %.9g]\n", tree.NodeCount(),
               tree.LeafCount(OctreeState::kFull), tree.LeafCount(OctreeState::kPartial), b.inner, b.outer);

@@ -161,9 +161,40 @@ void ByteStream::FailTruncated(std::size_t n, const char* what) const {
 
 // ---- ByteSink --------------------------------------------------------------------------------
 
+namespace {
+
+// Copies the complete file open at `fd` (closed here) into `target` in place, so the target's
+// hard links, mode and owner stay (the caller then removes the new file).
+bool CopyInto(int fd, const std::string& target) {
+  const int out = ::open(target.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  bool ok = out >= 0 && ::lseek(fd, 0, SEEK_SET) == 0;
+  std::vector<char> chunk(std::size_t{1} << 20);
+  while (ok) {
+    const ssize_t got = ::read(fd, chunk.data(), chunk.size());
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) {
+      ok = got == 0;
+      break;
+    }
+    for (ssize_t done = 0; ok && done < got;) {
+      const ssize_t put = ::write(out, chunk.data() + done, static_cast<std::size_t>(got - done));
+      if (put < 0 && errno == EINTR) continue;
+      ok = put > 0;
+      done += put > 0 ? put : 0;
+    }
+  }
+  const int err = errno;
+  if (out >= 0) ok = ::close(out) == 0 && ok;
+  ::close(fd);
+  errno = ok ? 0 : err;
+  return ok;
+}
+
+}  // namespace
+
 ByteSink::ByteSink(std::string* out) : buffer_(out), used_(out->size()) {}
 
-ByteSink::ByteSink(const std::string& path) : buffer_(&own_), path_(path) {
+ByteSink::ByteSink(const std::string& path, bool force) : buffer_(&own_), path_(path) {
   // A symbolic link is followed (the file it names is replaced, the link stays); a device or
   // a pipe (/dev/stdout, /dev/full) is written in place, since nothing can be renamed over it.
   namespace fs = std::filesystem;
@@ -176,8 +207,22 @@ ByteSink::ByteSink(const std::string& path) : buffer_(&own_), path_(path) {
   } else {
     static std::atomic<unsigned> counter{0};
     target_ = target.string();
+    struct stat old {};
+    const bool exists = ::stat(target_.c_str(), &old) == 0;
+    // Read-only means no write bit at all: root may write anyway, so the bits decide, not access().
+    if (exists && (old.st_mode & 0222) == 0 && !force) throw FileError("write", path, EACCES);
     temp_ = target_ + ".gestalt-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    fd_ = ::open(temp_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, exists ? (old.st_mode & 07777) | 0200 : 0666);
+    if (fd_ >= 0 && exists) {
+      copyInPlace_ = old.st_nlink > 1;
+      // The old file's mode (umask aside) and owner; an owner we may not give is kept as ours.
+      if (::fchmod(fd_, old.st_mode & 07777) != 0 || (::fchown(fd_, old.st_uid, old.st_gid) != 0 && errno != EPERM)) {
+        const int err = errno;
+        ::close(fd_);
+        ::unlink(temp_.c_str());
+        throw FileError("write", path, err);
+      }
+    }
   }
   if (fd_ < 0) throw FileError("write", path, errno);
   own_.resize(kChunkBytes);
@@ -190,8 +235,8 @@ ByteSink::~ByteSink() {
   }
 }
 
-void ByteSink::WriteFile(const std::string& path, std::string_view bytes) {
-  ByteSink out(path);
+void ByteSink::WriteFile(const std::string& path, std::string_view bytes, bool force) {
+  ByteSink out(path, force);
   out.Append(bytes);
   out.Finish();
 }
@@ -236,11 +281,10 @@ void ByteSink::Finish() {
   Flush();
   const int fd = fd_;
   fd_ = -1;
-  if (::close(fd) != 0 || (!temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0)) {
-    const int err = errno;
-    if (!temp_.empty()) ::unlink(temp_.c_str());
-    throw FileError("write", path_, err);
-  }
+  const bool ok = copyInPlace_ ? CopyInto(fd, target_) : ::close(fd) == 0 && (temp_.empty() || ::rename(temp_.c_str(), target_.c_str()) == 0);
+  const int err = errno;
+  if (copyInPlace_ || !ok) ::unlink(temp_.c_str());  // copied into the target, or failed
+  if (!ok) throw FileError("write", path_, err != 0 ? err : EIO);
 }
 
 }  // namespace gestalt::internal

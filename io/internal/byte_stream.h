@@ -74,11 +74,14 @@ class ByteSink {
  public:
   // Appends to `*out`.
   explicit ByteSink(std::string* out);
-  // Writes a new file beside `path` (`path`.gestalt-<pid>-<n>) that Finish() renames to `path`,
-  // so an existing file is replaced only by a complete one and a failed write loses nothing.
-  // A symbolic link is followed; a device or pipe (/dev/stdout) is written in place.
-  // Throws Error (with strerror) when the file cannot be created.
-  explicit ByteSink(const std::string& path);
+  // Writes a new file beside `path` (`path`.gestalt-<pid>-<n>), complete before the old file
+  // changes, so a failed write loses nothing. Finish() then renames it over `path` with the
+  // old file's mode and owner, or, when the old file has other hard links, copies it into the
+  // old file in place (the links keep sharing it). A file without write permission bits is
+  // refused (FileError EACCES, also for root) unless `force`. A symbolic link is followed;
+  // a device or pipe (/dev/stdout) is written in place. Throws Error (with strerror) when the
+  // file cannot be created.
+  explicit ByteSink(const std::string& path, bool force = false);
   // Closes the file; a file whose Finish() did not run is removed (no half-written files, and
   // `path` keeps what it held).
   ~ByteSink();
@@ -97,7 +100,7 @@ class ByteSink {
   // Writes `s`.
   void Append(std::string_view s);
   // Writes the bytes of a whole file to `path` through a ByteSink (replaced only when complete).
-  static void WriteFile(const std::string& path, std::string_view bytes);
+  static void WriteFile(const std::string& path, std::string_view bytes, bool force = false);
   // Flushes, closes and renames the new file to the path; throws Error naming the file when
   // writing fails (the new file is removed, the old one stays).
   void Finish();
@@ -113,6 +116,7 @@ class ByteSink {
   std::string path_;    // as given, for messages
   std::string target_;  // the file to replace (path_ with symbolic links followed)
   std::string temp_;    // the new file beside it until Finish() renames it; empty: in place
+  bool copyInPlace_ = false;  // the target has other hard links: copied into it, not renamed over it
 };
 
 }  // namespace gestalt::internal

@@ -5,24 +5,14 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <utility>
 
+#include "io/internal/polygons.h"
 #include "kernel/core/error.h"
-#include "kernel/shape2d/internal/triangulate.h"
 
 namespace gestalt::internal {
 namespace {
-
-// Newell's normal of a polygon (zero for one without area).
-Vec3 NewellNormal(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& face) {
-  Vec3 n = Vec3::Zero();
-  for (std::size_t i = 0; i < face.size(); ++i) {
-    const Vec3& a = p[face[i]];
-    const Vec3& b = p[face[(i + 1) % face.size()]];
-    n += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
-  }
-  return n;
-}
 
 // The angle at b of the triangle a, b, c (in space).
 double Angle(const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -64,22 +54,12 @@ void Triangulate(const std::vector<Vec3>& p, const std::vector<std::uint32_t>& f
     out.push_back({a, c, d});
     return;
   }
-  const Vec3 n = normal.normalized();
-  const Vec3 u = (std::fabs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
-  const Vec3 v = n.cross(u);
-  std::vector<Vec2> flat;
-  for (std::uint32_t i : face) flat.emplace_back(p[i].dot(u), p[i].dot(v));
-  std::vector<std::array<std::uint32_t, 3>> tris;
-  try {
-    tris = TriangulateContours({flat});
-  } catch (const GeometryError&) {
-    tris.clear();
+  std::optional<std::vector<Triangle>> tris = TriangulatePolygon(p, face.data(), face.size(), normal, /*fanWhenConvex=*/false);
+  if (!tris) {
+    tris.emplace();
+    for (std::uint32_t i = 1; i + 1 < face.size(); ++i) tris->push_back({0, i, i + 1});
   }
-  if (tris.size() != face.size() - 2) {
-    tris.clear();
-    for (std::uint32_t i = 1; i + 1 < face.size(); ++i) tris.push_back({0, i, i + 1});
-  }
-  for (const auto& t : tris) out.push_back({face[t[0]], face[t[1]], face[t[2]]});
+  for (const auto& t : *tris) out.push_back({face[t[0]], face[t[1]], face[t[2]]});
 }
 
 using Edge = std::pair<std::uint32_t, std::uint32_t>;
@@ -159,7 +139,7 @@ PolyhedronMesh BuildPolyhedron(const std::vector<Vec3>& points, const std::vecto
       if (face.empty() || face.back() != v) face.push_back(v);
     }
     while (face.size() > 1 && face.front() == face.back()) face.pop_back();
-    const Vec3 normal = face.size() >= 3 ? NewellNormal(out.mesh.positions, face) : Vec3::Zero();
+    const Vec3 normal = face.size() >= 3 ? NewellNormal(out.mesh.positions, face.data(), face.size()) : Vec3::Zero();
     if (face.size() < 3 || !(normal.norm() > 0.0)) {
       ++dropped;
       continue;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/internal/byte_stream.h"
+#include "io/internal/polygons.h"
 #include "io/unit.h"
 #include "kernel/core/limits.h"
 #include "kernel/mesh/mesh.h"
@@ -63,37 +64,6 @@ DracoBox DracoPositionBox(const Mesh& mesh);
 // Quantizes positions to `positionBits` (0: none) over `box` (explicit, so a mesh snapped to
 // that grid beforehand decodes to exactly its positions).
 void WriteDraco(const Mesh& mesh, int positionBits, int normalBits, const DracoBox& box, ByteSink& out);
-
-// Collects polygons as triangle fans (corner 0 with each following edge). faceIds are filled
-// only once a polygon with more than 3 corners appears: then every triangle gets the index of
-// the polygon it came from (earlier polygons were triangles, so their ids are backfilled).
-class PolygonCollector {
- public:
-  // Appends to `mesh.triangles` (and `mesh.faceIds`).
-  explicit PolygonCollector(Mesh& mesh) : mesh_(mesh) {}
-  // Adds the polygon with `n` >= 3 corners (valid indices).
-  void Add(const std::uint32_t* corners, std::size_t n) {
-    if (n > 3 && !withIds_) StartIds();
-    for (std::size_t k = 1; k + 1 < n; ++k) {
-      mesh_.triangles.push_back({corners[0], corners[k], corners[k + 1]});
-      if (withIds_) mesh_.faceIds.push_back(polygons_);
-    }
-    ++polygons_;
-  }
-  // How many polygons were added.
-  std::uint32_t Polygons() const { return polygons_; }
-
- private:
-  void StartIds() {
-    withIds_ = true;
-    mesh_.faceIds.reserve(mesh_.triangles.capacity());
-    for (std::uint32_t i = 0; i < mesh_.triangles.size(); ++i) mesh_.faceIds.push_back(i);
-  }
-
-  Mesh& mesh_;
-  std::uint32_t polygons_ = 0;
-  bool withIds_ = false;
-};
 
 // Largest vertex count a Mesh can index (uint32 indices).
 constexpr std::uint64_t kMaxVertices = UINT32_MAX;

@@ -9,14 +9,47 @@ namespace gestalt {
 
 Transform::Transform() : m_(Mat4::Identity()), mInv_(Mat4::Identity()) {}
 
+namespace {
+
+// 2^-e for the power of two 2^e just above the largest entry's magnitude (1 for a zero matrix):
+// multiplying by it is exact, and brings the entries to [0.5, 1) at most.
+template <class M>
+double UnitScale(const M& m) {
+  int e = 0;
+  const double big = m.cwiseAbs().maxCoeff();
+  if (big > 0.0) std::frexp(big, &e);
+  return std::ldexp(1.0, -e);
+}
+
+}  // namespace
+
 Transform Transform::FromMatrix(const Mat4& m) {
   if (!m.allFinite()) throw InvalidInput("Transform::FromMatrix: matrix has NaN or Inf entries");
   Mat4 inv;
   bool invertible = false;
   double det = 0.0;
   m.computeInverseAndDetWithCheck(inv, det, invertible, 0.0);
+  if (invertible && inv.allFinite() && det != 0.0) return Transform(m, inv);
+  // The determinant under- or overflowed (a uniform scale by 1e-300: 1e-900)? Invert at unit
+  // scale (an exact power-of-two scaling of the linear part), so a transform is judged
+  // singular relative to its own size.
+  const bool affine = m(3, 0) == 0.0 && m(3, 1) == 0.0 && m(3, 2) == 0.0 && m(3, 3) == 1.0;
+  if (affine) {
+    const Mat3 linear = m.topLeftCorner<3, 3>();
+    const double s = UnitScale(linear);
+    Mat3 scaledInverse;
+    (linear * s).computeInverseAndDetWithCheck(scaledInverse, det, invertible, 0.0);
+    const Mat3 linearInverse = scaledInverse * s;  // (s L)^-1 s = L^-1
+    inv = Mat4::Identity();
+    inv.topLeftCorner<3, 3>() = linearInverse;
+    inv.block<3, 1>(0, 3) = -(linearInverse * m.block<3, 1>(0, 3));
+  } else {
+    const double s = UnitScale(m);
+    (m * s).computeInverseAndDetWithCheck(inv, det, invertible, 0.0);
+    inv *= s;
+  }
   if (!invertible || !inv.allFinite() || det == 0.0) {
-    throw InvalidInput("Transform::FromMatrix: matrix is singular (determinant 0)");
+    throw InvalidInput("Transform::FromMatrix: matrix is singular (determinant 0, also at unit scale)");
   }
   return Transform(m, inv);
 }
@@ -99,6 +132,9 @@ bool Transform::IsAffine() const {
   return m_(3, 0) == 0.0 && m_(3, 1) == 0.0 && m_(3, 2) == 0.0 && m_(3, 3) == 1.0;
 }
 
-bool Transform::SwapsHandedness() const { return m_.block<3, 3>(0, 0).determinant() < 0.0; }
+bool Transform::SwapsHandedness() const {
+  const Mat3 linear = m_.block<3, 3>(0, 0);
+  return (linear * UnitScale(linear)).determinant() < 0.0;  // a 1e-300 mirror's determinant underflows unscaled
+}
 
 }  // namespace gestalt

@@ -3,8 +3,10 @@
 #include "kernel/core/exact_predicates.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "kernel/mesh/internal/scaled_measures.h"
 #include "kernel/mesh/internal/topology.h"
 #include "kernel/mesh/measures.h"
 
@@ -140,12 +142,22 @@ ValidationReport Validate(const Mesh& mesh, const ValidateOptions& options) {
       if (firstTriangle[c] == UINT32_MAX) firstTriangle[c] = static_cast<std::uint32_t>(f);
       for (std::uint32_t v : mesh.triangles[f]) boxes[c].Add(mesh.positions[v]);
     }
-    std::vector<double> sixVolume(comps.count, 0.0);
+    // Each shell's signed volume at unit size (a power-of-two scale of its box), so its sign
+    // survives at 1e-150 (where the cube of a side underflows) and 1e300 (overflows).
+    std::vector<double> sixVolume(comps.count, 0.0), scale(comps.count, 1.0);
+    for (std::size_t c = 0; c < comps.count; ++c) {
+      const Vec3 half = boxes[c].max / 2 - boxes[c].min / 2;
+      int e = 0;
+      if (half.maxCoeff() > 0.0) std::frexp(half.maxCoeff(), &e);
+      scale[c] = std::ldexp(1.0, -e);
+    }
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       const std::uint32_t c = comps.ofTriangle[f];
       const Vec3 o = boxes[c].Center();
       const Triangle& t = mesh.triangles[f];
-      sixVolume[c] += (mesh.positions[t[0]] - o).dot((mesh.positions[t[1]] - o).cross(mesh.positions[t[2]] - o));
+      const Vec3 a = (mesh.positions[t[0]] - o) * scale[c], b = (mesh.positions[t[1]] - o) * scale[c],
+                 d = (mesh.positions[t[2]] - o) * scale[c];
+      sixVolume[c] += a.dot(b.cross(d));
     }
     for (std::size_t c = 0; c < comps.count; ++c) {
       if (sixVolume[c] > 0.0) continue;
@@ -159,7 +171,8 @@ ValidationReport Validate(const Mesh& mesh, const ValidateOptions& options) {
         add.Add(DefectKind::kInwardOrientation, {firstTriangle[c]}, {t[0], t[1], t[2]});
       }
     }
-    if (SignedVolume(mesh) <= 0.0 && report.Count(DefectKind::kInwardOrientation) == 0) {
+    // The sign on the unit-sized mesh: a 1e-150 cube's volume underflows to 0, a 1e300 cube's overflows.
+    if (internal::MeasureScaled(mesh).volume <= 0.0 && report.Count(DefectKind::kInwardOrientation) == 0) {
       add.Add(DefectKind::kInwardOrientation, {}, {});
     }
   }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "io/internal/byte_stream.h"
@@ -100,6 +101,70 @@ TEST_F(AtomicWrite, AFileThatCannotBeCreatedIsAnErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
   }
   EXPECT_THROW(WritePng(p + ".png", Image(2, 2)), Error);
+}
+
+}  // namespace
+}  // namespace gestalt
+
+namespace gestalt {
+namespace {
+
+struct stat StatOf(const fs::path& p) {
+  struct stat st {};
+  EXPECT_EQ(::stat(p.c_str(), &st), 0) << p;
+  return st;
+}
+
+TEST_F(AtomicWrite, AReplacedFileKeepsItsModeAndOwner) {
+  // Given a private (0600) file owned by another user (we are root in CI; else the owner stays ours)
+  const fs::path p = dir_ / "private.stl";
+  std::ofstream(p) << "old";
+  ASSERT_EQ(::chmod(p.c_str(), 0600), 0);
+  const bool root = ::geteuid() == 0;
+  if (root) ASSERT_EQ(::chown(p.c_str(), 4321, 4322), 0);
+  // when a mesh replaces it, then it is still 0600 (not 0644) and still theirs
+  WriteMesh(Box(Vec3(1, 1, 1)), p.string());
+  const struct stat st = StatOf(p);
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  if (root) {
+    EXPECT_EQ(st.st_uid, 4321u);
+    EXPECT_EQ(st.st_gid, 4322u);
+  }
+  EXPECT_EQ(ReadMesh(p.string()).TriangleCount(), 12u);
+  EXPECT_EQ(Files(), 1u);
+}
+
+TEST_F(AtomicWrite, HardLinksKeepSharingTheFile) {
+  // Given a file with a second hard link
+  const fs::path p = dir_ / "a.obj", link = dir_ / "b.obj";
+  std::ofstream(p) << "old";
+  fs::create_hard_link(p, link);
+  const ino_t inode = StatOf(p).st_ino;
+  // when a mesh is written to one name, then both names show it (one inode, two links)
+  WriteMesh(Box(Vec3(1, 1, 1)), p.string());
+  EXPECT_EQ(StatOf(p).st_ino, inode);
+  EXPECT_EQ(StatOf(p).st_nlink, 2u);
+  EXPECT_EQ(ReadMesh(link.string()).TriangleCount(), 12u);
+  EXPECT_EQ(Files(), 2u);  // no temporary left
+}
+
+TEST_F(AtomicWrite, AReadOnlyTargetIsRefusedUnlessForced) {
+  // Given a 0444 file (root could write it: the mode bits decide)
+  const fs::path p = dir_ / "ro.stl";
+  std::ofstream(p) << "keep";
+  ASSERT_EQ(::chmod(p.c_str(), 0444), 0);
+  try {
+    WriteMesh(Box(Vec3(1, 1, 1)), p.string());
+    ADD_FAILURE() << "a read-only file was replaced";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("Permission denied"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Slurp(p), "keep");
+  EXPECT_EQ(Files(), 1u);
+  // with force it is replaced and stays read-only
+  WriteMesh(Box(Vec3(1, 1, 1)), p.string(), {.force = true});
+  EXPECT_EQ(ReadMesh(p.string()).TriangleCount(), 12u);
+  EXPECT_EQ(StatOf(p).st_mode & 07777, 0444u);
 }
 
 }  // namespace

@@ -25,12 +25,13 @@ TEST(ObjRead, CornerFormsAndRelativeIndices) {
   EXPECT_TRUE(m.faceIds.empty());  // only triangles: no ids needed
 }
 
-TEST(ObjRead, PolygonsAreFanTriangulatedWithFaceIds) {
-  const Mesh m = ReadObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 5\nf 1 2 3 4\nf 5 4 3 2 1\n");
+TEST(ObjRead, ConvexPolygonsAreFanTriangulatedWithFaceIds) {
+  // Convex polygons are fans from their first corner (concave ones: tests/io/polygon_test.cpp)
+  const Mesh m = ReadObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 -0.5 0\nf 1 2 5\nf 1 2 3 4\nf 5 2 3 4 1\n");
   ASSERT_EQ(m.TriangleCount(), 6u);
   EXPECT_EQ(m.triangles[1], (Triangle{0, 1, 2}));
   EXPECT_EQ(m.triangles[2], (Triangle{0, 2, 3}));
-  EXPECT_EQ(m.triangles[5], (Triangle{4, 1, 0}));
+  EXPECT_EQ(m.triangles[5], (Triangle{4, 3, 0}));
   EXPECT_EQ(m.faceIds, (std::vector<std::uint32_t>{0, 1, 1, 2, 2, 2}));
 }
 

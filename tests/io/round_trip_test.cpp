@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "io/mesh_io.h"
+#include "kernel/mesh/measures.h"
 #include "kernel/core/error.h"
 #include "kernel/mesh/weld.h"
 #include "tests/io/io_test_support.h"
@@ -205,7 +206,10 @@ TEST_F(MeshIoFiles, PlyHeadersAndRecordsLargerThanALookAhead) {
   std::ofstream(Path("polygon.ply"), std::ios::binary) << big;
   const Mesh polygon = ReadMesh(Path("polygon.ply"));
   ASSERT_EQ(polygon.TriangleCount(), kCorners - 2);
-  EXPECT_EQ(polygon.triangles.back(), (Triangle{0, kCorners - 2, kCorners - 1}));
+  // (float rounding makes some corners of the arc turn right: triangulated, not fanned) its area
+  double shoelace = 0.0;
+  for (std::uint32_t i = 0; i < kCorners; ++i) shoelace += polygon.positions[i].cross(polygon.positions[(i + 1) % kCorners]).z() / 2;
+  EXPECT_NEAR(Area(polygon), shoelace, 1e-9 * shoelace);
   EXPECT_EQ(polygon.faceIds.back(), 0u);
 }
 
