@@ -43,6 +43,16 @@ set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "GESTALT_EXE=$<TARGET_FILE
 add_test(NAME hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.sh $<TARGET_FILE:gestalt> ${CMAKE_BINARY_DIR}/hostile)
 # 5 s on a quiet machine; ctest runs it beside other tests (nodes8000.gltf's `info` takes 2-4 s).
 set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 300 ENVIRONMENT "HOSTILE_SECONDS=15")
+# libFuzzer targets (tests/fuzz: mesh readers, .csg reader + evaluator, .bpt reader + tessellation),
+# built with Debian's clang under ASan/UBSan against this build's libraries, 60 s each from the
+# seed corpus with a fixed seed.
+find_program(GESTALT_CLANGXX clang++)
+if(GESTALT_CLANGXX)
+  add_test(NAME fuzz_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR} 60)
+  set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 1800 ENVIRONMENT "FUZZ_CXX=${GESTALT_CLANGXX}")
+else()
+  message(WARNING "fuzz_readers not registered: no clang++ (Debian package clang)")
+endif()
 # The C++ package from outside (tests/package): an installed tree, and add_subdirectory.
 foreach(mode IN ITEMS installed subdirectory)
   add_test(NAME package_consumer_${mode}

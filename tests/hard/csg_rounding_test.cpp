@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "kernel/core/tolerance.h"
 #include "kernel/csg/csg_tree.h"
@@ -45,6 +47,60 @@ void ExpectConsistentBooleans(const Solid& a, const Solid& b, const char* what) 
 // The chordal error of an OpenSCAD circle of radius r with n segments (vertices on the circle).
 double Chordal(double r, int n) { return r * (1.0 - std::cos(kPi / n)); }
 
+// The planes (n, d: n.p <= d inside) of a convex closed mesh's triangles.
+std::vector<std::pair<Vec3, double>> Planes(const Mesh& m) {
+  std::vector<std::pair<Vec3, double>> planes;
+  for (const Triangle& t : m.triangles) {
+    const Vec3 n = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]);
+    if (n.norm() > 0) planes.emplace_back(n, n.dot(m.positions[t[0]]));
+  }
+  return planes;
+}
+
+// The z-interval of the line (x, y, z) inside the convex polyhedron `planes` (empty: lo >= hi).
+std::pair<double, double> ZInterval(const std::vector<std::pair<Vec3, double>>& planes, double x, double y) {
+  double lo = -1e9, hi = 1e9;
+  for (const auto& [n, d] : planes) {
+    const double rest = d - n.x() * x - n.y() * y;
+    if (n.z() > 0) hi = std::min(hi, rest / n.z());
+    else if (n.z() < 0) lo = std::max(lo, rest / n.z());
+    else if (rest < 0) return {0, 0};
+  }
+  return {lo, hi};
+}
+
+// The volume of convex `a` minus the union of convex `cutters`, integrated without the boolean
+// engines: along each vertical line the length is exact (intervals of convex sets), summed
+// by the midpoint rule on an n x n grid over [-r, r]^2.
+double ConvexDifferenceVolume(const Mesh& a, const std::vector<Mesh>& cutters, double r, int n) {
+  const auto pa = Planes(a);
+  std::vector<std::vector<std::pair<Vec3, double>>> pc;
+  for (const Mesh& c : cutters) pc.push_back(Planes(c));
+  const double h = 2 * r / n;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double x = -r + (i + 0.5) * h, y = -r + (j + 0.5) * h;
+      const auto [lo, hi] = ZInterval(pa, x, y);
+      if (!(hi > lo)) continue;
+      std::vector<std::pair<double, double>> cut;
+      for (const auto& p : pc) {
+        auto [clo, chi] = ZInterval(p, x, y);
+        clo = std::max(clo, lo), chi = std::min(chi, hi);
+        if (chi > clo) cut.emplace_back(clo, chi);
+      }
+      std::sort(cut.begin(), cut.end());
+      double covered = 0.0, end = lo;
+      for (const auto& [clo, chi] : cut) {
+        covered += std::max(0.0, chi - std::max(clo, end));
+        end = std::max(end, chi);
+      }
+      sum += (hi - lo) - covered;
+    }
+  }
+  return sum * h * h;
+}
+
 TEST(CsgRounding, SphereMinusThreeOrthogonalCylinders) {
   // Given the bench's part at $fn = 32 (cylinder edges pass within 1e-17 of sphere vertices),
   // when it is evaluated, then the mesh is a valid solid, the volume agrees with
@@ -67,6 +123,16 @@ TEST(CsgRounding, SphereMinusThreeOrthogonalCylinders) {
   const double chordal = std::max(Chordal(1.0, fn) + Chordal(1.0, fn / 2), Chordal(0.5, fn));
   const double area = 4 * kPi + 3 * (2 * kPi * 0.5 * 2.0);
   EXPECT_NEAR(result.Volume(), analytic, chordal * area);
+  // And against the same polyhedra integrated without any boolean engine (the sphere and the
+  // cylinders are convex: exact line intervals, midpoint rule over 1000 x 1000 lines; measured:
+  // 1.17095983 there, 1.17095966 at 2000 x 2000, the boolean 1.17096130): within 1e-5, where the
+  // tessellation bound above allows 0.5.
+  const Mesh cylMesh = OpenScadCylinder(3.0, 0.5, 0.5, true, {.fn = double(fn)});
+  const std::vector<Mesh> cylinders = {cylMesh, cylMesh.Transformed(Transform::RotateDegrees(90, {1, 0, 0})),
+                                       cylMesh.Transformed(Transform::RotateDegrees(90, {0, 1, 0}))};
+  const double integrated = ConvexDifferenceVolume(OpenScadSphere(1.0, {.fn = double(fn)}), cylinders, 1.0, 1000);
+  std::printf("sphere - 3 cylinders $fn %d: boolean %.8f, integrated %.8f, analytic (smooth) %.5f\n", fn, result.Volume(), integrated, analytic);
+  EXPECT_NEAR(result.Volume(), integrated, 1e-5);
 }
 
 TEST(CsgRounding, SphereMinusRotatedCylinders) {

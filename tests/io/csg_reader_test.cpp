@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -174,15 +175,35 @@ endsolid x
   EXPECT_THROW(Read(deep), ParseError);
 }
 
-TEST(CsgReaderTest, GarbageNeverCrashes) {
-  // Given every prefix of a valid file, the reader throws a gestalt error or succeeds.
+TEST(CsgReaderTest, EveryPrefixIsRefusedWithItsPlaceOrReadExactly) {
+  // Given every prefix of a valid file (and every prefix with one byte flipped to garbage)
   const std::string text = "difference() {\n\tcube(size = [15, 15, 15], center = true);\n\tsphere($fn = 8, $fa = 12, $fs = 2, r = 10);\n}\n";
+  // then only the empty prefix and those holding the closing brace read, the others are a
+  // ParseError placed inside the prefix (never another exception, never past its end)
+  const std::size_t closed = text.rfind('}') + 1;
   for (std::size_t n = 0; n <= text.size(); ++n) {
+    const std::string prefix = text.substr(0, n);
+    const bool complete = n == 0 || n >= closed;
     try {
-      Read(text.substr(0, n));
-    } catch (const Error&) {
+      const Solid s = Read(prefix);
+      EXPECT_TRUE(complete) << "read: '" << prefix << "'";
+    } catch (const ParseError& e) {
+      EXPECT_FALSE(complete) << e.what();
+      const std::size_t lines = std::count(prefix.begin(), prefix.end(), '\n') + 1;
+      EXPECT_GE(e.where().line, 1u) << e.what();
+      EXPECT_LE(e.where().line, lines) << e.what();
+    }
+    for (std::size_t k = 0; k < n; k += 7) {  // a control byte inside: refused, never a crash
+      std::string bad = prefix;
+      bad[k] = '\x01';
+      EXPECT_THROW(Read(bad), ParseError) << k;
     }
   }
+  // The complete file against the same difference built without the reader: exactly equal volumes
+  const Solid expected = CsgTree::Difference(CsgTree::Leaf(Solid(Box(Vec3(15, 15, 15), true))),
+                                             {CsgTree::Leaf(Solid(OpenScadSphere(10, {.fn = 8})))}).Evaluate();
+  EXPECT_EQ(Read(text).Volume(), expected.Volume());
+  EXPECT_GT(expected.Volume(), 0.0);
 }
 
 }  // namespace

@@ -54,10 +54,20 @@ TEST(Sweep, SelfIntersectionIsReported) {
   // A tube of radius 0.6 around a circle of radius 0.5: the inside folds over.
   const Nurbs<3> ring = Nurbs<3>::FromBSpline(BSpline<3>::Clamped(2, {Vec3(0.5, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0, 0.5, 0)}));
   EXPECT_THROW(Sweep(Circle(Vec2(0, 0), 2.0), ring, {.tolerance = Tolerance::Chordal(1e-2)}), GeometryError);
-  // A path that comes back through itself: the global test catches it.
+  // The curvature guard catches the tight loop (its radius of curvature is below 0.3 somewhere)
   const Nurbs<3> loop = Nurbs<3>::FromBSpline(BSpline<3>::Clamped(
       3, {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(4, 4, 0), Vec3(2, 4, 0), Vec3(2, -2, 0.0)}));
   EXPECT_THROW(Sweep(Circle(Vec2(0, 0), 0.3), loop, {.tolerance = Tolerance::Chordal(1e-2)}), GeometryError);
+  // The same loop 10 times larger is gently curved everywhere but still comes back through
+  // itself (the path crosses its first leg near (20, 0)): only the global test catches that.
+  const Nurbs<3> wide = Nurbs<3>::FromBSpline(BSpline<3>::Clamped(
+      3, {Vec3(0, 0, 0), Vec3(40, 0, 0), Vec3(40, 40, 0), Vec3(20, 40, 0), Vec3(20, -20, 0.0)}));
+  try {
+    Sweep(Circle(Vec2(0, 0), 0.3), wide, {.tolerance = Tolerance::Chordal(1e-2)});
+    ADD_FAILURE() << "the self-crossing tube was not refused";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("Sweep: the result self-intersects ("), std::string::npos) << e.what();
+  }
   EXPECT_THROW(Sweep(CircularArc(Vec2(0, 0), 1.0, 0.0, 1.0), loop), InvalidInput);  // open profile
 }
 
