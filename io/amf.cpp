@@ -11,6 +11,7 @@
 #include "io/internal/whole_file.h"
 #include "io/internal/xml_scanner.h"
 #include "io/internal/zip.h"
+#include "kernel/core/limits.h"
 
 namespace gestalt {
 namespace {
@@ -91,7 +92,7 @@ std::vector<Mesh> ReadAmf(const std::string& path, const std::function<void(cons
     const internal::ByteStream in(std::string_view(bytes), path);
     const internal::ZipReader zip(bytes, in);
     if (zip.Count() == 0) in.FailAt(0, "the ZIP archive holds no AMF file");
-    return ReadXml(zip.Extract(0), path + "/(first entry)", warn);
+    return ReadXml(zip.Extract(0, Limits{}.bytes), path + "/(first entry)", warn);  // the default inflation limit (docs/LIMITS.md)
   }
   return ReadXml(bytes, path, warn);
 }

@@ -75,7 +75,8 @@ TEST(AmfTest, ImportUnitesObjectsAndReadsZippedFiles) {
   g_warnings.clear();
   const CsgReadOptions o{.warn = Collect};
   const std::string csg = "import(file = \"" + p.string() + "\");";
-  const Solid s = EvaluateCsgDesign(ReadCsgDesignFromMemory(csg, "t.csg", ".", o), "t.csg", o);
+  // (the .csg read as if beside the AMF: imports stay inside the .csg's folder)
+  const Solid s = EvaluateCsgDesign(ReadCsgDesignFromMemory(csg, "t.csg", p.parent_path().string(), o), "t.csg", o);
   // then the union's volume, and the unit ignored with a warning (as OpenSCAD 2021.01)
   EXPECT_NEAR(s.Volume(), 47.0, 1e-9);
   ASSERT_EQ(g_warnings.size(), 1u);

@@ -52,7 +52,7 @@ TEST(CsgLeniencyTest, UnknownModulesAreIgnoredWithTheirChildren) {
   EXPECT_TRUE(r.Warned("t.csg:2:1: warning: ignoring unknown module 'roof'"));
   EXPECT_TRUE(r.Warned("t.csg:4:3: warning: ignoring unknown module 'frobnicate' and its children"));
   // and an import of a format OpenSCAD 2021.01 does not read makes nothing, with its warning
-  const std::filesystem::path obj = std::filesystem::temp_directory_path() / "gestalt_leniency_x.obj";
+  const std::filesystem::path obj = "gestalt_leniency_x.obj";  // beside the .csg ("."): imports stay in its folder
   std::ofstream(obj) << "v 0 0 0\n";
   const Result i = Read("cube(size = 2);\nimport(file = \"" + obj.string() + "\");\n");
   EXPECT_NEAR(i.solid.Volume(), 8.0, 1e-12);

@@ -157,9 +157,7 @@ TEST(CsgReaderTest, ErrorsHaveLineAndColumn) {
   ExpectParseError("sphere(r = foo);", 1, 12, "found 'foo'");
   ExpectParseError("sphere(r = 1e999);", 1, 12, "expected a number");
   {  // a file outside the .csg's folder ("." here) is refused: untrusted references stay inside it
-    std::ofstream(std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.stl") << "solid x
-endsolid x
-";
+    std::ofstream(std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.stl") << "solid x\nendsolid x\n";
     ExpectParseError("import(file = \"" + (std::filesystem::temp_directory_path() / "gestalt_csg_reader_x.stl").string() + "\");", 1, 1,
                      "outside the folder");
   }
