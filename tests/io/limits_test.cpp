@@ -197,7 +197,7 @@ TEST(Limits, GltfExternalBuffersStayInTheFolder) {
   std::filesystem::current_path(ok.dir);
   const Mesh bare = ReadMesh("t.gltf");
   std::filesystem::current_path(cwd);
-  EXPECT_EQ(bare.positions[1], Vec3(1, 0, 0));
+  EXPECT_EQ(bare.positions[1], Vec3(1000, 0, 0));  // glTF is in metres, read in millimetres
   // Only the declared bytes are read (the file may be longer)
   EXPECT_EQ(ReadMesh(GltfFolder("ext.mesh.bin", 36).File()).VertexCount(), 3u);
   // Outside the folder, devices and absurd lengths are refused

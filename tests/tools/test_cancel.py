@@ -12,8 +12,10 @@ PART = "difference() {\n  sphere(r = 10);\n  cylinder(h = 30, r1 = 5, r2 = 5, ce
 
 def test_sigint_cancels_a_long_convert_and_writes_nothing(tmp_path):
     (tmp_path / "part.csg").write_text(PART)
-    # Within chordal 1e-5 the sphere alone has millions of triangles: tens of seconds of work.
-    child = subprocess.Popen([EXE, "convert", "part.csg", "part.stl", "--tolerance", "1e-5"], cwd=tmp_path,
+    # Within chordal 1e-5 the sphere alone has millions of triangles: tens of seconds of work
+    # (past the default per-primitive limit, docs/LIMITS.md: raised here).
+    child = subprocess.Popen([EXE, "convert", "part.csg", "part.stl", "--tolerance", "1e-5",
+                              "--max-primitive-triangles", "100000000"], cwd=tmp_path,
                              stderr=subprocess.PIPE, text=True)
     time.sleep(1.5)
     assert child.poll() is None, "finished before it could be cancelled"
