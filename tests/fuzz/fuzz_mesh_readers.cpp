@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Small limits: what passes them must be read quickly (libFuzzer's -rss_limit_mb and -timeout catch the rest).
   const gestalt::Limits limits{.triangles = 200'000, .primitiveTriangles = 20'000, .placements = 20'000, .bytes = 16u << 20, .depth = 200};
   try {
-    (void)gestalt::ReadMeshFromMemory(bytes, format, "fuzz", limits);
+    (void)gestalt::ReadMeshFromMemory(bytes, format, "fuzz", {.limits = limits});
   } catch (const gestalt::Error&) {
   }
   return 0;
