@@ -265,9 +265,9 @@ def run(part: Callable[..., Any], table: Union[str, os.PathLike, Iterable[Mappin
     os.makedirs(outdir, exist_ok=True)
     extensions = list(formats) + ([picture] if picture else [])
     records: List[Optional[Record]] = [_finished(outdir, vid, p, extensions) for vid, p in zip(ids, params)]
-    todo = [i for i, r in enumerate(records) if r is None]
-    summary = Summary(records=[], resumed=len(rows) - len(todo))
-    report = _Progress(progress, len(todo))
+    pending = [i for i, r in enumerate(records) if r is None]
+    summary = Summary(records=[], resumed=len(rows) - len(pending))
+    report = _Progress(progress, len(pending))
 
     def store(i: int, record: Record, files: Dict[str, bytes]) -> None:
         for ext, data in files.items():
@@ -278,13 +278,13 @@ def run(part: Callable[..., Any], table: Union[str, os.PathLike, Iterable[Mappin
         report(record)
 
     if workers == 0 and scheduler is None:
-        for i in todo:
+        for i in pending:
             store(i, *make_variant(part, ids[i], params[i], formats, picture, check))
-    elif todo:
+    elif pending:
         executor = _Executor(part, workers, scheduler)
         futures: Dict[Any, int] = {}
         try:
-            for i in todo:
+            for i in pending:
                 futures[executor.submit(part, ids[i], params[i], formats, picture, check)] = i
             for future in executor.as_completed(list(futures)):
                 store(futures[future], *future.result())
