@@ -36,6 +36,8 @@ done
 # The normal build's libraries and their dependencies, from the gestalt command's link line.
 LIBS=$(grep -A3 "^build tools/gestalt:" "$BUILD/build.ninja" | sed -n 's/^ *LINK_LIBRARIES = //p' | head -1)
 [[ -n "$LIBS" ]] || { echo "run_fuzz.sh: no link line for tools/gestalt in $BUILD/build.ninja"; exit 1; }
+# -timeout=60: one input may take that long under ASan on a loaded 2-core machine before it counts as a
+# hang (a difference of coincident $fn=64 spheres on the exact engine took 15 s there: a slow case, not a hang).
 status=0
 for t in $TARGETS; do
   ( cd "$BUILD" && "$CXX" "${FLAGS[@]}" -fsanitize=fuzzer "$HERE/$t.cpp" "${OBJECTS[@]}" $LIBS -ltbb -lpthread -o "$OUT/$t" )
@@ -43,7 +45,7 @@ for t in $TARGETS; do
   rm -rf "$corpus" && mkdir -p "$corpus" && cp "$HERE/corpus/$t"/* "$corpus/"
   echo "== $t: $SECONDS_EACH s"
   if ! (cd "$OUT" && ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        "./$t" -seed=1 -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+        "./$t" -seed=1 -max_total_time="$SECONDS_EACH" -timeout=60 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
         "$corpus" 2>&1 | tee "$OUT/$t.log" | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY|.*runtime error)" ); then
     :
   fi
